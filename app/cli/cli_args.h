@@ -1,0 +1,52 @@
+#pragma once
+// Command-line arguments of one soccer-vision-cli subcommand: options declared up front, then
+// parsed; anything undeclared, a missing value or a malformed number is a UsageError (exit 2).
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sv::app {
+
+// Bad command line or bad input: main() prints "soccer-vision-cli: <message>" and exits with 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class CliArgs {
+ public:
+  struct Option {
+    std::string name;     // "--camera"
+    std::string value;    // "FILE" for options with a value, "" for flags
+    std::string help;
+  };
+
+  CliArgs(std::string command, std::vector<Option> options, std::string positional_help = "");
+  // Parses; throws UsageError. "--help" sets help_requested().
+  void Parse(const std::vector<std::string>& argv);
+
+  bool help_requested() const { return help_; }
+  std::string Usage() const;
+
+  bool Flag(const std::string& name) const;
+  std::optional<std::string> Value(const std::string& name) const;
+  std::string Value(const std::string& name, const std::string& fallback) const;
+  std::string Required(const std::string& name) const;
+  double Number(const std::string& name, double fallback, double min, double max) const;
+  int Integer(const std::string& name, int fallback, int min, int max) const;
+  const std::vector<std::string>& positionals() const { return positionals_; }
+
+ private:
+  const Option* Find(const std::string& name) const;
+
+  std::string command_;
+  std::vector<Option> options_;
+  std::string positional_help_;
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positionals_;
+  bool help_ = false;
+};
+
+}  // namespace sv::app

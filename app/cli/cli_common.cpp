@@ -1,0 +1,25 @@
+#include "app/cli/cli_common.h"
+
+#include <algorithm>
+
+#include "vision/camera/camera.h"
+#include "vision/camera/camera_file.h"
+
+namespace sv::app {
+
+vision::CameraModel LoadCameraOrDefault(const CliArgs& args, const std::string& option) {
+  const auto path = args.Value(option);
+  if (!path) return vision::DefaultWideAngleCamera();
+  auto file = vision::ReadCameraFile(*path);
+  if (!file) throw UsageError(file.error());
+  return file->camera;
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace sv::app

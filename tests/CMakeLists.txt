@@ -1,0 +1,40 @@
+# GoogleTest suites, one executable per library folder; run through ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(sv_test_support INTERFACE)
+target_include_directories(sv_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sv_test_support INTERFACE
+  SV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SV_SHARED_DATA_DIR="${SV_SHARED_DATA_DIR}"
+  SV_CLI_PATH="$<TARGET_FILE:soccer-vision-cli>")
+target_link_libraries(sv_test_support INTERFACE GTest::gtest GTest::gtest_main sv_warnings)
+
+function(sv_add_test_suite name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE sv_test_support ${SV_SUITE_LIBS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+set(SV_SUITE_LIBS sv_vision opencv_imgcodecs opencv_calib3d opencv_videoio)
+sv_add_test_suite(sv_vision_tests ${CMAKE_CURRENT_SOURCE_DIR}/vision/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
+                  ${CMAKE_CURRENT_SOURCE_DIR}/architecture/*_test.cpp)
+
+file(GLOB_RECURSE SV_CALIBRATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/calibration/*_test.cpp)
+if(SV_CALIBRATION_TEST_SOURCES)
+  set(SV_SUITE_LIBS sv_calibration opencv_imgcodecs opencv_calib3d)
+  sv_add_test_suite(sv_calibration_tests ${CMAKE_CURRENT_SOURCE_DIR}/calibration/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+endif()
+
+set(SV_SUITE_LIBS sv_cli_commands opencv_imgcodecs)
+sv_add_test_suite(sv_app_tests ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_dependencies(sv_app_tests soccer-vision-cli)
+
+if(SV_BUILD_GUI)
+  file(GLOB_RECURSE SV_WIDGETS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp)
+  if(SV_WIDGETS_TEST_SOURCES)
+    set(SV_SUITE_LIBS sv_widgets)
+    sv_add_test_suite(sv_widgets_tests ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp)
+  endif()
+endif()

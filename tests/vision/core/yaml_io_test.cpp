@@ -1,0 +1,57 @@
+#include "vision/core/yaml_io.h"
+
+#include <gtest/gtest.h>
+
+namespace sv::vision {
+namespace {
+
+TEST(YamlIoTest, ReadsPlainYamlAndReportsUnknownKeys) {
+  auto doc = YamlDocument::Parse("a: 1\nb: 2.5\nc: [1, 2, 3]\nnested:\n  x: 3\n", "t.yaml");
+  ASSERT_TRUE(doc.ok()) << doc.error();
+  YamlReader r(doc->root(), "t.yaml");
+  int a = 0;
+  double b = 0;
+  std::vector<double> c;
+  r.Get("a", a, 0, 10);
+  r.Get("b", b);
+  r.Get("c", c, {3});
+  auto nested = r.Child("nested");
+  ASSERT_TRUE(nested.has_value());
+  int x = 0;
+  nested->Get("x", x);
+  r.Absorb(nested->Finish());
+  EXPECT_TRUE(r.Finish().ok());
+  EXPECT_EQ(a, 1);
+  EXPECT_EQ(b, 2.5);
+  EXPECT_EQ(c.size(), 3u);
+  EXPECT_EQ(x, 3);
+
+  YamlReader r2(doc->root(), "t.yaml");
+  r2.Get("a", a);
+  const Status s = r2.Finish();
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error(), "t.yaml: b: unknown key");
+}
+
+TEST(YamlIoTest, RangeAndTypeErrorsNameTheKey) {
+  auto doc = YamlDocument::Parse("a: 11\nb: text\n", "t.yaml");
+  ASSERT_TRUE(doc.ok());
+  YamlReader r(doc->root(), "t.yaml");
+  int a = 0;
+  double b = 0;
+  r.Get("a", a, 0, 10);
+  r.Get("b", b);
+  const Status s = r.Finish();
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error(), "t.yaml: a: must be in [0, 10], got 11");
+  EXPECT_EQ(a, 0);  // untouched
+}
+
+TEST(YamlIoTest, ParseErrorsGiveTheLine) {
+  auto doc = YamlDocument::Parse("a: 1\nb: [1, 2\n", "t.yaml");
+  ASSERT_FALSE(doc.ok());
+  EXPECT_EQ(doc.error().rfind("t.yaml: not valid YAML", 0), 0u) << doc.error();
+}
+
+}  // namespace
+}  // namespace sv::vision

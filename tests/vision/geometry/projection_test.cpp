@@ -1,0 +1,121 @@
+#include "vision/geometry/projection.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "vision/geometry/kinematics.h"
+
+namespace sv::vision {
+namespace {
+
+Projection MakeProjection(double head_pitch, double head_yaw = 0.0, double roll = 0.0) {
+  KinematicState s;
+  s.head_pitch_rad = head_pitch;
+  s.head_yaw_rad = head_yaw;
+  s.torso_roll_rad = roll;
+  return Projection(Camera(DefaultWideAngleCamera()), EgoFromCamera(RobotDescription{}, s));
+}
+
+TEST(ProjectionTest, GroundPointsRoundTripThroughTheImage) {
+  for (const double pitch : {0.2, 0.6, 1.0}) {
+    const Projection proj = MakeProjection(pitch, 0.3, 0.05);
+    int seen = 0;
+    for (double x = -2.0; x <= 6.0; x += 0.25)
+      for (double y = -5.0; y <= 5.0; y += 0.25) {
+        const Eigen::Vector3d p(x, y, 0.0);
+        const auto px = proj.EgoToPixel(p);
+        if (!px || !proj.camera().model().InImage(*px)) continue;
+        const auto back = proj.PixelToGround(*px);
+        ASSERT_TRUE(back.has_value()) << x << "," << y;
+        // The tables interpolate: millimetres at several metres.
+        EXPECT_LT((*back - p.head<2>()).norm(), 2e-3 * std::max(1.0, (p - proj.camera_position_in_ego()).squaredNorm()))
+            << "pitch " << pitch << " point " << x << "," << y;
+        ++seen;
+      }
+    EXPECT_GT(seen, 100) << "pitch " << pitch;
+  }
+}
+
+TEST(ProjectionTest, PixelsRoundTripThroughTheGround) {
+  const Projection proj = MakeProjection(0.7);
+  for (int v = 0; v < 480; v += 8)
+    for (int u = 0; u < 640; u += 8) {
+      const Eigen::Vector2d px(u, v);
+      const auto g = proj.PixelToGround(px, 1e12);
+      if (!g) {
+        EXPECT_TRUE(proj.IsAboveHorizon(px)) << u << "," << v;
+        continue;
+      }
+      EXPECT_FALSE(proj.IsAboveHorizon(px)) << u << "," << v;
+      if (g->norm() > 30.0) continue;  // grazing rays: a pixel spans metres there
+      const auto back = proj.EgoToPixel({g->x(), g->y(), 0.0});
+      ASSERT_TRUE(back.has_value());
+      EXPECT_LT((*back - px).norm(), 0.02) << u << "," << v;
+    }
+}
+
+TEST(ProjectionTest, PlaneAtHeightAndRangeLimit) {
+  const Projection proj = MakeProjection(0.5);
+  const Eigen::Vector3d target(2.0, 0.5, 0.3);
+  const auto px = proj.EgoToPixel(target);
+  ASSERT_TRUE(px.has_value());
+  const auto hit = proj.PixelToPlane(*px, 0.3);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_LT((*hit - target).norm(), 5e-3);
+  EXPECT_FALSE(proj.PixelToPlane(*px, 0.3, 1.0).has_value());  // farther than 1 m
+  // A plane above the camera is not met by a downward ray.
+  EXPECT_FALSE(proj.PixelToPlane(*px, 2.0).has_value());
+}
+
+TEST(ProjectionTest, HorizonSeparatesUpwardFromDownwardRays) {
+  for (const double pitch : {-0.2, 0.3, 0.6}) {
+    const Projection proj = MakeProjection(pitch, 0.2, 0.08);
+    const auto horizon = proj.Horizon(2.0);
+    ASSERT_FALSE(horizon.empty()) << "pitch " << pitch;
+    for (const auto& poly : horizon)
+      for (const Eigen::Vector2d& px : poly) {
+        const auto ray = proj.PixelToRay(px);
+        ASSERT_TRUE(ray.has_value());
+        EXPECT_NEAR(ray->z(), 0.0, 2e-4) << "pitch " << pitch << " at " << px.transpose();
+        // A few pixels down is below the horizon, a few up is above (image y grows downward,
+        // and the tilt here is small).
+        EXPECT_FALSE(proj.IsAboveHorizon(px + Eigen::Vector2d(0, 4)));
+        EXPECT_TRUE(proj.IsAboveHorizon(px - Eigen::Vector2d(0, 4)));
+      }
+    const cv::Mat below = proj.BelowHorizonMask();
+    for (int v = 0; v < 480; v += 6)
+      for (int u = 0; u < 640; u += 6)
+        EXPECT_EQ(below.at<uint8_t>(v, u) != 0, !proj.IsAboveHorizon({u, v})) << u << "," << v;
+  }
+}
+
+TEST(ProjectionTest, FarGroundPointsApproachTheHorizon) {
+  const Projection proj = MakeProjection(0.1);
+  const auto px = proj.EgoToPixel({1000.0, 0.0, 0.0});
+  ASSERT_TRUE(px.has_value());
+  const auto ray = proj.PixelToRay(*px);
+  ASSERT_TRUE(ray.has_value());
+  EXPECT_NEAR(ray->z(), 0.0, 1e-3);
+}
+
+TEST(ProjectionTest, NoHorizonWhenLookingStraightDown) {
+  KinematicState s;
+  const RobotDescription robot;
+  Eigen::Isometry3d down = Eigen::Isometry3d::Identity();
+  down.translation() = Eigen::Vector3d(0, 0, 0.8);
+  down.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;  // optical axis along -z
+  const Projection proj(Camera(DefaultWideAngleCamera()), down);
+  EXPECT_TRUE(proj.Horizon().empty());
+  const auto g = proj.PixelToGround({321.4, 238.3});
+  ASSERT_TRUE(g.has_value());
+  EXPECT_LT(g->norm(), 1e-3);
+}
+
+TEST(ProjectionTest, BehindTheCameraIsNotImaged) {
+  const Projection proj = MakeProjection(0.0);
+  EXPECT_FALSE(proj.EgoToPixel({-3.0, 0.0, 0.0}).has_value());
+}
+
+}  // namespace
+}  // namespace sv::vision

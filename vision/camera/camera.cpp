@@ -1,0 +1,35 @@
+#include "vision/camera/camera.h"
+
+#include <chrono>
+
+namespace sv::vision {
+
+Camera::Camera(CameraModel model, const DistortionLut::Options& lut_options) {
+  using Clock = std::chrono::steady_clock;
+  auto tables = std::make_shared<Tables>(Tables{std::move(model), {}, {}, 0, 0});
+  const auto t0 = Clock::now();
+  tables->undistortion = UndistortionLut(tables->model);
+  const auto t1 = Clock::now();
+  tables->distortion = DistortionLut(tables->model, tables->undistortion, lut_options);
+  const auto t2 = Clock::now();
+  tables->undistortion_build_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  tables->distortion_build_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  tables_ = std::move(tables);
+}
+
+CameraModel DefaultWideAngleCamera() {
+  CameraParameters p;
+  p.image_size = {640, 480};
+  p.fx = 316.8;
+  p.fy = 316.2;
+  p.cx = 321.4;
+  p.cy = 238.3;
+  p.model = DistortionModel::kRational;
+  // k1 k2 p1 p2 k3 k4 k5 k6 (OpenCV order); least-squares fit of theta (1 - 0.02 theta^2) over
+  // 0..78.7 deg off-axis, plus a little decentring.
+  p.distortion = {0.557334509, 0.043037609, 0.00021, -0.00034, 0.000247071964,
+                  0.908203834, 0.151834717, 0.00347300114};
+  return CameraModel(p);
+}
+
+}  // namespace sv::vision

@@ -1,0 +1,113 @@
+#include "vision/geometry/projection.h"
+
+#include <cmath>
+
+namespace sv::vision {
+
+Projection::Projection(Camera camera, const Eigen::Isometry3d& ego_from_camera)
+    : camera_(std::move(camera)),
+      ego_from_camera_(ego_from_camera),
+      camera_from_ego_(ego_from_camera.inverse()),
+      up_in_camera_(camera_from_ego_.linear() * Eigen::Vector3d::UnitZ()) {}
+
+std::optional<Eigen::Vector3d> Projection::NormalizedToRay(const Eigen::Vector2d& n) const {
+  return (ego_from_camera_.linear() * Eigen::Vector3d(n.x(), n.y(), 1.0)).normalized();
+}
+
+std::optional<Eigen::Vector3d> Projection::PixelToRay(const Eigen::Vector2d& pixel) const {
+  const auto n = camera_.PixelToNormalized(pixel);
+  if (!n) return std::nullopt;
+  return NormalizedToRay(*n);
+}
+
+std::optional<Eigen::Vector3d> Projection::NormalizedToPlane(const Eigen::Vector2d& n, double height_m,
+                                                             double max_range_m) const {
+  const Eigen::Vector3d d = ego_from_camera_.linear() * Eigen::Vector3d(n.x(), n.y(), 1.0);
+  const Eigen::Vector3d c = ego_from_camera_.translation();
+  if (std::abs(d.z()) < 1e-12) return std::nullopt;
+  const double t = (height_m - c.z()) / d.z();
+  if (!(t > 0.0)) return std::nullopt;
+  const Eigen::Vector3d p = c + t * d;
+  if ((p - c).norm() > max_range_m) return std::nullopt;
+  return p;
+}
+
+std::optional<Eigen::Vector3d> Projection::PixelToPlane(const Eigen::Vector2d& pixel, double height_m,
+                                                        double max_range_m) const {
+  const auto n = camera_.PixelToNormalized(pixel);
+  if (!n) return std::nullopt;
+  return NormalizedToPlane(*n, height_m, max_range_m);
+}
+
+std::optional<Eigen::Vector2d> Projection::PixelToGround(const Eigen::Vector2d& pixel, double max_range_m) const {
+  const auto p = PixelToPlane(pixel, 0.0, max_range_m);
+  if (!p) return std::nullopt;
+  return p->head<2>();
+}
+
+std::optional<Eigen::Vector2d> Projection::EgoToNormalized(const Eigen::Vector3d& p_in_ego) const {
+  const Eigen::Vector3d p = camera_from_ego_ * p_in_ego;
+  if (!(p.z() > 0.0)) return std::nullopt;
+  const Eigen::Vector2d n(p.x() / p.z(), p.y() / p.z());
+  if (!camera_.model().IsInvertible(n)) return std::nullopt;
+  return n;
+}
+
+std::optional<Eigen::Vector2d> Projection::EgoToPixel(const Eigen::Vector3d& p_in_ego) const {
+  const auto n = EgoToNormalized(p_in_ego);
+  if (!n) return std::nullopt;
+  return camera_.NormalizedToPixel(*n);
+}
+
+std::vector<std::vector<Eigen::Vector2d>> Projection::Horizon(double step_px) const {
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  // Horizontal rays (a, b, 1) satisfy up . (a, b, 1) = 0: a straight line in the normalized plane.
+  const Eigen::Vector2d g(up_in_camera_.x(), up_in_camera_.y());
+  const double gn = g.norm();
+  if (gn < 1e-9) return out;  // looking straight up or down
+  const Eigen::Vector2d p0 = -up_in_camera_.z() * g / (gn * gn);
+  const Eigen::Vector2d dir(-g.y() / gn, g.x() / gn);
+  const double r_max = camera_.model().max_radius();
+  const double r0 = p0.norm();
+  if (r0 >= r_max) return out;
+  const double half = std::sqrt(r_max * r_max - r0 * r0) * 0.999999;
+  const double dt = step_px / camera_.model().fx();
+  std::vector<Eigen::Vector2d> piece;
+  for (double t = -half; t <= half; t += dt) {
+    const Eigen::Vector2d px = camera_.model().Distort(p0 + t * dir);
+    if (camera_.model().InImage(px)) {
+      piece.push_back(px);
+    } else if (!piece.empty()) {
+      out.push_back(std::move(piece));
+      piece.clear();
+    }
+  }
+  if (!piece.empty()) out.push_back(std::move(piece));
+  // Left to right in the image, whichever way the line was walked.
+  for (auto& poly : out)
+    if (poly.size() > 1 && poly.front().x() > poly.back().x()) std::reverse(poly.begin(), poly.end());
+  return out;
+}
+
+bool Projection::IsAboveHorizon(const Eigen::Vector2d& pixel) const {
+  const auto n = camera_.PixelToNormalized(pixel);
+  if (!n) return true;
+  return up_in_camera_.dot(Eigen::Vector3d(n->x(), n->y(), 1.0)) >= 0.0;
+}
+
+cv::Mat Projection::BelowHorizonMask() const {
+  const UndistortionLut& lut = camera_.undistortion_lut();
+  cv::Mat mask(lut.height(), lut.width(), CV_8U);
+  const float ux = static_cast<float>(up_in_camera_.x()), uy = static_cast<float>(up_in_camera_.y()),
+              uz = static_cast<float>(up_in_camera_.z());
+  for (int v = 0; v < lut.height(); ++v) {
+    const float* xy = lut.RowData(v);
+    const uint8_t* valid = lut.RowValid(v);
+    uint8_t* out = mask.ptr<uint8_t>(v);
+    for (int u = 0; u < lut.width(); ++u)
+      out[u] = valid[u] && (ux * xy[2 * u] + uy * xy[2 * u + 1] + uz) < 0.0f ? 255 : 0;
+  }
+  return mask;
+}
+
+}  // namespace sv::vision

@@ -1,0 +1,25 @@
+#pragma once
+// One camera frame as the pipeline receives it: the image, when it was taken, and where the camera
+// was at that time (paper: "Each captured image is labeled with a timestamp, along with the local
+// robot position and orientation at that time").
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include "vision/geometry/kinematics.h"
+
+namespace sv::vision {
+
+struct Frame {
+  cv::Mat bgr;                 // CV_8UC3
+  double stamp_s = 0.0;        // capture time: recording time for files, steady clock for cameras
+  int64_t index = 0;           // position in the source, from 0
+  std::string name;            // file name or "camera:<device>#<n>", for messages
+  Eigen::Isometry3d ego_from_camera = Eigen::Isometry3d::Identity();
+  std::optional<KinematicState> kinematics;  // the joint/IMU state behind ego_from_camera, if known
+};
+
+}  // namespace sv::vision
