@@ -1,0 +1,86 @@
+#pragma once
+// What the pipeline reports for one frame: every detection in image coordinates (distorted pixels
+// of the frame) and egocentric coordinates (metres on the ground, frame of kinematics.h), with the
+// probability the paper defines for it, plus the wall time of each stage.
+// Serialised as one JSON object per frame (docs/formats.md, "Detections").
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vision/core/json.h"
+
+namespace sv::vision {
+
+struct FieldBoundaryDetection {
+  bool found = false;
+  std::vector<Eigen::Vector2d> polygon_px;  // closed polygon (last vertex connects to the first)
+  double probability = 0.0;                 // see docs/formats.md: fraction of green inside the polygon
+};
+
+struct BallDetection {
+  Eigen::Vector2d center_px{0, 0};
+  double radius_px = 0.0;
+  Eigen::Vector2d ego_m{0, 0};  // ball centre projected to the ground
+  double probability = 0.0;
+};
+
+struct LineDetection {
+  Eigen::Vector2d a_px{0, 0}, b_px{0, 0};  // endpoints in the image
+  Eigen::Vector2d a_m{0, 0}, b_m{0, 0};    // endpoints on the ground, ego
+  int v_w = 0, v_g = 0, v_e = 0;           // the paper's check counts (white, green, edge)
+  double probability = 0.0;                // eq. (1)
+  double length_m() const { return (b_m - a_m).norm(); }
+};
+
+struct CircleDetection {
+  Eigen::Vector2d center_m{0, 0};             // ego
+  bool center_in_image = false;               // whether center_px is meaningful
+  Eigen::Vector2d center_px{0, 0};            // where the centre is in the image
+  int points = 0;                             // |P| of Algorithm 1
+  double probability = 0.0;                   // eq. (2)
+};
+
+struct GoalPostDetection {
+  Eigen::Vector2d base_px{0, 0}, top_px{0, 0};
+  Eigen::Vector2d base_m{0, 0};  // ego
+  double probability = 0.0;      // eq. (3)
+};
+
+struct ObstacleDetection {
+  Eigen::Vector2d foot_px{0, 0};        // lowest point of the black component
+  Eigen::Vector2d ego_m{0, 0};          // that point on the ground
+  Eigen::Vector4d box_px{0, 0, 0, 0};   // x, y, width, height of the component
+  double probability = 0.0;             // see docs/formats.md
+};
+
+// Wall time per stage, ms; total covers the whole Pipeline::Process call.
+struct StageTimes {
+  double hsv_ms = 0, field_boundary_ms = 0, ball_ms = 0, lines_ms = 0, circle_ms = 0, goal_posts_ms = 0,
+         obstacles_ms = 0, total_ms = 0;
+};
+
+struct Detections {
+  int64_t frame_index = 0;
+  double stamp_s = 0.0;
+  std::string frame_name;
+  FieldBoundaryDetection field_boundary;
+  std::vector<BallDetection> balls;
+  std::vector<LineDetection> lines;
+  std::optional<CircleDetection> centre_circle;
+  std::vector<GoalPostDetection> goal_posts;
+  std::vector<ObstacleDetection> obstacles;
+  StageTimes times;
+};
+
+Json ToJson(const Detections& d);
+// Strict: a missing or mistyped field is an error naming it ("lines[2].a_m: expected [x, y]").
+Result<Detections> DetectionsFromJson(const Json& j);
+
+// Small JSON helpers shared by the file formats of the project.
+Json ToJson(const Eigen::Vector2d& v);
+Result<Eigen::Vector2d> Vector2FromJson(const Json* j, const std::string& where);
+
+}  // namespace sv::vision

@@ -1,0 +1,32 @@
+#pragma once
+// The shared per-frame state the detectors read (DESIGN.md, "Data flow of one frame"): the frame,
+// its projection, the HSV image converted once, and the colour masks. The pipeline fills the field
+// boundary's outputs in after that stage; every detector sees the context as const.
+#include <array>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "vision/geometry/projection.h"
+#include "vision/io/frame.h"
+
+namespace sv::vision {
+
+struct FrameContext {
+  FrameContext(const Frame& f, const Projection& p) : frame(f), projection(p) {}
+
+  const Frame& frame;
+  const Projection& projection;   // this frame's camera and pose
+  cv::Mat hsv;                    // CV_8UC3, OpenCV's 8-bit HSV
+  std::array<cv::Mat, 3> planes;  // H, S, V (CV_8U each)
+  cv::Mat green_mask;             // CV_8U 0/255: the user's green range
+  cv::Mat white_mask;             // CV_8U 0/255: the user's white range
+  cv::Mat black_mask;             // CV_8U 0/255: the user's black range
+  cv::Mat below_horizon;          // CV_8U 0/255: rays pointing below the horizontal
+
+  // Set by the field boundary stage:
+  cv::Mat field_mask;                    // CV_8U 0/255 inside the field boundary polygon
+  std::vector<cv::Point> field_polygon;  // the polygon, image pixels
+};
+
+}  // namespace sv::vision

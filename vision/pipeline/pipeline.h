@@ -1,0 +1,30 @@
+#pragma once
+// Pipeline: one frame (BGR image, timestamp, T_ego_camera) in, one Detections value out. Runs the
+// detectors in the paper's order (field boundary, ball, lines, circle, goal posts, obstacles) on
+// one thread, converting to HSV once, and records each stage's wall time.
+#include <memory>
+
+#include "vision/camera/camera.h"
+#include "vision/io/frame.h"
+#include "vision/pipeline/detections.h"
+#include "vision/pipeline/pipeline_config.h"
+
+namespace sv::vision {
+
+class Pipeline {
+ public:
+  // The config is checked here (a bad one is a contract violation: check it with Check() first).
+  Pipeline(Camera camera, PipelineConfig config);
+
+  // The frame must be CV_8UC3 of the camera's size.
+  Detections Process(const Frame& frame) const;
+
+  const Camera& camera() const { return camera_; }
+  const PipelineConfig& config() const { return config_; }
+
+ private:
+  Camera camera_;
+  PipelineConfig config_;
+};
+
+}  // namespace sv::vision
