@@ -15,6 +15,14 @@ vision::CameraModel LoadCameraOrDefault(const CliArgs& args, const std::string& 
   return file->camera;
 }
 
+vision::PipelineConfig LoadPipelineConfigOrDefault(const CliArgs& args, const std::string& option) {
+  const auto path = args.Value(option);
+  if (!path) return {};
+  auto config = vision::ReadPipelineConfig(*path);
+  if (!config) throw UsageError(config.error());
+  return config.value();
+}
+
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());

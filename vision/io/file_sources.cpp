@@ -12,6 +12,7 @@ namespace {
 void ApplyPose(const FileSourceOptions& o, Frame& frame) {
   if (!o.poses) return;
   FramePose p = o.poses->PoseAt(frame.stamp_s, frame.index);
+  frame.has_pose = true;
   frame.ego_from_camera = p.ego_from_camera;
   frame.kinematics = p.kinematics;
 }

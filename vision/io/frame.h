@@ -18,6 +18,9 @@ struct Frame {
   double stamp_s = 0.0;        // capture time: recording time for files, steady clock for cameras
   int64_t index = 0;           // position in the source, from 0
   std::string name;            // file name or "camera:<device>#<n>", for messages
+  // Where the camera was. Without a pose (a folder of foreign images) detectors that need the
+  // ground fall back to image-space rules or stay silent, and ego coordinates are not reported.
+  bool has_pose = false;
   Eigen::Isometry3d ego_from_camera = Eigen::Isometry3d::Identity();
   std::optional<KinematicState> kinematics;  // the joint/IMU state behind ego_from_camera, if known
 };

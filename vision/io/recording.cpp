@@ -260,6 +260,7 @@ ReadResult RecordingSource::Read(Frame& frame) {
   frame.index = meta.index;
   frame.stamp_s = meta.stamp_s;
   frame.name = meta.file;
+  frame.has_pose = true;
   frame.ego_from_camera = meta.ego_from_camera;
   frame.kinematics = meta.kinematics;
   return {ReadStatus::kFrame, "", {}};

@@ -84,6 +84,7 @@ ReadResult V4l2CameraSource::Read(Frame& frame) {
   ++index_;
   if (options_.poses) {
     FramePose p = options_.poses->PoseAt(now, frame.index);
+    frame.has_pose = true;
     frame.ego_from_camera = p.ego_from_camera;
     frame.kinematics = p.kinematics;
   }

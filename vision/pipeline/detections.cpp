@@ -60,6 +60,7 @@ Json ToJson(const Detections& d) {
   j.Set("frame", d.frame_index);
   j.Set("stamp_s", d.stamp_s);
   j.Set("name", d.frame_name);
+  j.Set("pose_known", d.pose_known);
   Json fb = Json::MakeObject();
   fb.Set("found", d.field_boundary.found);
   fb.Set("polygon_px", Polygon(d.field_boundary.polygon_px));
@@ -139,6 +140,7 @@ Result<Detections> DetectionsFromJson(const Json& j) {
   d.frame_index = static_cast<int64_t>(r.Number(j, "frame", ""));
   if (const Json* s = j.Find("stamp_s"); s && s->is_number()) d.stamp_s = s->as_number();
   if (const Json* n = j.Find("name"); n && n->is_string()) d.frame_name = n->as_string();
+  if (const Json* p = j.Find("pose_known"); p && p->is_bool()) d.pose_known = p->as_bool();
 
   if (const Json* fb = r.Field(j, "field_boundary", ""); fb && !r.failed()) {
     if (!fb->is_object()) return Error{"field_boundary: expected an object"};

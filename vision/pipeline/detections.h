@@ -66,6 +66,9 @@ struct Detections {
   int64_t frame_index = 0;
   double stamp_s = 0.0;
   std::string frame_name;
+  // False for frames without a camera pose: then only image coordinates are meaningful (ego
+  // coordinates are zero) and lines, circle and obstacles, which need the ground, are not run.
+  bool pose_known = true;
   FieldBoundaryDetection field_boundary;
   std::vector<BallDetection> balls;
   std::vector<LineDetection> lines;

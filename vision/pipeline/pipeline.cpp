@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detectors/paper_probabilities.h"
 #include "vision/pipeline/frame_context.h"
 
 namespace sv::vision {
@@ -38,11 +39,66 @@ Detections Pipeline::Process(const Frame& frame) const {
   InRange(ctx.hsv, config_.green, ctx.green_mask);
   InRange(ctx.hsv, config_.white, ctx.white_mask);
   InRange(ctx.hsv, config_.black, ctx.black_mask);
-  const auto t1 = Clock::now();
-  out.times.hsv_ms = Ms(t0, t1);
+  out.pose_known = frame.has_pose;
+  ctx.below_horizon = frame.has_pose ? projection.BelowHorizonMask() : cv::Mat(frame.bgr.size(), CV_8U, cv::Scalar(255));
+  auto t = Clock::now();
+  out.times.hsv_ms = Ms(t0, t);
+  auto lap = [&t](double& slot) {
+    const auto now = Clock::now();
+    slot = Ms(t, now);
+    t = now;
+  };
 
-  // The detectors run here, in the paper's order (field boundary, ball, lines, circle, goal
-  // posts, obstacles). Until each exists its stage reports nothing.
+  // 1. Field boundary: its mask and polygon become part of the context for the others.
+  FieldBoundaryResult field = DetectFieldBoundary(ctx, config_.field_boundary);
+  out.field_boundary = field.detection;
+  ctx.field_mask = std::move(field.field_mask);
+  ctx.field_polygon = std::move(field.polygon);
+  lap(out.times.field_boundary_ms);
+
+  // 2. Ball: candidates and the HOG/AdaBoost cascade come with the ball issue; nothing yet.
+  lap(out.times.ball_ms);
+
+  // 3. Field lines (on the ground: not without a pose).
+  FieldLineResult lines = frame.has_pose ? DetectFieldLines(ctx, config_.field_lines) : FieldLineResult{};
+  lap(out.times.lines_ms);
+
+  // 4. Centre circle: Algorithm 1 over the short merged lines, eq. (2).
+  std::vector<Segment2> short_lines;
+  std::vector<const LineDetection*> short_sources;
+  for (const LineDetection& l : lines.lines)
+    if (l.length_m() < config_.centre_circle.max_segment_length_m) {
+      short_lines.push_back({l.a_m, l.b_m});
+      short_sources.push_back(&l);
+    }
+  if (const auto fit = DetectCircle(short_lines, config_.centre_circle.fit)) {
+    CircleDetection c;
+    c.center_m = fit->center;
+    c.points = static_cast<int>(fit->points.size());
+    std::vector<double> vg, ve;
+    for (int i : fit->segments) {
+      vg.push_back(short_sources[static_cast<size_t>(i)]->v_g);
+      ve.push_back(short_sources[static_cast<size_t>(i)]->v_e);
+    }
+    const double vm = 2.0 * config_.field_lines.check_points;
+    c.probability = CircleProbability(vg, ve, vm, vm, fit->spread_m, config_.centre_circle.fit.radius_m);
+    if (const auto px = projection.EgoToPixel({c.center_m.x(), c.center_m.y(), 0.0}); px && camera_.model().InImage(*px)) {
+      c.center_px = *px;
+      c.center_in_image = true;
+    }
+    out.centre_circle = c;
+  }
+  out.lines = std::move(lines.lines);
+  lap(out.times.circle_ms);
+
+  // 5. Goal posts.
+  out.goal_posts = DetectGoalPosts(ctx, config_.goal_posts).posts;
+  lap(out.times.goal_posts_ms);
+
+  // 6. Obstacles (their distance interval needs the ground: not without a pose).
+  if (frame.has_pose) out.obstacles = DetectObstacles(ctx, config_.obstacles).obstacles;
+  lap(out.times.obstacles_ms);
+
   out.times.total_ms = Ms(t0, Clock::now());
   return out;
 }

@@ -1,5 +1,6 @@
 #include "vision/pipeline/pipeline_config.h"
 
+#include <functional>
 #include <sstream>
 
 #include "vision/core/atomic_file.h"
@@ -8,35 +9,192 @@
 namespace sv::vision {
 namespace {
 
-void ReadRange(YamlReader& parent, const std::string& key, HsvRange& range) {
-  auto r = parent.Child(key);
-  if (!r) return;
-  r->Get("h_min", range.h_min, 0, 179);
-  r->Get("h_max", range.h_max, 0, 179);
-  r->Get("s_min", range.s_min, 0, 255);
-  r->Get("s_max", range.s_max, 0, 255);
-  r->Get("v_min", range.v_min, 0, 255);
-  r->Get("v_max", range.v_max, 0, 255);
-  std::string why;
-  if (!range.Check(&why)) r->Fail(why.substr(0, why.find(':')), why.substr(why.find(':') + 2));
-  parent.Absorb(r->Finish());
+// One table of keys drives reading, writing and the comments of the written file, so the three
+// cannot drift apart. A visitor implements Section/Int/Real/Range.
+template <typename V>
+void VisitConfig(PipelineConfig& c, V& v) {
+  v.Range("green", c.green, "field green (OpenCV 8-bit HSV: H 0..179, S and V 0..255; h_min > h_max wraps)");
+  v.Range("white", c.white, "white: lines, goal posts, the ball");
+  v.Range("black", c.black, "black: the feet of robots (obstacles)");
+  v.Section("field_boundary", "green regions below the horizon, hull in the undistorted plane", [&] {
+    FieldBoundaryOptions& f = c.field_boundary;
+    v.Int("scale", f.scale, 1, 4, "components are found at 1/scale resolution");
+    v.Int("min_region_area_px", f.min_region_area_px, 1, 1000000, "smaller green regions are ignored (full-resolution px)");
+    v.Int("max_regions", f.max_regions, 1, 1000, "at most this many regions, by size and closeness to the image bottom");
+    v.Real("contour_epsilon_px", f.contour_epsilon_px, 0, 50, "Ramer-Douglas-Peucker tolerance on region outlines (px at 1/scale)");
+    v.Int("edge_points", f.edge_points, 0, 100, "intermediate points per hull edge when distorting back");
+    v.Int("close_px", f.close_px, 0, 15, "closing kernel bridging thin gaps in the green mask (0: off)");
+  });
+  v.Section("field_lines", "Canny on V, Hough segments, the V_W/V_G/V_E checks, Algorithms 2 and 3", [&] {
+    FieldLineOptions& l = c.field_lines;
+    v.Int("blur_px", l.blur_px, 0, 9, "Gaussian kernel on V before Canny (odd; 0 or 1: none)");
+    v.Real("canny_low", l.canny_low, 1, 1000, "Canny hysteresis low threshold on V");
+    v.Real("canny_high", l.canny_high, 1, 1000, "Canny hysteresis high threshold on V");
+    v.Real("hough_rho_px", l.hough_rho_px, 0.1, 10, "HoughLinesP distance resolution, px");
+    v.Real("hough_theta_deg", l.hough_theta_deg, 0.1, 10, "HoughLinesP angle resolution, deg");
+    v.Int("hough_threshold", l.hough_threshold, 1, 1000, "HoughLinesP accumulator votes");
+    v.Real("hough_min_length_px", l.hough_min_length_px, 1, 2000, "shortest Hough segment, px");
+    v.Real("hough_max_gap_px", l.hough_max_gap_px, 0, 100, "largest gap bridged within a segment, px");
+    v.Int("field_erode_px", l.field_erode_px, 0, 50, "erosion of the field mask so its own edge is not a line, px");
+    v.Int("check_points", l.check_points, 2, 50, "equally spaced check points per segment (the paper's ten)");
+    v.Real("normal_half_length_m", l.normal_half_length_m, 0.001, 0.5, "length of each normal on the ground (about 5 cm), m");
+    v.Int("white_contrast", l.white_contrast, 0, 255, "white check: V of the brightest normal pixel over the normal's ends");
+    v.Int("min_v_w", l.min_v_w, 0, 50, "V_W threshold (of check_points)");
+    v.Int("min_v_g", l.min_v_g, 0, 100, "V_G threshold (of 2 * check_points)");
+    v.Int("min_v_e", l.min_v_e, 0, 100, "V_E threshold (of 2 * check_points)");
+    v.Real("max_distance_m", l.max_distance_m, 0.1, 50, "segments reaching farther on the ground are dropped, m");
+    v.Real("merge_max_distance_m", l.merge.max_distance, 0.001, 10, "Algorithm 3: MinDistance threshold, m (paper: 0.25)");
+    v.Real("merge_max_angle_deg", l.merge.max_angle_deg, 0.1, 90, "Algorithm 3: AngleDiff threshold, deg (paper: 15)");
+  });
+  v.Section("centre_circle", "Algorithm 1 over the short merged lines", [&] {
+    CentreCircleOptions& cc = c.centre_circle;
+    v.Real("max_segment_length_m", cc.max_segment_length_m, 0.01, 10, "merged lines shorter than this feed Algorithm 1, m");
+    v.Real("radius_m", cc.fit.radius_m, 0.01, 10, "centre circle radius, m (paper: 0.75)");
+    v.Real("radius_tolerance_m", cc.fit.radius_tolerance_m, 0.001, 5, "|DistanceToLine(C, X) - radius| below this, m");
+    v.Int("min_points", cc.fit.min_points, 1, 10000, "|P| needed (paper: 5)");
+    v.Real("max_spread_m", cc.fit.max_spread_m, 0.001, 10, "MaxPtDistance(P) below this, m (paper: 0.75)");
+  });
+  v.Section("goal_posts", "white-mask Hough segments, merged, then the paper's rejections and the hue check", [&] {
+    GoalPostOptions& g = c.goal_posts;
+    v.Int("scale", g.scale, 1, 4, "the white mask is searched at 1/scale resolution");
+    v.Real("hough_threshold", g.hough_threshold, 1, 1000, "HoughLinesP accumulator votes (at 1/scale)");
+    v.Real("hough_min_length_px", g.hough_min_length_px, 1, 2000, "shortest Hough segment, full-resolution px");
+    v.Real("hough_max_gap_px", g.hough_max_gap_px, 0, 100, "largest gap bridged within a segment, px");
+    v.Real("max_vertical_angle_deg", g.max_vertical_angle_deg, 0.1, 45, "vertical candidates: angle to the world vertical, deg");
+    v.Real("min_horizontal_angle_deg", g.min_horizontal_angle_deg, 45, 90, "crossbar candidates: angle to the world vertical, deg");
+    v.Real("merge_max_distance", g.merge.max_distance, 1e-4, 1, "Algorithm 3 in the normalized image plane: distance (unitless)");
+    v.Real("merge_max_angle_deg", g.merge.max_angle_deg, 0.1, 90, "Algorithm 3 in the normalized image plane: angle, deg");
+    v.Real("min_length_ratio", g.min_length_ratio, 0.01, 1, "shortest post, as a fraction of its expected visible length");
+    v.Real("max_length_ratio", g.max_length_ratio, 1, 10, "longest post, as a multiple of its expected length");
+    v.Real("goal_height_m", g.goal_height_m, 0.1, 5, "crossbar height, m");
+    v.Real("goal_width_m", g.goal_width_m, 0.1, 20, "distance between the posts (eq. 3's D), m");
+    v.Real("max_distance_m", g.max_distance_m, 0.1, 50, "farther bases are rejected, m");
+    v.Real("crossbar_distance_m", g.crossbar_distance_m, 0, 50, "beyond this a crossbar must be near the post's top, m (paper: 2)");
+    v.Real("crossbar_search_ratio", g.crossbar_search_ratio, 0.01, 5, "crossbar search radius, fraction of the post's pixel length");
+    v.Int("base_field_margin_px", g.base_field_margin_px, 0, 50, "the base may be this far outside the field mask, px");
+    v.Int("hue_points", g.hue_points, 1, 50, "points of the hue-homogeneity check (paper: 10)");
+    v.Int("hue_window_px", g.hue_window_px, 1, 10, "half-size of the window around each point, px");
+    v.Int("hue_saturation_min", g.hue_saturation_min, 0, 255, "pixels at least this saturated count as coloured");
+    v.Real("hue_coloured_fraction", g.hue_coloured_fraction, 0.001, 1, "a window with more coloured pixels than this changes hue");
+    v.Int("max_hue_changes", g.max_hue_changes, 0, 50, "candidates with more changing points are rejected");
+    v.Real("duplicate_distance_m", g.duplicate_distance_m, 0, 5, "posts with closer bases are one post, m");
+    v.Real("no_pose_min_length_px", g.no_pose_min_length_px, 1, 2000, "without a pose: shortest post, px");
+    v.Real("duplicate_distance_px", g.duplicate_distance_px, 0, 500, "without a pose: posts with closer bases are one post, px");
+  });
+  v.Section("obstacles", "black components inside the field, the own body masked", [&] {
+    ObstacleOptions& ob = c.obstacles;
+    v.Int("min_area_px", ob.min_area_px, 1, 1000000, "smaller black components are ignored, px");
+    v.Real("min_distance_m", ob.min_distance_m, 0, 50, "nearest obstacle distance, m");
+    v.Real("max_distance_m", ob.max_distance_m, 0.01, 50, "farthest obstacle distance, m");
+    v.Real("cluster_distance_m", ob.cluster_distance_m, 0, 5, "feet closer than this are one robot, m");
+    v.Int("open_px", ob.open_px, 0, 15, "opening kernel against speckle in the black mask (0: off)");
+    v.Vec3("body_min_m", ob.body.min_m, "own body box, ego frame: lower corner [x, y, z], m");
+    v.Vec3("body_max_m", ob.body.max_m, "own body box, ego frame: upper corner [x, y, z], m");
+    v.Int("body_dilate_px", ob.body.dilate_px, 0, 50, "grow the own-body mask by this much, px");
+  });
 }
 
-void WriteRange(std::ostringstream& s, const std::string& key, const HsvRange& r, const char* comment) {
-  s << "# " << comment << "\n";
-  s << key << ":\n";
-  s << "   h_min: " << r.h_min << "\n   h_max: " << r.h_max << "\n";
-  s << "   s_min: " << r.s_min << "\n   s_max: " << r.s_max << "\n";
-  s << "   v_min: " << r.v_min << "\n   v_max: " << r.v_max << "\n";
-}
+class ReadVisitor {
+ public:
+  explicit ReadVisitor(YamlReader& root) : stack_{&root} {}
+  void Range(const std::string& key, HsvRange& r, const char*) {
+    auto child = top().Child(key);
+    if (!child) return;
+    child->Get("h_min", r.h_min, 0, 179);
+    child->Get("h_max", r.h_max, 0, 179);
+    child->Get("s_min", r.s_min, 0, 255);
+    child->Get("s_max", r.s_max, 0, 255);
+    child->Get("v_min", r.v_min, 0, 255);
+    child->Get("v_max", r.v_max, 0, 255);
+    std::string why;
+    if (!r.Check(&why)) child->Fail(why.substr(0, why.find(':')), why.substr(why.find(':') + 2));
+    top().Absorb(child->Finish());
+  }
+  void Section(const std::string& key, const char*, const std::function<void()>& body) {
+    auto child = top().Child(key);
+    if (!child) return;
+    stack_.push_back(&*child);
+    body();
+    stack_.pop_back();
+    top().Absorb(child->Finish());
+  }
+  void Int(const std::string& key, int& v, int lo, int hi, const char*) { top().Get(key, v, lo, hi); }
+  void Real(const std::string& key, double& v, double lo, double hi, const char*) { top().Get(key, v, lo, hi); }
+  void Vec3(const std::string& key, Eigen::Vector3d& v, const char*) {
+    std::vector<double> d;
+    if (!top().Has(key)) return top().Get(key, d);
+    top().Get(key, d, {3});
+    if (d.size() == 3) v = Eigen::Vector3d(d[0], d[1], d[2]);
+  }
+
+ private:
+  YamlReader& top() { return *stack_.back(); }
+  std::vector<YamlReader*> stack_;
+};
+
+class WriteVisitor {
+ public:
+  explicit WriteVisitor(std::ostringstream& s) : s_(s) {}
+  void Range(const std::string& key, const HsvRange& r, const char* comment) {
+    s_ << "# " << comment << "\n" << key << ":\n";
+    s_ << "   h_min: " << r.h_min << "\n   h_max: " << r.h_max << "\n";
+    s_ << "   s_min: " << r.s_min << "\n   s_max: " << r.s_max << "\n";
+    s_ << "   v_min: " << r.v_min << "\n   v_max: " << r.v_max << "\n";
+  }
+  void Section(const std::string& key, const char* comment, const std::function<void()>& body) {
+    s_ << "# " << comment << "\n" << key << ":\n";
+    indent_ = "   ";
+    body();
+    indent_.clear();
+  }
+  void Int(const std::string& key, int v, int lo, int hi, const char* comment) {
+    s_ << indent_ << key << ": " << v << "   # " << comment << " [" << lo << ", " << hi << "]\n";
+  }
+  void Real(const std::string& key, double v, double lo, double hi, const char* comment) {
+    s_ << indent_ << key << ": " << FormatReal(v) << "   # " << comment << " [" << FormatReal(lo) << ", " << FormatReal(hi) << "]\n";
+  }
+  void Vec3(const std::string& key, const Eigen::Vector3d& v, const char* comment) {
+    s_ << indent_ << key << ": [" << FormatReal(v.x()) << ", " << FormatReal(v.y()) << ", " << FormatReal(v.z()) << "]   # " << comment << "\n";
+  }
+
+ private:
+  // Short but exact: 17 digits only where needed, and always a decimal point so YAML reads a real.
+  static std::string FormatReal(double v) {
+    std::ostringstream o;
+    o.precision(15);
+    o << v;
+    std::string t = o.str();
+    if (t.find_first_of(".eE") == std::string::npos) t += ".0";
+    return t;
+  }
+  std::ostringstream& s_;
+  std::string indent_;
+};
 
 }  // namespace
 
+bool CentreCircleOptions::Check(std::string* why) const {
+  if (!(max_segment_length_m > 0)) {
+    if (why) *why = "max_segment_length_m: must be > 0";
+    return false;
+  }
+  return fit.Check(why);
+}
+
 bool PipelineConfig::Check(std::string* why) const {
   std::string w;
-  if (!green.Check(&w)) { if (why) *why = "green." + w; return false; }
-  if (!white.Check(&w)) { if (why) *why = "white." + w; return false; }
-  if (!black.Check(&w)) { if (why) *why = "black." + w; return false; }
+  auto fail = [&](const std::string& section) {
+    if (why) *why = section + "." + w;
+    return false;
+  };
+  if (!green.Check(&w)) return fail("green");
+  if (!white.Check(&w)) return fail("white");
+  if (!black.Check(&w)) return fail("black");
+  if (!field_boundary.Check(&w)) return fail("field_boundary");
+  if (!field_lines.Check(&w)) return fail("field_lines");
+  if (!centre_circle.Check(&w)) return fail("centre_circle");
+  if (!goal_posts.Check(&w)) return fail("goal_posts");
+  if (!obstacles.Check(&w)) return fail("obstacles");
   return true;
 }
 
@@ -46,27 +204,25 @@ Result<PipelineConfig> ReadPipelineConfig(const std::filesystem::path& path) {
   return ParsePipelineConfig(text.value(), path.string());
 }
 
-Result<PipelineConfig> ParsePipelineConfig(const std::string& text, const std::string& name,
-                                           const PipelineConfig& defaults) {
+Result<PipelineConfig> ParsePipelineConfig(const std::string& text, const std::string& name, const PipelineConfig& defaults) {
   auto doc = YamlDocument::Parse(text, name);
   if (!doc) return Error{doc.error()};
   YamlReader r(doc->root(), name);
   PipelineConfig c = defaults;
-  ReadRange(r, "green", c.green);
-  ReadRange(r, "white", c.white);
-  ReadRange(r, "black", c.black);
+  ReadVisitor v(r);
+  VisitConfig(c, v);
   if (Status s = r.Finish(); !s) return Error{s.error()};
   std::string why;
   if (!c.Check(&why)) return Error{name + ": " + why};
   return c;
 }
 
-std::string FormatPipelineConfig(const PipelineConfig& c) {
+std::string FormatPipelineConfig(const PipelineConfig& config) {
   std::ostringstream s;
-  s << "%YAML:1.0\n---\n";
-  WriteRange(s, "green", c.green, "Field green (OpenCV 8-bit HSV: H 0..179, S and V 0..255).");
-  WriteRange(s, "white", c.white, "White: lines, goal posts, ball.");
-  WriteRange(s, "black", c.black, "Black: robots' feet (obstacles).");
+  s << "%YAML:1.0\n---\n# soccer-vision pipeline config. Every key is optional: a key left out keeps its default.\n";
+  PipelineConfig c = config;
+  WriteVisitor v(s);
+  VisitConfig(c, v);
   return s.str();
 }
 

@@ -1,26 +1,45 @@
 #pragma once
 // PipelineConfig: every parameter of the pipeline in one value, read from one OpenCV FileStorage
-// YAML file (docs/formats.md, "Pipeline config"). Defaults are in code; a file overrides only the
-// keys it sets; unknown keys and out-of-range values are errors naming the key.
+// YAML file (docs/formats.md, "Pipeline config"; `soccer-vision-cli config-defaults` prints every
+// key with its default and meaning). Defaults are in code; a file overrides only the keys it sets;
+// unknown keys and out-of-range values are errors naming the key.
 #include <filesystem>
 #include <string>
 
 #include "vision/core/result.h"
+#include "vision/detectors/body_mask.h"
+#include "vision/detectors/circle_detection.h"
+#include "vision/detectors/field_boundary_detector.h"
+#include "vision/detectors/field_line_detector.h"
+#include "vision/detectors/goal_post_detector.h"
+#include "vision/detectors/obstacle_detector.h"
 #include "vision/pipeline/hsv_range.h"
 
 namespace sv::vision {
 
+struct CentreCircleOptions {
+  double max_segment_length_m = 1.2;  // merged lines shorter than this feed Algorithm 1; > 0
+  CircleFitOptions fit;
+  bool Check(std::string* why = nullptr) const;
+};
+
 struct PipelineConfig {
-  // The user's colour classes (tuned once per venue; the same for all lighting at one venue).
+  // The user's colour classes (tuned once per venue; the same for every lighting at that venue).
   HsvRange green{30, 90, 60, 255, 25, 255};
   HsvRange white{0, 179, 0, 70, 150, 255};
   HsvRange black{0, 179, 0, 255, 0, 45};
+  FieldBoundaryOptions field_boundary;
+  FieldLineOptions field_lines;
+  CentreCircleOptions centre_circle;
+  GoalPostOptions goal_posts;
+  ObstacleOptions obstacles;
   bool Check(std::string* why = nullptr) const;
 };
 
 Result<PipelineConfig> ReadPipelineConfig(const std::filesystem::path& path);
 Result<PipelineConfig> ParsePipelineConfig(const std::string& text, const std::string& name,
                                            const PipelineConfig& defaults = {});
+// Every key, each with a comment giving its meaning and range.
 std::string FormatPipelineConfig(const PipelineConfig& config);
 Status WritePipelineConfig(const std::filesystem::path& path, const PipelineConfig& config);
 

@@ -66,7 +66,7 @@ Json ToJson(const FrameTruth& t) {
   for (const auto& b : t.balls) {
     Json o = Json::MakeObject();
     o.Set("ego_m", ToJson(b.ego_m));
-    o.Set("center_px", ToJson(b.center_px));
+    o.Set("center_px", b.projected ? ToJson(b.center_px) : Json());
     o.Set("radius_px", b.radius_px);
     o.Set("visible_fraction", b.visible_fraction);
     o.Set("in_field", b.in_field);
@@ -113,8 +113,8 @@ Json ToJson(const FrameTruth& t) {
   for (const auto& g : t.goal_posts) {
     Json o = Json::MakeObject();
     o.Set("base_m", ToJson(g.base_m));
-    o.Set("base_px", ToJson(g.base_px));
-    o.Set("top_px", ToJson(g.top_px));
+    o.Set("base_px", g.projected ? ToJson(g.base_px) : Json());
+    o.Set("top_px", g.projected ? ToJson(g.top_px) : Json());
     o.Set("distance_m", g.distance_m);
     o.Set("base_visible", g.base_visible);
     o.Set("margin_ok", g.margin_ok);
@@ -154,7 +154,8 @@ Result<FrameTruth> FrameTruthFromJson(const Json& j) {
   r.Each(j, "balls", [&](const Json& o, const std::string& w) {
     TruthBall b;
     b.ego_m = r.Vec(o, "ego_m", w);
-    b.center_px = r.Vec(o, "center_px", w);
+    if (const Json* px = o.Find("center_px"); px && px->is_null()) b.projected = false;
+    else b.center_px = r.Vec(o, "center_px", w);
     b.radius_px = r.Number(o, "radius_px", w);
     b.visible_fraction = r.Number(o, "visible_fraction", w);
     b.in_field = r.Bool(o, "in_field", w);
@@ -196,8 +197,12 @@ Result<FrameTruth> FrameTruthFromJson(const Json& j) {
   r.Each(j, "goal_posts", [&](const Json& o, const std::string& w) {
     TruthGoalPost g;
     g.base_m = r.Vec(o, "base_m", w);
-    g.base_px = r.Vec(o, "base_px", w);
-    g.top_px = r.Vec(o, "top_px", w);
+    if (const Json* px = o.Find("base_px"); px && px->is_null()) {
+      g.projected = false;
+    } else {
+      g.base_px = r.Vec(o, "base_px", w);
+      g.top_px = r.Vec(o, "top_px", w);
+    }
     g.distance_m = r.Number(o, "distance_m", w);
     g.base_visible = r.Bool(o, "base_visible", w);
     g.margin_ok = r.Bool(o, "margin_ok", w);

@@ -27,8 +27,10 @@ struct TruthFieldBoundary {
 
 struct TruthBall {
   Eigen::Vector2d ego_m{0, 0};       // ground point under the ball centre
+  bool projected = true;             // center_px, radius_px meaningful: the centre is in front of the
+                                     // camera and within the lens model (JSON: center_px null if not)
   Eigen::Vector2d center_px{0, 0};   // image of the ball centre (may lie outside the image)
-  double radius_px = 0.0;            // apparent radius at the centre
+  double radius_px = 0.0;            // apparent radius at the centre (0 when not projected)
   double visible_fraction = 0.0;     // of the ball's apparent disc, 0..1 (occlusion and image edges)
   bool in_field = false;             // completely inside the field lines' outer edge
   double distance_m = 0.0;           // from the robot (ego origin) to the ground point
@@ -62,8 +64,9 @@ struct TruthCircle {
 };
 
 struct TruthGoalPost {
-  Eigen::Vector2d base_m{0, 0};
-  Eigen::Vector2d base_px{0, 0}, top_px{0, 0};
+  Eigen::Vector2d base_m{0, 0};      // centre of the post on the ground, ego
+  bool projected = true;             // base_px, top_px meaningful (JSON: both null if not)
+  Eigen::Vector2d base_px{0, 0}, top_px{0, 0};  // images of the post's axis at the ground and at its top
   double distance_m = 0.0;
   bool base_visible = false;
   bool margin_ok = false;            // the post's image is >= 30 px from the image edges
@@ -72,7 +75,8 @@ struct TruthGoalPost {
 
 struct TruthRobot {
   Eigen::Vector2d ego_m{0, 0};                 // ground point between the feet
-  std::vector<Eigen::Vector2d> feet_px;        // image of each foot's centre
+  std::vector<Eigen::Vector2d> feet_px;        // image of each foot's centre (left, right); empty
+                                               // when either is behind the camera
   bool feet_visible = false;
   double distance_m = 0.0;
   bool observable = false;

@@ -1,0 +1,156 @@
+// The pipeline's cost per stage (and the floor: cvtColor + Canny on V + HoughLinesP) on rendered
+// frames of all four lightings. The frames are rendered once per process into a temporary folder.
+#include <filesystem>
+#include <random>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "vision/io/recording.h"
+#include "vision/pipeline/frame_context.h"
+#include "vision/pipeline/pipeline.h"
+#include "vision/synth/synth_recording.h"
+
+namespace {
+
+using namespace sv::vision;
+
+struct Data {
+  std::vector<Frame> frames;
+  std::unique_ptr<Camera> camera;
+  PipelineConfig config;
+};
+
+const Data& Frames() {
+  static const Data data = [] {
+    cv::setNumThreads(1);
+    Data d;
+    const auto dir = std::filesystem::temp_directory_path() / ("sv-pipeline-bench-" + std::to_string(std::random_device{}()));
+    SynthOptions o;
+    o.out = dir;
+    o.frames = 24;
+    o.seed = 7;
+    if (!WriteSynthRecording(o).ok()) std::abort();
+    auto src = RecordingSource::Open(dir).value();
+    d.camera = std::make_unique<Camera>(src->recording().camera);
+    Frame f;
+    while (src->Read(f).status == ReadStatus::kFrame) d.frames.push_back(f);
+    std::filesystem::remove_all(dir);
+    return d;
+  }();
+  return data;
+}
+
+// A context prepared up to (not including) the stage under test.
+struct Prepared {
+  std::unique_ptr<Projection> projection;
+  std::unique_ptr<FrameContext> ctx;
+};
+
+Prepared Prepare(const Frame& f, const Data& d, bool with_field) {
+  Prepared p;
+  p.projection = std::make_unique<Projection>(*d.camera, f.ego_from_camera);
+  p.ctx = std::make_unique<FrameContext>(f, *p.projection);
+  FrameContext& c = *p.ctx;
+  cv::cvtColor(f.bgr, c.hsv, cv::COLOR_BGR2HSV);
+  cv::split(c.hsv, c.planes);
+  InRange(c.hsv, d.config.green, c.green_mask);
+  InRange(c.hsv, d.config.white, c.white_mask);
+  InRange(c.hsv, d.config.black, c.black_mask);
+  c.below_horizon = p.projection->BelowHorizonMask();
+  if (with_field) {
+    FieldBoundaryResult fb = DetectFieldBoundary(c, d.config.field_boundary);
+    c.field_mask = fb.field_mask;
+    c.field_polygon = fb.polygon;
+  }
+  return p;
+}
+
+void BM_Pipeline(benchmark::State& state) {
+  const Data& d = Frames();
+  const Pipeline pipeline(*d.camera, d.config);
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(pipeline.Process(d.frames[i++ % d.frames.size()]));
+}
+BENCHMARK(BM_Pipeline)->Unit(benchmark::kMillisecond);
+
+void BM_Floor(benchmark::State& state) {
+  const Data& d = Frames();
+  const FieldLineOptions& o = d.config.field_lines;
+  size_t i = 0;
+  for (auto _ : state) {
+    cv::Mat hsv, v, edges;
+    cv::cvtColor(d.frames[i++ % d.frames.size()].bgr, hsv, cv::COLOR_BGR2HSV);
+    cv::extractChannel(hsv, v, 2);
+    cv::Canny(v, edges, o.canny_low, o.canny_high, 3, true);
+    std::vector<cv::Vec4i> segments;
+    cv::HoughLinesP(edges, segments, o.hough_rho_px, o.hough_theta_deg * M_PI / 180.0, o.hough_threshold, o.hough_min_length_px,
+                    o.hough_max_gap_px);
+    benchmark::DoNotOptimize(segments);
+  }
+}
+BENCHMARK(BM_Floor)->Unit(benchmark::kMillisecond);
+
+void BM_HsvAndMasks(benchmark::State& state) {
+  const Data& d = Frames();
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(Prepare(d.frames[i++ % d.frames.size()], d, false));
+}
+BENCHMARK(BM_HsvAndMasks)->Unit(benchmark::kMillisecond);
+
+// Runs `stage` on contexts prepared outside the timed region.
+template <typename F>
+void StageBenchmark(benchmark::State& state, bool with_field, F&& stage) {
+  const Data& d = Frames();
+  std::vector<Prepared> prepared;
+  for (const Frame& f : d.frames) prepared.push_back(Prepare(f, d, with_field));
+  size_t i = 0;
+  for (auto _ : state) stage(*prepared[i++ % prepared.size()].ctx, d.config);
+}
+
+void BM_FieldBoundary(benchmark::State& state) {
+  StageBenchmark(state, false, [](const FrameContext& c, const PipelineConfig& cfg) {
+    benchmark::DoNotOptimize(DetectFieldBoundary(c, cfg.field_boundary));
+  });
+}
+BENCHMARK(BM_FieldBoundary)->Unit(benchmark::kMillisecond);
+
+void BM_FieldLines(benchmark::State& state) {
+  StageBenchmark(state, true, [](const FrameContext& c, const PipelineConfig& cfg) {
+    benchmark::DoNotOptimize(DetectFieldLines(c, cfg.field_lines));
+  });
+}
+BENCHMARK(BM_FieldLines)->Unit(benchmark::kMillisecond);
+
+void BM_CentreCircle(benchmark::State& state) {
+  // Algorithm 1 on the short lines the line detector gives for these frames.
+  const Data& d = Frames();
+  std::vector<std::vector<Segment2>> inputs;
+  for (const Frame& f : d.frames) {
+    Prepared p = Prepare(f, d, true);
+    std::vector<Segment2> shorts;
+    for (const auto& l : DetectFieldLines(*p.ctx, d.config.field_lines).lines)
+      if (l.length_m() < d.config.centre_circle.max_segment_length_m) shorts.push_back({l.a_m, l.b_m});
+    inputs.push_back(shorts);
+  }
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(DetectCircle(inputs[i++ % inputs.size()], d.config.centre_circle.fit));
+}
+BENCHMARK(BM_CentreCircle)->Unit(benchmark::kMicrosecond);
+
+void BM_GoalPosts(benchmark::State& state) {
+  StageBenchmark(state, true, [](const FrameContext& c, const PipelineConfig& cfg) {
+    benchmark::DoNotOptimize(DetectGoalPosts(c, cfg.goal_posts));
+  });
+}
+BENCHMARK(BM_GoalPosts)->Unit(benchmark::kMillisecond);
+
+void BM_Obstacles(benchmark::State& state) {
+  StageBenchmark(state, true, [](const FrameContext& c, const PipelineConfig& cfg) {
+    benchmark::DoNotOptimize(DetectObstacles(c, cfg.obstacles));
+  });
+}
+BENCHMARK(BM_Obstacles)->Unit(benchmark::kMillisecond);
+
+}  // namespace

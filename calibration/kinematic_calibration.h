@@ -1,0 +1,93 @@
+#pragma once
+// Kinematic calibration: the torso-camera offset T_offset (3 translations, 3 rotations; see
+// vision/geometry/kinematics.h) that minimises the reprojection error of clicked samples (paper,
+// "Camera Calibration"). Two solvers over one objective (kinematic_residual.h) and one loss:
+//  - kHillClimbing, the paper's method: a step per parameter; each round tries +step and -step on
+//    every parameter in turn and keeps any move that lowers the cost; a round without improvement
+//    halves every step; the search stops when a round at the smallest steps brings nothing.
+//  - kCeres: Levenberg-Marquardt (Ceres, dense QR) with automatic derivatives through the same
+//    functor, then parameter standard deviations from ceres::Covariance.
+// The loss (both solvers): 0.5 sum rho(|r_i|^2) with rho the identity (kSquared) or Huber's
+// (kHuber, scale huber_px: quadratic below, linear above, so one mis-click of 100 px weighs like a
+// sample of a few px instead of dragging the offsets).
+//
+// Samples are screened at the initial offset: a pixel outside the image, or a ground point behind
+// the camera or beyond the lens model, is skipped and named in the result. Fewer than
+// min_samples usable samples is an error.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "calibration/job_callbacks.h"
+#include "calibration/kinematic_sample.h"
+#include "vision/camera/camera_model.h"
+#include "vision/core/result.h"
+#include "vision/geometry/kinematics.h"
+
+namespace sv::calibration {
+
+enum class KinematicMethod { kHillClimbing, kCeres };
+const char* ToString(KinematicMethod method);  // "hill", "ceres"
+std::optional<KinematicMethod> ParseKinematicMethod(const std::string& name);
+
+enum class RobustLoss { kSquared, kHuber };
+
+enum class SolverTermination {
+  kConverged,       // hill: no improvement at the smallest steps; Ceres: a convergence tolerance met
+  kIterationLimit,  // stopped at max_iterations (hill: rounds) with the best offsets so far
+  kCancelled,       // JobCallbacks::cancel said so; the best offsets so far
+  kFailed,          // Ceres reported a failure (the offsets are the initial ones)
+};
+const char* ToString(SolverTermination termination);
+
+struct KinematicOptions {
+  KinematicMethod method = KinematicMethod::kCeres;
+  vision::KinematicOffset initial;     // starting offsets (the robot config's current ones)
+  RobustLoss loss = RobustLoss::kHuber;
+  double huber_px = 3.0;               // Huber scale, px: residuals above it count linearly; (0, 1000]
+  int min_samples = 4;                 // fewer usable samples is an error; [4, 100000] (6 unknowns, 2 equations each)
+  int max_iterations = 10000;          // hill: rounds; Ceres: LM iterations; [1, 1e7]
+  // Hill-climbing steps: initial and smallest, per kind of parameter.
+  double initial_step_m = 0.01;        // m; (0, 0.5]
+  double initial_step_rad = 0.01;      // rad; (0, 0.5]
+  double min_step_m = 1e-7;            // m; (0, initial_step_m]
+  double min_step_rad = 1e-7;          // rad; (0, initial_step_rad]
+  bool compute_covariance = true;      // Ceres: parameter standard deviations
+  bool Check(std::string* why = nullptr) const;
+};
+
+struct SampleOutcome {
+  std::string name;
+  bool used = false;
+  std::string why_skipped;        // for skipped samples: "pixel (700, 10) outside the 640x480 image", ...
+  double before_px = 0.0;         // |residual| at the initial offset (used samples)
+  double after_px = 0.0;          // |residual| at the result
+};
+
+struct KinematicCalibration {
+  vision::KinematicOffset offset;             // the result
+  KinematicMethod method = KinematicMethod::kCeres;
+  SolverTermination termination = SolverTermination::kConverged;
+  std::string solver_message;                 // Ceres' summary message, or the hill-climber's
+  double rms_before_px = 0.0, rms_after_px = 0.0;  // plain RMS of |residual| over the used samples
+  std::vector<SampleOutcome> samples;         // every input sample, in input order
+  std::vector<double> residuals_px;           // |residual| after, of the used samples, in order
+  // Standard deviations [tx, ty, tz (m), roll, pitch, yaw (rad)] from the covariance of the Ceres
+  // solution scaled by the residual variance (2 cost / (2n - 6)); absent for hill-climbing.
+  std::optional<Eigen::Matrix<double, 6, 1>> std_dev;
+  int iterations = 0;    // hill: rounds; Ceres: LM iterations
+  int evaluations = 0;   // full objective evaluations (hill) or residual-block evaluations / n (Ceres)
+  double seconds = 0.0;  // wall time of the solve (covariance included), s
+  int used_count() const;
+};
+
+// Calibrates from samples with a known camera. Options are checked (contract); bad data (too few
+// usable samples) is an error naming the samples that were skipped.
+vision::Result<KinematicCalibration> CalibrateKinematics(const vision::CameraModel& camera,
+                                                         const std::vector<KinematicSample>& samples,
+                                                         const KinematicOptions& options,
+                                                         const JobCallbacks& callbacks = {});
+
+}  // namespace sv::calibration

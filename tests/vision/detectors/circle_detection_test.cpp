@@ -1,0 +1,71 @@
+#include "vision/detectors/circle_detection.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace sv::vision {
+namespace {
+
+// Chords of the centre circle (radius 0.75 around c) over an arc, as Hough would find them.
+std::vector<Segment2> Chords(const Eigen::Vector2d& c, double from_deg, double to_deg, double chord_deg, double radius = 0.75) {
+  std::vector<Segment2> out;
+  for (double a = from_deg; a + chord_deg <= to_deg + 1e-9; a += chord_deg) {
+    const double a0 = a * M_PI / 180, a1 = (a + chord_deg) * M_PI / 180;
+    out.push_back({c + radius * Eigen::Vector2d(std::cos(a0), std::sin(a0)), c + radius * Eigen::Vector2d(std::cos(a1), std::sin(a1))});
+  }
+  return out;
+}
+
+TEST(CircleDetectionTest, FindsTheCentreFromAThirdOfTheCircle) {
+  const Eigen::Vector2d c(2.3, -0.4);
+  const auto fit = DetectCircle(Chords(c, 180, 300, 20), CircleFitOptions{});
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_LT((fit->center - c).norm(), 0.02);
+  EXPECT_GE(fit->points.size(), 5u);
+  EXPECT_LT(fit->spread_m, 0.75);
+  EXPECT_EQ(fit->segments.size(), 6u);
+}
+
+TEST(CircleDetectionTest, NeedsFivePointsAndASmallSpread) {
+  const Eigen::Vector2d c(1, 1);
+  // Three chords give three pairs: |P| = 3 < 5.
+  EXPECT_FALSE(DetectCircle(Chords(c, 0, 60, 20), CircleFitOptions{}).has_value());
+  // Four chords give six pairs.
+  EXPECT_TRUE(DetectCircle(Chords(c, 0, 80, 20), CircleFitOptions{}).has_value());
+  CircleFitOptions o;
+  o.min_points = 7;
+  EXPECT_FALSE(DetectCircle(Chords(c, 0, 80, 20), o).has_value());
+  // Two circles 1 m apart: the centres spread over more than 0.75 m.
+  auto two = Chords(c, 0, 100, 20);
+  const auto other = Chords(c + Eigen::Vector2d(1.0, 0), 0, 100, 20);
+  two.insert(two.end(), other.begin(), other.end());
+  EXPECT_FALSE(DetectCircle(two, CircleFitOptions{}).has_value());
+}
+
+TEST(CircleDetectionTest, StraightLinesAndWrongRadiiAreNoCircle) {
+  std::vector<Segment2> straight;
+  for (int i = 0; i < 8; ++i) straight.push_back({{0.3 * i, 0}, {0.3 * i + 0.25, 0.0}});
+  EXPECT_FALSE(DetectCircle(straight, CircleFitOptions{}).has_value());
+  // A circle of radius 1.2 m is not the centre circle.
+  EXPECT_FALSE(DetectCircle(Chords({0, 0}, 0, 180, 20, 1.2), CircleFitOptions{}).has_value());
+  // The tolerance: a radius 0.1 m off is found with the default tolerance (0.12 m), 0.15 m is not.
+  EXPECT_TRUE(DetectCircle(Chords({0, 0}, 0, 180, 20, 0.85), CircleFitOptions{}).has_value());
+  EXPECT_FALSE(DetectCircle(Chords({0, 0}, 0, 180, 20, 0.9), CircleFitOptions{}).has_value());
+}
+
+TEST(CircleDetectionTest, NoisyChordsStillGiveTheCentre) {
+  std::mt19937 rng(2);
+  std::normal_distribution<double> noise(0, 0.015);
+  auto chords = Chords({0.5, 2.0}, 90, 250, 16);
+  for (auto& s : chords) {
+    s.a += Eigen::Vector2d(noise(rng), noise(rng));
+    s.b += Eigen::Vector2d(noise(rng), noise(rng));
+  }
+  const auto fit = DetectCircle(chords, CircleFitOptions{});
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_LT((fit->center - Eigen::Vector2d(0.5, 2.0)).norm(), 0.1);
+}
+
+}  // namespace
+}  // namespace sv::vision

@@ -1,0 +1,49 @@
+#include "vision/detectors/circle_detection.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vision/core/error.h"
+
+namespace sv::vision {
+
+bool CircleFitOptions::Check(std::string* why) const {
+  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  if (!(radius_m > 0)) return fail("radius_m: must be > 0");
+  if (!(radius_tolerance_m > 0 && radius_tolerance_m < radius_m)) return fail("radius_tolerance_m: must be in (0, radius_m)");
+  if (min_points < 1) return fail("min_points: must be >= 1");
+  if (!(max_spread_m > 0)) return fail("max_spread_m: must be > 0");
+  return true;
+}
+
+std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& o) {
+  std::string why;
+  SV_REQUIRE(o.Check(&why), why);
+  CircleFit fit;
+  std::vector<bool> contributed(segments.size(), false);
+  // "For all X, Y in S, X != Y": the bisector intersection is symmetric, so each unordered pair once.
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const Line2 xb = PerpendicularBisector(segments[i]);
+    for (size_t j = i + 1; j < segments.size(); ++j) {
+      // Bisectors of (nearly) parallel chords meet far away or nowhere: no usable centre.
+      const auto c = Intersect(xb, PerpendicularBisector(segments[j]), std::sin(5.0 * M_PI / 180.0));
+      if (!c) continue;
+      if (std::abs(DistanceToSegment(*c, segments[i]) - o.radius_m) < o.radius_tolerance_m &&
+          std::abs(DistanceToSegment(*c, segments[j]) - o.radius_m) < o.radius_tolerance_m) {
+        fit.points.push_back(*c);
+        contributed[i] = contributed[j] = true;
+      }
+    }
+  }
+  if (static_cast<int>(fit.points.size()) < o.min_points) return std::nullopt;
+  fit.spread_m = MaxPointDistance(fit.points);
+  if (!(fit.spread_m < o.max_spread_m)) return std::nullopt;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : fit.points) mean += p;
+  fit.center = mean / static_cast<double>(fit.points.size());
+  for (size_t i = 0; i < segments.size(); ++i)
+    if (contributed[i]) fit.segments.push_back(static_cast<int>(i));
+  return fit;
+}
+
+}  // namespace sv::vision

@@ -1,0 +1,29 @@
+#pragma once
+// The paper's Algorithm 1: the centre circle from short field-line segments on the ground.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vision/detectors/segment_geometry.h"
+
+namespace sv::vision {
+
+struct CircleFitOptions {
+  double radius_m = 0.75;          // expected circle radius (the "0.75" of Algorithm 1); > 0
+  double radius_tolerance_m = 0.12;  // "DistanceToLine(C, X) ~ 0.75": |d - radius| below this; > 0
+  int min_points = 5;              // |P| >= this; >= 1
+  double max_spread_m = 0.75;      // MaxPtDistance(P) < this; > 0
+  bool Check(std::string* why = nullptr) const;
+};
+
+struct CircleFit {
+  Eigen::Vector2d center{0, 0};          // Mean(P)
+  std::vector<Eigen::Vector2d> points;   // P: the centre estimates
+  std::vector<int> segments;             // indices of the segments that produced a point of P
+  double spread_m = 0.0;                 // MaxPtDistance(P)
+};
+
+// Runs Algorithm 1 over every unordered pair of segments; nullopt when no circle is detected.
+std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& options);
+
+}  // namespace sv::vision

@@ -1,0 +1,110 @@
+#include "vision/detectors/field_boundary_detector.h"
+
+#include <algorithm>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/detectors/polygon_clip.h"
+
+namespace sv::vision {
+
+bool FieldBoundaryOptions::Check(std::string* why) const {
+  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  if (scale < 1 || scale > 4) return fail("scale: must be in [1, 4]");
+  if (min_region_area_px < 1) return fail("min_region_area_px: must be >= 1");
+  if (max_regions < 1) return fail("max_regions: must be >= 1");
+  if (!(contour_epsilon_px >= 0)) return fail("contour_epsilon_px: must be >= 0");
+  if (edge_points < 0 || edge_points > 100) return fail("edge_points: must be in [0, 100]");
+  if (close_px < 0 || close_px > 15) return fail("close_px: must be in [0, 15]");
+  return true;
+}
+
+std::vector<Eigen::Vector2d> UndistortedHull(const Camera& camera, const std::vector<Eigen::Vector2d>& points_px,
+                                             int edge_points, std::vector<Eigen::Vector2d>* hull_normalized) {
+  std::vector<cv::Point2f> normalized;
+  normalized.reserve(points_px.size());
+  for (const auto& p : points_px)
+    if (const auto n = camera.PixelToNormalized(p)) normalized.emplace_back(static_cast<float>(n->x()), static_cast<float>(n->y()));
+  if (normalized.size() < 3) return {};
+  std::vector<cv::Point2f> hull;
+  cv::convexHull(normalized, hull, /*clockwise=*/false, /*returnPoints=*/true);
+  if (hull_normalized) {
+    hull_normalized->clear();
+    for (const auto& h : hull) hull_normalized->emplace_back(h.x, h.y);
+  }
+  // Distort the hull back, with intermediate points so its edges follow the lens.
+  std::vector<Eigen::Vector2d> poly;
+  const double r_max = camera.model().max_radius() * 0.999;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d a(hull[i].x, hull[i].y), b(hull[(i + 1) % hull.size()].x, hull[(i + 1) % hull.size()].y);
+    for (int k = 0; k <= edge_points; ++k) {
+      Eigen::Vector2d n = a + (b - a) * (static_cast<double>(k) / (edge_points + 1));
+      if (n.norm() > r_max) n *= r_max / n.norm();  // edge points between valid vertices can leave the lens
+      if (const auto p = camera.NormalizedToPixel(n)) poly.push_back(*p);
+    }
+  }
+  return ClipToRect(poly, -0.5, -0.5, camera.width() - 0.5, camera.height() - 0.5);
+}
+
+FieldBoundaryResult DetectFieldBoundary(const FrameContext& ctx, const FieldBoundaryOptions& o) {
+  FieldBoundaryResult out;
+  const int s = o.scale;
+  const cv::Size full = ctx.green_mask.size();
+  cv::Mat green;
+  cv::bitwise_and(ctx.green_mask, ctx.below_horizon, green);
+  if (s > 1) cv::resize(green, green, cv::Size(full.width / s, full.height / s), 0, 0, cv::INTER_NEAREST);
+  if (o.close_px > 0)
+    cv::morphologyEx(green, green, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {o.close_px, o.close_px}));
+
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(green, labels, stats, centroids, 8, CV_32S);
+  struct Region {
+    int label;
+    double score;
+  };
+  std::vector<Region> regions;
+  const double min_area = static_cast<double>(o.min_region_area_px) / (s * s);
+  for (int i = 1; i < n; ++i) {
+    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (area < min_area) continue;
+    const int bottom = stats.at<int>(i, cv::CC_STAT_TOP) + stats.at<int>(i, cv::CC_STAT_HEIGHT);
+    // Size first, then closeness to the image bottom (the field is under the robot).
+    const double score = area * (0.5 + 0.5 * static_cast<double>(bottom) / green.rows);
+    regions.push_back({i, score});
+  }
+  if (regions.empty()) return out;
+  std::sort(regions.begin(), regions.end(), [](const Region& a, const Region& b) { return a.score > b.score; });
+  if (static_cast<int>(regions.size()) > o.max_regions) regions.resize(static_cast<size_t>(o.max_regions));
+
+  // Outline vertices of the chosen regions (in full-resolution pixel coordinates).
+  std::vector<Eigen::Vector2d> vertices;
+  for (const Region& r : regions) {
+    const cv::Rect box(stats.at<int>(r.label, cv::CC_STAT_LEFT), stats.at<int>(r.label, cv::CC_STAT_TOP),
+                       stats.at<int>(r.label, cv::CC_STAT_WIDTH), stats.at<int>(r.label, cv::CC_STAT_HEIGHT));
+    cv::Mat region = labels(box) == r.label;
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(region, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, box.tl());
+    for (auto& c : contours) {
+      std::vector<cv::Point> simple;
+      cv::approxPolyDP(c, simple, o.contour_epsilon_px, true);
+      for (const cv::Point& p : simple)
+        vertices.emplace_back((p.x + 0.5) * s - 0.5, (p.y + 0.5) * s - 0.5);
+    }
+  }
+  std::vector<Eigen::Vector2d> polygon = UndistortedHull(ctx.projection.camera(), vertices, o.edge_points, &out.hull_normalized);
+  if (polygon.size() < 3) return out;
+
+  out.polygon.reserve(polygon.size());
+  for (const auto& p : polygon) out.polygon.emplace_back(cvRound(p.x()), cvRound(p.y()));
+  out.field_mask = cv::Mat::zeros(full, CV_8U);
+  cv::fillPoly(out.field_mask, std::vector<std::vector<cv::Point>>{out.polygon}, cv::Scalar(255));
+  const int inside = cv::countNonZero(out.field_mask);
+  cv::Mat green_inside;
+  cv::bitwise_and(ctx.green_mask, out.field_mask, green_inside);
+  out.detection.found = inside > 0;
+  out.detection.polygon_px = std::move(polygon);
+  out.detection.probability = inside > 0 ? static_cast<double>(cv::countNonZero(green_inside)) / inside : 0.0;
+  return out;
+}
+
+}  // namespace sv::vision

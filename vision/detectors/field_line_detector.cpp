@@ -1,0 +1,161 @@
+#include "vision/detectors/field_line_detector.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/detectors/paper_probabilities.h"
+
+namespace sv::vision {
+
+bool FieldLineOptions::Check(std::string* why) const {
+  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  if (blur_px < 0 || blur_px > 9 || (blur_px > 1 && blur_px % 2 == 0)) return fail("blur_px: must be 0, 1 or odd up to 9");
+  if (!(canny_low > 0 && canny_low <= canny_high)) return fail("canny_low: must be in (0, canny_high]");
+  if (!(hough_rho_px > 0)) return fail("hough_rho_px: must be > 0");
+  if (!(hough_theta_deg > 0)) return fail("hough_theta_deg: must be > 0");
+  if (hough_threshold < 1) return fail("hough_threshold: must be >= 1");
+  if (!(hough_min_length_px > 0)) return fail("hough_min_length_px: must be > 0");
+  if (!(hough_max_gap_px >= 0)) return fail("hough_max_gap_px: must be >= 0");
+  if (field_erode_px < 0 || field_erode_px > 50) return fail("field_erode_px: must be in [0, 50]");
+  if (check_points < 2 || check_points > 50) return fail("check_points: must be in [2, 50]");
+  if (!(normal_half_length_m > 0 && normal_half_length_m <= 0.5)) return fail("normal_half_length_m: must be in (0, 0.5]");
+  if (white_contrast < 0 || white_contrast > 255) return fail("white_contrast: must be in [0, 255]");
+  if (min_v_w < 0 || min_v_w > check_points) return fail("min_v_w: must be in [0, check_points]");
+  if (min_v_g < 0 || min_v_g > 2 * check_points) return fail("min_v_g: must be in [0, 2*check_points]");
+  if (min_v_e < 0 || min_v_e > 2 * check_points) return fail("min_v_e: must be in [0, 2*check_points]");
+  if (!(max_distance_m > 0)) return fail("max_distance_m: must be > 0");
+  std::string w;
+  if (!merge.Check(&w)) return fail("merge");
+  return true;
+}
+
+namespace {
+
+bool InImage(const cv::Mat& m, int u, int v) { return u >= 0 && v >= 0 && u < m.cols && v < m.rows; }
+
+}  // namespace
+
+bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& edges, const FieldLineOptions& o,
+                      const Eigen::Vector2d& a_px, const Eigen::Vector2d& b_px, LineCandidate& out) {
+  const Projection& proj = ctx.projection;
+  const auto ga = proj.PixelToGround(a_px, o.max_distance_m + 2.0);
+  const auto gb = proj.PixelToGround(b_px, o.max_distance_m + 2.0);
+  if (!ga || !gb) return false;
+  if (ga->norm() > o.max_distance_m || gb->norm() > o.max_distance_m) return false;
+  out.ground = {*ga, *gb};
+  out.a_px = a_px;
+  out.b_px = b_px;
+  out.v_w = out.v_g = out.v_e = 0;
+  const Segment2 g{*ga, *gb};
+  if (g.Length() < 1e-6) return false;
+  const Eigen::Vector2d u = g.Direction(), n(-u.y(), u.x());
+  const cv::Mat& value = ctx.planes[2];
+  std::vector<int> vs;
+  std::vector<cv::Point> pts;
+  for (int i = 0; i < o.check_points; ++i) {
+    // Points at the centres of check_points equal parts of the segment, in the image.
+    const double t = (i + 0.5) / o.check_points;
+    const Eigen::Vector2d p_px = a_px + t * (b_px - a_px);
+    const auto p_g = proj.PixelToGround(p_px, o.max_distance_m + 2.0);
+    if (!p_g) continue;
+    const auto e_minus = proj.EgoToPixel({p_g->x() - o.normal_half_length_m * n.x(), p_g->y() - o.normal_half_length_m * n.y(), 0.0});
+    const auto e_plus = proj.EgoToPixel({p_g->x() + o.normal_half_length_m * n.x(), p_g->y() + o.normal_half_length_m * n.y(), 0.0});
+    if (!e_minus || !e_plus) continue;
+    // Pixels along the normal from its - end to its + end.
+    const Eigen::Vector2d d = *e_plus - *e_minus;
+    const int steps = std::max(2, static_cast<int>(std::ceil(std::max(std::abs(d.x()), std::abs(d.y())))));
+    pts.clear();
+    vs.clear();
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector2d q = *e_minus + d * (static_cast<double>(k) / steps);
+      const int qu = cvRound(q.x()), qv = cvRound(q.y());
+      if (!InImage(value, qu, qv)) continue;
+      pts.emplace_back(qu, qv);
+      vs.push_back(value.at<uint8_t>(qv, qu));
+    }
+    if (pts.size() < 3) continue;
+    const size_t bright = static_cast<size_t>(std::max_element(vs.begin(), vs.end()) - vs.begin());
+    const int ends = std::max(vs.front(), vs.back());
+    const cv::Point b = pts[bright];
+    if (vs[bright] - ends >= o.white_contrast || ctx.white_mask.at<uint8_t>(b) != 0) ++out.v_w;
+    out.v_g += (ctx.green_mask.at<uint8_t>(pts.front()) != 0) + (ctx.green_mask.at<uint8_t>(pts.back()) != 0);
+    // An ideal painted line gives a pair of edges, one on each side of its brightest pixel.
+    bool edge_minus = false, edge_plus = false;
+    for (size_t k = 0; k < pts.size(); ++k) {
+      if (edges.at<uint8_t>(pts[k]) == 0) continue;
+      if (k <= bright) edge_minus = true;
+      if (k >= bright) edge_plus = true;
+    }
+    out.v_e += edge_minus + edge_plus;
+  }
+  return out.v_w >= o.min_v_w && out.v_g >= o.min_v_g && out.v_e >= o.min_v_e;
+}
+
+FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions& o) {
+  FieldLineResult out;
+  if (ctx.field_mask.empty()) return out;
+  // Work inside the field boundary's bounding box only (plus the blur's and Canny's reach).
+  const cv::Rect image(0, 0, ctx.field_mask.cols, ctx.field_mask.rows);
+  const cv::Rect roi = ctx.field_polygon.empty() ? image : cv::boundingRect(ctx.field_polygon) & image;
+  if (roi.area() == 0) return out;
+  cv::Mat v;  // the context's V plane is shared: blur into a new image, never in place
+  if (o.blur_px > 1) {
+    cv::GaussianBlur(ctx.planes[2](roi), v, cv::Size(o.blur_px, o.blur_px), 0);
+  } else {
+    v = ctx.planes[2](roi);
+  }
+  cv::Mat edges = cv::Mat::zeros(ctx.field_mask.size(), CV_8U);
+  cv::Canny(v, edges(roi), o.canny_low, o.canny_high, 3, true);
+  cv::Mat inside = ctx.field_mask(roi);
+  if (o.field_erode_px > 0)
+    cv::erode(ctx.field_mask(roi), inside, cv::getStructuringElement(cv::MORPH_RECT, {2 * o.field_erode_px + 1, 2 * o.field_erode_px + 1}));
+  cv::Mat field_edges;
+  cv::bitwise_and(edges(roi), inside, field_edges);
+  std::vector<cv::Vec4i> segments;
+  cv::HoughLinesP(field_edges, segments, o.hough_rho_px, o.hough_theta_deg * M_PI / 180.0, o.hough_threshold,
+                  o.hough_min_length_px, o.hough_max_gap_px);
+  for (cv::Vec4i& s : segments) s += cv::Vec4i(roi.x, roi.y, roi.x, roi.y);
+  out.hough_segments = static_cast<int>(segments.size());
+
+  std::vector<Segment2> ground;
+  for (const cv::Vec4i& s : segments) {
+    LineCandidate c;
+    if (!CheckLineSegment(ctx, edges, o, {s[0], s[1]}, {s[2], s[3]}, c)) continue;
+    ground.push_back(c.ground);
+    out.accepted.push_back(c);
+  }
+  std::vector<std::vector<int>> sources;
+  const std::vector<Segment2> merged = MergeAll(ground, o.merge, &sources);
+  const double vgm = 2.0 * o.check_points, vem = 2.0 * o.check_points;
+  for (size_t i = 0; i < merged.size(); ++i) {
+    LineDetection l;
+    l.a_m = merged[i].a;
+    l.b_m = merged[i].b;
+    // The merged line's counts: the length-weighted mean of the segments merged into it.
+    double w = 0, vw = 0, vg = 0, ve = 0;
+    for (int k : sources[i]) {
+      const LineCandidate& c = out.accepted[static_cast<size_t>(k)];
+      const double len = c.ground.Length();
+      w += len;
+      vw += len * c.v_w;
+      vg += len * c.v_g;
+      ve += len * c.v_e;
+    }
+    if (w > 0) {
+      l.v_w = static_cast<int>(std::lround(vw / w));
+      l.v_g = static_cast<int>(std::lround(vg / w));
+      l.v_e = static_cast<int>(std::lround(ve / w));
+    }
+    l.probability = LineProbability(merged[i].Length(), vg / std::max(w, 1e-12), ve / std::max(w, 1e-12), vgm, vem);
+    const auto pa = ctx.projection.EgoToPixel({l.a_m.x(), l.a_m.y(), 0.0});
+    const auto pb = ctx.projection.EgoToPixel({l.b_m.x(), l.b_m.y(), 0.0});
+    l.a_px = pa.value_or(Eigen::Vector2d(-1, -1));
+    l.b_px = pb.value_or(Eigen::Vector2d(-1, -1));
+    out.lines.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace sv::vision

@@ -1,0 +1,59 @@
+#pragma once
+// Field lines (paper, "Field Line Detection"): Canny on the V channel inside the field boundary,
+// probabilistic Hough segments of a minimum length, then for each segment ten equally spaced
+// points with two ground-plane normals of about 5 cm (so their pixel length follows the
+// distance), checked for white (V_W), green (V_G) and edge response (V_E) against thresholds;
+// accepted segments are projected to the ground and merged by Algorithms 2 and 3 (0.25 m, 15 deg);
+// each line gets the probability of eq. (1). The short merged lines feed the circle detector.
+#include <string>
+#include <vector>
+
+#include "vision/detectors/segment_merging.h"
+#include "vision/pipeline/detections.h"
+#include "vision/pipeline/frame_context.h"
+
+namespace sv::vision {
+
+struct FieldLineOptions {
+  int blur_px = 3;                   // Gaussian kernel on V before Canny (odd, 0 or 1 = none); [0, 9]
+  double canny_low = 20;             // Canny hysteresis thresholds on V; 0 < low <= high
+  double canny_high = 60;
+  double hough_rho_px = 1.0;         // HoughLinesP resolution; > 0
+  double hough_theta_deg = 1.0;      // > 0
+  int hough_threshold = 18;          // accumulator votes; >= 1
+  double hough_min_length_px = 16;   // shortest segment; > 0
+  double hough_max_gap_px = 4;       // >= 0
+  int field_erode_px = 5;            // the field boundary's own edge is not a line: erode the field mask; [0, 50]
+  int check_points = 10;             // equally spaced points per segment (the paper's ten); [2, 50]
+  double normal_half_length_m = 0.06;  // each normal's length on the ground ("about 5 cm"); (0, 0.5]
+  int white_contrast = 10;           // V of the brightest normal pixel over its ends for the white check; [0, 255]
+  int min_v_w = 5;                   // thresholds on the counts (V_W of check_points, V_G and V_E of 2*check_points)
+  int min_v_g = 11;
+  int min_v_e = 10;
+  double max_distance_m = 6.0;       // segments with an endpoint farther on the ground are dropped; > 0
+  MergeOptions merge;                // Algorithm 3's thresholds (0.25 m, 15 deg)
+  bool Check(std::string* why = nullptr) const;
+};
+
+// A checked, accepted segment before merging (kept for the circle detector and overlays).
+struct LineCandidate {
+  Segment2 ground;             // ego, m
+  Eigen::Vector2d a_px, b_px;  // Hough endpoints
+  int v_w = 0, v_g = 0, v_e = 0;
+};
+
+struct FieldLineResult {
+  std::vector<LineDetection> lines;      // merged, with eq. (1)
+  std::vector<LineCandidate> accepted;   // segments that passed the checks
+  int hough_segments = 0;                // before the checks
+};
+
+// Reads ctx.planes[2] (V), ctx.green_mask, ctx.white_mask, ctx.field_mask, ctx.projection.
+FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions& options);
+
+// The three checks of one image segment (exposed for tests): fills v_w, v_g, v_e; false when the
+// segment cannot be put on the ground (above the horizon, beyond max_distance_m).
+bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& edges, const FieldLineOptions& options,
+                      const Eigen::Vector2d& a_px, const Eigen::Vector2d& b_px, LineCandidate& out);
+
+}  // namespace sv::vision

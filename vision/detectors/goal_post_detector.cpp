@@ -1,0 +1,262 @@
+#include "vision/detectors/goal_post_detector.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/detectors/paper_probabilities.h"
+
+namespace sv::vision {
+
+bool GoalPostOptions::Check(std::string* why) const {
+  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  if (scale < 1 || scale > 4) return fail("scale: must be in [1, 4]");
+  if (!(hough_threshold >= 1)) return fail("hough_threshold: must be >= 1");
+  if (!(hough_min_length_px > 0)) return fail("hough_min_length_px: must be > 0");
+  if (!(hough_max_gap_px >= 0)) return fail("hough_max_gap_px: must be >= 0");
+  if (!(max_vertical_angle_deg > 0 && max_vertical_angle_deg <= 45)) return fail("max_vertical_angle_deg: must be in (0, 45]");
+  if (!(min_horizontal_angle_deg >= 45 && min_horizontal_angle_deg <= 90)) return fail("min_horizontal_angle_deg: must be in [45, 90]");
+  std::string w;
+  if (!merge.Check(&w)) return fail("merge");
+  if (!(min_length_ratio > 0 && min_length_ratio <= 1)) return fail("min_length_ratio: must be in (0, 1]");
+  if (!(max_length_ratio >= 1)) return fail("max_length_ratio: must be >= 1");
+  if (!(goal_height_m > 0)) return fail("goal_height_m: must be > 0");
+  if (!(goal_width_m > 0)) return fail("goal_width_m: must be > 0");
+  if (!(max_distance_m > 0)) return fail("max_distance_m: must be > 0");
+  if (!(crossbar_distance_m >= 0)) return fail("crossbar_distance_m: must be >= 0");
+  if (!(crossbar_search_ratio > 0)) return fail("crossbar_search_ratio: must be > 0");
+  if (base_field_margin_px < 0 || base_field_margin_px > 50) return fail("base_field_margin_px: must be in [0, 50]");
+  if (hue_points < 1 || hue_points > 50) return fail("hue_points: must be in [1, 50]");
+  if (hue_window_px < 1 || hue_window_px > 10) return fail("hue_window_px: must be in [1, 10]");
+  if (hue_saturation_min < 0 || hue_saturation_min > 255) return fail("hue_saturation_min: must be in [0, 255]");
+  if (!(hue_coloured_fraction > 0 && hue_coloured_fraction <= 1)) return fail("hue_coloured_fraction: must be in (0, 1]");
+  if (max_hue_changes < 0) return fail("max_hue_changes: must be >= 0");
+  if (!(duplicate_distance_m >= 0)) return fail("duplicate_distance_m: must be >= 0");
+  if (!(no_pose_min_length_px > 0)) return fail("no_pose_min_length_px: must be > 0");
+  if (!(duplicate_distance_px >= 0)) return fail("duplicate_distance_px: must be >= 0");
+  return true;
+}
+
+namespace {
+
+struct Candidate {
+  Segment2 n;  // normalized plane
+};
+
+// Angle (deg, [0, 90]) between a normalized-plane segment and the world vertical through its midpoint.
+double AngleToVertical(const Segment2& s, const Eigen::Vector3d& up_in_camera) {
+  const Eigen::Vector2d m = s.Midpoint();
+  Eigen::Vector2d w;
+  if (std::abs(up_in_camera.z()) > 1e-9) {
+    // Vertical lines meet at the vanishing point (ux/uz, uy/uz).
+    w = Eigen::Vector2d(up_in_camera.x() / up_in_camera.z(), up_in_camera.y() / up_in_camera.z()) - m;
+  } else {
+    w = up_in_camera.head<2>();
+  }
+  if (w.norm() < 1e-12) return 90.0;
+  return AngleDiffDeg(s, Segment2{Eigen::Vector2d::Zero(), w});
+}
+
+bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, const GoalPostOptions& o) {
+  const cv::Mat& sat = ctx.planes[1];
+  const int r = o.hue_window_px;
+  int coloured = 0, total = 0;
+  int h_min = 255, h_max = -1;
+  for (int dv = -r; dv <= r; ++dv)
+    for (int du = -r; du <= r; ++du) {
+      const int u = p.x + du, v = p.y + dv;
+      if (u < 0 || v < 0 || u >= sat.cols || v >= sat.rows) continue;
+      ++total;
+      if (sat.at<uint8_t>(v, u) < o.hue_saturation_min) continue;
+      ++coloured;
+      const int h = ctx.planes[0].at<uint8_t>(v, u);
+      h_min = std::min(h_min, h);
+      h_max = std::max(h_max, h);
+    }
+  if (total == 0) return false;
+  // A white post is unsaturated throughout; coloured parts (a robot's joints, markers, cables)
+  // show up as saturated pixels, of one hue or several.
+  return coloured > o.hue_coloured_fraction * total || (coloured >= 2 && h_max - h_min > 20);
+}
+
+}  // namespace
+
+GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o) {
+  GoalPostResult out;
+  const Projection& proj = ctx.projection;
+  const Camera& cam = proj.camera();
+  // Posts stand on the field with their tops above it: search the columns of the field's bounding
+  // box, from the image top down to its bottom, at 1/scale resolution.
+  const cv::Rect image(0, 0, ctx.white_mask.cols, ctx.white_mask.rows);
+  cv::Rect roi = image;
+  if (!ctx.field_polygon.empty()) {
+    const cv::Rect f = cv::boundingRect(ctx.field_polygon);
+    roi = cv::Rect(f.x - 8, 0, f.width + 16, f.y + f.height + 8) & image;
+  }
+  std::vector<cv::Vec4i> segments;
+  if (roi.area() > 0) {
+    const int k = o.scale;
+    cv::Mat white;
+    if (k > 1) {
+      cv::resize(ctx.white_mask(roi), white, cv::Size(std::max(1, roi.width / k), std::max(1, roi.height / k)), 0, 0, cv::INTER_AREA);
+      cv::threshold(white, white, 127, 255, cv::THRESH_BINARY);
+    } else {
+      white = ctx.white_mask(roi);
+    }
+    cv::Mat edges;
+    cv::Canny(white, edges, 50, 150, 3);
+    cv::HoughLinesP(edges, segments, 1.0, M_PI / 180.0, static_cast<int>(o.hough_threshold), o.hough_min_length_px / k,
+                    o.hough_max_gap_px / k);
+    for (cv::Vec4i& s : segments)
+      for (int i = 0; i < 4; i += 2) {
+        s[i] = s[i] * k + k / 2 + roi.x;
+        s[i + 1] = s[i + 1] * k + k / 2 + roi.y;
+      }
+  }
+  const bool posed = ctx.frame.has_pose;
+  // Without a pose "up" is the image's up: the vanishing point at infinity above the image.
+  const Eigen::Vector3d up = posed ? Eigen::Vector3d(proj.camera_from_ego().linear() * Eigen::Vector3d::UnitZ())
+                                   : Eigen::Vector3d(0.0, -1.0, 0.0);
+
+  std::vector<Segment2> vertical, horizontal;
+  for (const cv::Vec4i& s : segments) {
+    const auto a = cam.PixelToNormalized({s[0], s[1]});
+    const auto b = cam.PixelToNormalized({s[2], s[3]});
+    if (!a || !b) continue;
+    const Segment2 n{*a, *b};
+    const double angle = AngleToVertical(n, up);
+    if (angle <= o.max_vertical_angle_deg) vertical.push_back(n);
+    else if (angle >= o.min_horizontal_angle_deg) horizontal.push_back(n);
+  }
+  vertical = MergeAll(vertical, o.merge);
+  horizontal = MergeAll(horizontal, o.merge);
+  out.vertical_candidates = static_cast<int>(vertical.size());
+  out.horizontal_candidates = static_cast<int>(horizontal.size());
+  std::vector<Eigen::Vector2d> crossbar_ends_px;
+  for (const Segment2& h : horizontal)
+    for (const Eigen::Vector2d& e : {h.a, h.b})
+      if (const auto p = cam.NormalizedToPixel(e)) crossbar_ends_px.push_back(*p);
+
+  cv::Mat field = ctx.field_mask;
+  if (!field.empty() && o.base_field_margin_px > 0)
+    cv::dilate(ctx.field_mask, field, cv::getStructuringElement(cv::MORPH_RECT, {2 * o.base_field_margin_px + 1, 2 * o.base_field_margin_px + 1}));
+
+  struct Post {
+    GoalPostDetection d;
+    double length_n;
+  };
+  std::vector<Post> posts;
+  for (const Segment2& s : vertical) {
+    // The bottom is the end whose ray points lower (without a pose: lower in the image).
+    const bool a_lower = posed ? proj.NormalizedToRay(s.a)->z() < proj.NormalizedToRay(s.b)->z() : s.a.y() > s.b.y();
+    const Eigen::Vector2d bottom_n = a_lower ? s.a : s.b, top_n = a_lower ? s.b : s.a;
+    const auto base_px = cam.NormalizedToPixel(bottom_n), top_px = cam.NormalizedToPixel(top_n);
+    if (!base_px || !top_px) continue;
+    auto reject = [&](const char* why) { out.rejected.push_back({*base_px, *top_px, why}); };
+    // Base inside the field.
+    if (field.empty() || !cam.model().InImage(*base_px) ||
+        field.at<uint8_t>(cvRound(std::clamp(base_px->y(), 0.0, field.rows - 1.0)), cvRound(std::clamp(base_px->x(), 0.0, field.cols - 1.0))) == 0) {
+      reject("base outside the field");
+      continue;
+    }
+    const double length_n = s.Length();
+    Eigen::Vector2d base_m(0.0, 0.0);
+    if (posed) {
+      const auto base = proj.NormalizedToPlane(bottom_n, 0.0, o.max_distance_m + 1.0);
+      if (!base) {
+        reject("base above the horizon");
+        continue;
+      }
+      base_m = base->head<2>();
+      const double distance = base_m.norm();
+      if (distance > o.max_distance_m) {
+        reject("base too far");
+        continue;
+      }
+      // Length against the post expected at that distance: full, and as far as it is in the image.
+      const Eigen::Vector3d base3(base_m.x(), base_m.y(), 0.0);
+      const auto top_expected_n = proj.EgoToNormalized(base3 + Eigen::Vector3d(0, 0, o.goal_height_m));
+      if (!top_expected_n) continue;
+      const double full_n = (*top_expected_n - bottom_n).norm();
+      double visible_n = 0.0;
+      for (int k = 1; k <= 24; ++k) {
+        const Eigen::Vector2d q = bottom_n + (*top_expected_n - bottom_n) * (k / 24.0);
+        const auto q_px = cam.NormalizedToPixel(q);
+        if (!q_px || !cam.model().InImage(*q_px)) break;
+        visible_n = full_n * k / 24.0;
+      }
+      if (length_n < o.min_length_ratio * std::max(visible_n, 1e-9)) {
+        reject("too short for its distance");
+        continue;
+      }
+      if (length_n > o.max_length_ratio * full_n) {
+        reject("too long for its distance");
+        continue;
+      }
+      // Top above the horizon, unless the image edge cut the post short.
+      const bool top_at_edge = !cam.model().InImage(*top_px, 4.0);
+      if (!top_at_edge && proj.NormalizedToRay(top_n)->z() <= 0.0) {
+        reject("top below the horizon");
+        continue;
+      }
+      // Beyond crossbar_distance_m a crossbar must be near the post's top.
+      if (distance > o.crossbar_distance_m) {
+        const auto top_expected_px = cam.NormalizedToPixel(*top_expected_n);
+        if (!top_expected_px) continue;
+        const double radius = o.crossbar_search_ratio * (*top_expected_px - *base_px).norm();
+        const bool crossbar = std::any_of(crossbar_ends_px.begin(), crossbar_ends_px.end(),
+                                          [&](const Eigen::Vector2d& e) { return (e - *top_expected_px).norm() < radius; });
+        if (!crossbar) {
+          reject("no crossbar near the top");
+          continue;
+        }
+      }
+    } else {
+      if ((*top_px - *base_px).norm() < o.no_pose_min_length_px) {
+        reject("too short");
+        continue;
+      }
+      // The top stands above the field's edge (the horizon's stand-in).
+      const cv::Point top(cvRound(std::clamp(top_px->x(), 0.0, field.cols - 1.0)), cvRound(std::clamp(top_px->y(), 0.0, field.rows - 1.0)));
+      if (ctx.field_mask.at<uint8_t>(top) != 0) {
+        reject("top inside the field");
+        continue;
+      }
+    }
+    // Hue homogeneity: white robots have coloured parts, posts do not.
+    int changes = 0;
+    for (int k = 0; k < o.hue_points; ++k) {
+      const Eigen::Vector2d q = bottom_n + (top_n - bottom_n) * ((k + 0.5) / o.hue_points);
+      const auto q_px = cam.NormalizedToPixel(q);
+      if (q_px && cam.model().InImage(*q_px) && HueChangesAt(ctx, cv::Point(cvRound(q_px->x()), cvRound(q_px->y())), o)) ++changes;
+    }
+    if (changes > o.max_hue_changes) {
+      reject("hue not homogeneous (a white robot?)");
+      continue;
+    }
+    Post p;
+    p.d.base_px = *base_px;
+    p.d.top_px = *top_px;
+    p.d.base_m = base_m;
+    p.length_n = length_n;
+    posts.push_back(p);
+  }
+  // The two sides of a near post can survive merging as two candidates: keep one per base.
+  std::sort(posts.begin(), posts.end(), [](const Post& a, const Post& b) { return a.length_n > b.length_n; });
+  std::vector<Eigen::Vector2d> kept_m;
+  for (const Post& p : posts) {
+    const bool duplicate = std::any_of(out.posts.begin(), out.posts.end(), [&](const GoalPostDetection& k) {
+      return posed ? (k.base_m - p.d.base_m).norm() < o.duplicate_distance_m : (k.base_px - p.d.base_px).norm() < o.duplicate_distance_px;
+    });
+    if (duplicate) continue;
+    kept_m.push_back(p.d.base_m);
+    out.posts.push_back(p.d);
+  }
+  // Eq. (3) needs the posts' ground distance for n = 2; without a pose that case takes n = 1's 3/4.
+  const double probability = posed || kept_m.size() != 2 ? GoalPostProbability(kept_m, o.goal_width_m) : 0.75;
+  for (auto& p : out.posts) p.probability = probability;
+  return out;
+}
+
+}  // namespace sv::vision

@@ -1,0 +1,65 @@
+#pragma once
+// Goal posts (paper, "Goal Detection"): the white mask's vertical and horizontal probabilistic
+// Hough segments, merged (one segment per post instead of one per side), then every vertical
+// candidate rejected unless its length fits the distance of its base, its base is inside the
+// field, its top is above the horizon, and (beyond 2 m) a crossbar segment is near its top; a
+// hue-homogeneity check on ten points rejects white robots. Eq. (3) gives the probability.
+//
+// "Vertical" is the world vertical, not the image's: with a 150 deg lens and a tilted head, posts
+// are far from upright in the image, so segments are compared with the direction to the vertical
+// vanishing point in the undistorted plane, and merged there, where world lines are straight.
+// Without a pose the rules fall back to image space (see GoalPostOptions).
+#include <string>
+#include <vector>
+
+#include "vision/detectors/segment_merging.h"
+#include "vision/pipeline/detections.h"
+#include "vision/pipeline/frame_context.h"
+
+namespace sv::vision {
+
+struct GoalPostOptions {
+  int scale = 2;                        // the white mask is searched at 1/scale resolution (speed); [1, 4]
+  double hough_threshold = 12;          // votes (at 1/scale); >= 1
+  double hough_min_length_px = 14;      // full-resolution px; > 0
+  double hough_max_gap_px = 4;          // full-resolution px; >= 0
+  double max_vertical_angle_deg = 12;   // a vertical candidate's angle to the world vertical; (0, 45]
+  double min_horizontal_angle_deg = 55; // a crossbar candidate's angle to the world vertical; [45, 90]
+  MergeOptions merge{0.03, 6.0};        // Algorithm 3 in the normalized image plane (unitless, deg)
+  double min_length_ratio = 0.35;       // of the post's expected visible length (from its base distance); (0, 1]
+  double max_length_ratio = 1.35;       // of its full expected length; >= 1
+  double goal_height_m = 1.2;           // crossbar height; > 0
+  double goal_width_m = 2.6;            // eq. (3)'s D; > 0
+  double max_distance_m = 6.0;          // bases farther are rejected; > 0
+  double crossbar_distance_m = 2.0;     // beyond this a crossbar must be near the candidate; >= 0
+  double crossbar_search_ratio = 0.35;  // crossbar endpoint within this fraction of the post's pixel length of its top
+  int base_field_margin_px = 8;         // the base may be this far outside the field mask; [0, 50]
+  int hue_points = 10;                  // points of the hue-homogeneity check; [1, 50]
+  int hue_window_px = 3;                // half-size of the window around each; [1, 10]
+  int hue_saturation_min = 60;          // pixels this saturated count as coloured; [0, 255]
+  double hue_coloured_fraction = 0.3;   // a window with more coloured pixels than this is a "change"; (0, 1]
+  int max_hue_changes = 3;              // candidates with more changing points are rejected; >= 0
+  double duplicate_distance_m = 0.3;    // posts whose bases are closer are one post (the longer kept); >= 0
+  // Frames without a pose (foreign images): vertical means the image's, the length test is a
+  // minimum pixel length, the top must lie above the field boundary, no crossbar rule, and bases
+  // closer than duplicate_distance_px are one post.
+  double no_pose_min_length_px = 30;    // > 0
+  double duplicate_distance_px = 20;    // >= 0
+  bool Check(std::string* why = nullptr) const;
+};
+
+struct GoalPostResult {
+  std::vector<GoalPostDetection> posts;
+  int vertical_candidates = 0, horizontal_candidates = 0;  // after merging
+  // Why each rejected vertical candidate was rejected (for tuning panels and tests).
+  struct Rejection {
+    Eigen::Vector2d bottom_px{0, 0}, top_px{0, 0};
+    std::string reason;  // "base outside the field", "too short for its distance", ...
+  };
+  std::vector<Rejection> rejected;
+};
+
+// Reads ctx.white_mask, ctx.planes (H, S), ctx.field_mask, ctx.projection.
+GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& options);
+
+}  // namespace sv::vision

@@ -1,0 +1,97 @@
+#include "vision/detectors/obstacle_detector.h"
+
+#include <algorithm>
+
+#include <opencv2/imgproc.hpp>
+
+namespace sv::vision {
+
+bool ObstacleOptions::Check(std::string* why) const {
+  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  if (min_area_px < 1) return fail("min_area_px: must be >= 1");
+  if (!(min_distance_m >= 0)) return fail("min_distance_m: must be >= 0");
+  if (!(max_distance_m > min_distance_m)) return fail("max_distance_m: must be > min_distance_m");
+  if (!(cluster_distance_m >= 0)) return fail("cluster_distance_m: must be >= 0");
+  if (open_px < 0 || open_px > 15) return fail("open_px: must be in [0, 15]");
+  std::string w;
+  if (!body.Check(&w)) {
+    if (why) *why = "body." + w;
+    return false;
+  }
+  return true;
+}
+
+ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o) {
+  ObstacleResult out;
+  if (ctx.field_mask.empty()) return out;
+  // Obstacles stand inside the field: work in its bounding box.
+  const cv::Rect image(0, 0, ctx.field_mask.cols, ctx.field_mask.rows);
+  const cv::Rect roi = ctx.field_polygon.empty() ? image : cv::boundingRect(ctx.field_polygon) & image;
+  if (roi.area() == 0) return out;
+  out.body_mask = BodyMask(ctx.projection, o.body);
+  cv::Mat black;
+  cv::bitwise_and(ctx.black_mask(roi), ctx.field_mask(roi), black);
+  black.setTo(0, out.body_mask(roi));
+  if (o.open_px > 0) cv::morphologyEx(black, black, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {o.open_px, o.open_px}));
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(black, labels, stats, centroids, 8, CV_32S);
+  struct Foot {
+    Eigen::Vector2d px, ground;
+    cv::Rect box;
+    int area;
+  };
+  std::vector<Foot> feet;
+  for (int i = 1; i < n; ++i) {
+    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (area < o.min_area_px) continue;
+    const cv::Rect local(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
+                         stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    // Lowest point: the mean column of the component's pixels in its bottom row.
+    const int row = local.y + local.height - 1;
+    const int* lab = labels.ptr<int>(row);
+    double sum = 0;
+    int count = 0;
+    for (int u = local.x; u < local.x + local.width; ++u)
+      if (lab[u] == i) { sum += u; ++count; }
+    if (count == 0) continue;
+    const cv::Rect box = local + roi.tl();
+    const Eigen::Vector2d px(sum / count + roi.x, row + roi.y);
+    const auto g = ctx.projection.PixelToGround(px, o.max_distance_m + 1.0);
+    if (!g) continue;
+    const double d = g->norm();
+    if (d < o.min_distance_m || d > o.max_distance_m) continue;
+    feet.push_back({px, *g, box, area});
+  }
+  // One robot, two feet: greedy clustering on the ground.
+  std::vector<bool> used(feet.size(), false);
+  for (size_t i = 0; i < feet.size(); ++i) {
+    if (used[i]) continue;
+    used[i] = true;
+    std::vector<size_t> group{i};
+    for (size_t j = i + 1; j < feet.size(); ++j)
+      if (!used[j] && (feet[j].ground - feet[i].ground).norm() < o.cluster_distance_m) {
+        used[j] = true;
+        group.push_back(j);
+      }
+    ObstacleDetection ob;
+    cv::Rect box = feet[i].box;
+    Eigen::Vector2d ground = Eigen::Vector2d::Zero(), px = Eigen::Vector2d::Zero();
+    int area = 0;
+    for (size_t k : group) {
+      ground += feet[k].ground;
+      px += feet[k].px;
+      box |= feet[k].box;
+      area += feet[k].area;
+    }
+    ob.ego_m = ground / static_cast<double>(group.size());
+    ob.foot_px = px / static_cast<double>(group.size());
+    ob.box_px = Eigen::Vector4d(box.x, box.y, box.width, box.height);
+    // No equation in the paper: the evidence grows with the black area, saturating at four times
+    // the minimum (docs/formats.md).
+    ob.probability = std::min(1.0, static_cast<double>(area) / (4.0 * o.min_area_px));
+    out.obstacles.push_back(ob);
+  }
+  return out;
+}
+
+}  // namespace sv::vision

@@ -1,0 +1,166 @@
+#include "vision/evaluation/evaluator.h"
+
+#include <algorithm>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "vision/core/atomic_file.h"
+#include "vision/io/recording.h"
+#include "vision/synth/ground_truth.h"
+
+namespace sv::vision {
+namespace {
+
+constexpr const char* kUnspecifiedLighting = "unspecified";
+
+// Canonical conditions first, then the others in the order given.
+std::vector<std::string> OrderLightings(const std::vector<std::string>& seen) {
+  std::vector<std::string> out;
+  for (const char* name : kLightingOrder)
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) out.emplace_back(name);
+  for (const auto& name : seen)
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  return out;
+}
+
+bool SameFrameFile(const std::string& detected_name, const std::string& recorded_file) {
+  if (detected_name.empty() || detected_name == recorded_file) return true;
+  const std::string suffix = "/" + recorded_file;
+  return detected_name.size() > suffix.size() &&
+         detected_name.compare(detected_name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+const FeatureScores* EvaluationResult::Lighting(const std::string& name) const {
+  for (const auto& [lighting, scores] : by_lighting)
+    if (lighting == name) return &scores;
+  return nullptr;
+}
+
+Result<std::vector<DetectionsLine>> ReadDetectionsJsonl(const std::filesystem::path& file) {
+  auto text = ReadWholeFile(file);
+  if (!text) return Error{text.error()};
+  std::vector<DetectionsLine> out;
+  std::istringstream lines(text.value());
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    ++n;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = file.string() + ":" + std::to_string(n) + ": ";
+    auto j = Json::Parse(line);
+    if (!j) return Error{where + j.error()};
+    auto d = DetectionsFromJson(j.value());
+    if (!d) return Error{where + d.error()};
+    out.push_back({n, std::move(d).value()});
+  }
+  return out;
+}
+
+Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
+                                  const std::filesystem::path& detections_file, const EvaluationOptions& options,
+                                  const EvaluationProgress& progress) {
+  std::string why;
+  SV_REQUIRE(options.Check(&why), why);
+
+  auto recording = ReadRecording(recording_folder);
+  if (!recording) return Error{recording.error()};
+  const Recording& rec = recording.value();
+  const std::string folder_name = recording_folder.string();
+  const std::filesystem::path truth_path = recording_folder / "ground_truth.jsonl";
+  if (!rec.has_ground_truth)
+    return Error{folder_name + ": no ground truth (ground_truth.jsonl); only rendered recordings can be scored"};
+  auto truth_read = ReadGroundTruth(recording_folder.string());
+  if (!truth_read) return Error{truth_read.error()};
+  const std::vector<FrameTruth>& truth = truth_read.value();
+  if (truth.empty()) return Error{truth_path.string() + ": no frames"};
+
+  std::map<int64_t, const RecordedFrame*> meta_of;
+  for (const auto& f : rec.frames) meta_of[f.index] = &f;
+  std::map<int64_t, size_t> truth_of;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const int64_t index = truth[i].index;
+    if (!truth_of.emplace(index, i).second)
+      return Error{truth_path.string() + ": frame " + std::to_string(index) + " appears twice"};
+    if (!meta_of.count(index))
+      return Error{truth_path.string() + ": frame " + std::to_string(index) + " is not in metadata.jsonl"};
+  }
+
+  auto lines = ReadDetectionsJsonl(detections_file);
+  if (!lines) return Error{lines.error()};
+  std::map<int64_t, const DetectionsLine*> detections_of;
+  auto line_error = [&](const DetectionsLine& l, const std::string& what) {
+    return Error{detections_file.string() + ":" + std::to_string(l.line) + ": frame " +
+                 std::to_string(l.detections.frame_index) + " " + what};
+  };
+  const std::string frame_range =
+      std::to_string(truth_of.begin()->first) + ".." + std::to_string(truth_of.rbegin()->first);
+  for (const auto& l : lines.value()) {
+    const int64_t frame = l.detections.frame_index;
+    if (!truth_of.count(frame))
+      return line_error(
+          l, "is not a frame of the recording " + folder_name + " (its ground truth has frames " + frame_range + ")");
+    const auto [it, inserted] = detections_of.emplace(frame, &l);
+    if (!inserted) return line_error(l, "appears twice (first on line " + std::to_string(it->second->line) + ")");
+    const std::string& recorded = meta_of.at(frame)->file;
+    if (!SameFrameFile(l.detections.frame_name, recorded))
+      return line_error(l, "is \"" + l.detections.frame_name + "\" here but \"" + recorded + "\" in the recording " +
+                               folder_name + ": the detections are of another recording");
+  }
+
+  EvaluationResult result;
+  result.detection_lines = static_cast<int64_t>(lines->size());
+  std::vector<std::string> seen = rec.header.lightings;
+  std::map<std::string, FeatureScores> by_lighting;
+  const Detections no_detections;
+  const FieldDimensions& field = options.field;
+  const int64_t total = static_cast<int64_t>(truth.size());
+  for (const FrameTruth& t : truth) {
+    const RecordedFrame& meta = *meta_of.at(t.index);
+    const auto found_line = detections_of.find(t.index);
+    const bool has_detections = found_line != detections_of.end();
+    Detections det = has_detections ? found_line->second->detections : no_detections;
+    det.frame_index = t.index;
+
+    cv::Mat mask;
+    if (det.field_boundary.found) {
+      const std::string mask_file = t.field_boundary.mask_file.empty() ? "labels/field/" + FrameStem(t.index) + ".png"
+                                                                       : t.field_boundary.mask_file;
+      const std::filesystem::path mask_path = recording_folder / mask_file;
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(mask_path, ec)) {
+        mask = cv::imread(mask_path.string(), cv::IMREAD_GRAYSCALE);
+        if (mask.empty()) return Error{mask_path.string() + ": cannot decode the field mask"};
+        if (mask.cols != rec.camera.width() || mask.rows != rec.camera.height())
+          return Error{mask_path.string() + ": field mask is " + std::to_string(mask.cols) + "x" +
+                       std::to_string(mask.rows) + ", the camera's images are " + std::to_string(rec.camera.width()) +
+                       "x" + std::to_string(rec.camera.height())};
+      } else if (!t.field_boundary.observable && t.field_boundary.area_fraction <= 0.0) {
+        mask = cv::Mat::zeros(rec.camera.height(), rec.camera.width(), CV_8UC1);  // no field in view
+      } else {
+        return Error{mask_path.string() + ": no such file (the true field mask of frame " + std::to_string(t.index) +
+                     ")"};
+      }
+    }
+
+    std::vector<FieldSegment> marks;
+    if (meta.robot_pose) marks = MarksInEgo(field, *meta.robot_pose);
+
+    FrameEvaluation fe;
+    fe.index = t.index;
+    fe.lighting = !t.lighting.empty() ? t.lighting : !meta.lighting.empty() ? meta.lighting : kUnspecifiedLighting;
+    fe.has_detections = has_detections;
+    fe.score = ScoreFrame(t, det, mask, marks, options);
+    result.overall += fe.score.features;
+    by_lighting[fe.lighting] += fe.score.features;
+    if (std::find(seen.begin(), seen.end(), fe.lighting) == seen.end()) seen.push_back(fe.lighting);
+    result.frames.push_back(std::move(fe));
+    if (progress && !progress(static_cast<int64_t>(result.frames.size()), total)) return Error{"evaluation cancelled"};
+  }
+  for (const auto& name : OrderLightings(seen)) result.by_lighting.emplace_back(name, by_lighting[name]);
+  return result;
+}
+
+}  // namespace sv::vision

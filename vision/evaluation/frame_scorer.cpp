@@ -1,0 +1,183 @@
+#include "vision/evaluation/frame_scorer.h"
+
+#include <cmath>
+#include <string>
+
+#include "vision/core/error.h"
+#include "vision/evaluation/matching.h"
+
+namespace sv::vision {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+// Adds the outcome of a point matching to `score`: `observable[t]` says which truths count.
+void CountPointMatches(const PointMatching& m, const std::vector<bool>& observable, FeatureScore& score) {
+  std::vector<bool> found(observable.size(), false);
+  for (size_t d = 0; d < m.truth_of_detection.size(); ++d) {
+    if (m.truth_of_detection[d] >= 0)
+      found[static_cast<size_t>(m.truth_of_detection[d])] = true;
+    else if (!m.near_any_truth[d])
+      ++score.false_positives;
+  }
+  for (size_t t = 0; t < observable.size(); ++t) {
+    if (!observable[t]) continue;
+    ++score.instances;
+    if (found[t]) ++score.found;
+  }
+  score.frames = score.instances > 0 ? 1 : 0;
+  score.detections = static_cast<int64_t>(m.truth_of_detection.size());
+}
+
+FeatureScore ScoreBoundary(const FrameTruth& truth, const Detections& det, const cv::Mat& mask,
+                           const EvaluationOptions& o, std::optional<double>& iou_out) {
+  FeatureScore s;
+  const bool observable = truth.field_boundary.observable;
+  s.instances = s.frames = observable ? 1 : 0;
+  if (!det.field_boundary.found) return s;
+  SV_REQUIRE(!mask.empty(), "a found field boundary needs the true field mask of its frame");
+  s.detections = 1;
+  const double iou = PolygonMaskIoU(det.field_boundary.polygon_px, mask);
+  iou_out = iou;
+  if (observable && iou >= o.boundary_min_iou) s.found = 1;
+  if (iou < o.boundary_false_positive_iou) s.false_positives = 1;
+  return s;
+}
+
+FeatureScore ScoreBalls(const FrameTruth& truth, const Detections& det, const EvaluationOptions& o) {
+  std::vector<Eigen::Vector2d> d, t;
+  std::vector<double> tol;
+  std::vector<bool> obs;
+  for (const auto& b : det.balls) d.push_back(b.center_px);
+  for (const auto& b : truth.balls) {
+    t.push_back(b.center_px);
+    tol.push_back(b.projected ? o.ball_radius_fraction * b.radius_px : -1.0);  // unprojected: matches nothing
+    obs.push_back(b.observable);
+  }
+  FeatureScore s;
+  CountPointMatches(MatchNearest(d, t, tol), obs, s);
+  return s;
+}
+
+FeatureScore ScoreCircle(const FrameTruth& truth, const Detections& det, const EvaluationOptions& o) {
+  std::vector<Eigen::Vector2d> d, t;
+  std::vector<bool> obs;
+  if (det.centre_circle) d.push_back(det.centre_circle->center_m);
+  if (truth.centre_circle) {
+    t.push_back(truth.centre_circle->center_m);
+    obs.push_back(truth.centre_circle->observable);
+  }
+  FeatureScore s;
+  CountPointMatches(MatchNearest(d, t, std::vector<double>(t.size(), o.circle_max_distance_m)), obs, s);
+  return s;
+}
+
+FeatureScore ScorePosts(const FrameTruth& truth, const Detections& det, const EvaluationOptions& o) {
+  std::vector<Eigen::Vector2d> d, t;
+  std::vector<bool> obs;
+  for (const auto& g : det.goal_posts) d.push_back(g.base_m);
+  for (const auto& g : truth.goal_posts) {
+    t.push_back(g.base_m);
+    obs.push_back(g.observable);
+  }
+  FeatureScore s;
+  CountPointMatches(MatchNearest(d, t, std::vector<double>(t.size(), o.goal_post_max_distance_m)), obs, s);
+  return s;
+}
+
+FeatureScore ScoreRobots(const FrameTruth& truth, const Detections& det, const EvaluationOptions& o) {
+  std::vector<Eigen::Vector2d> d, t;
+  std::vector<bool> obs;
+  for (const auto& ob : det.obstacles) d.push_back(ob.ego_m);
+  for (const auto& r : truth.robots) {
+    t.push_back(r.ego_m);
+    obs.push_back(r.observable);
+  }
+  FeatureScore s;
+  CountPointMatches(MatchNearest(d, t, std::vector<double>(t.size(), o.robot_max_distance_m)), obs, s);
+  return s;
+}
+
+FeatureScore ScoreLines(const FrameTruth& truth, const Detections& det, const std::vector<FieldSegment>& marks,
+                        const EvaluationOptions& o) {
+  const double max_angle = o.line_max_angle_deg * kDegToRad;
+  // Success: credit each detection to the piece it covers the most (ties: the lower index).
+  std::vector<std::vector<Interval>> credited(truth.lines.size());
+  for (const auto& l : det.lines) {
+    int best = -1;
+    Interval best_interval;
+    for (size_t i = 0; i < truth.lines.size(); ++i) {
+      const auto cov =
+          CoveredInterval(truth.lines[i].a_m, truth.lines[i].b_m, l.a_m, l.b_m, o.line_max_distance_m, max_angle);
+      if (cov && (best < 0 || cov->length() > best_interval.length())) {
+        best = static_cast<int>(i);
+        best_interval = *cov;
+      }
+    }
+    if (best >= 0) credited[static_cast<size_t>(best)].push_back(best_interval);
+  }
+  FeatureScore s;
+  for (size_t i = 0; i < truth.lines.size(); ++i) {
+    const TruthLine& piece = truth.lines[i];
+    if (!piece.observable) continue;
+    ++s.instances;
+    const double length = (piece.b_m - piece.a_m).norm();
+    if (length > 0 && UnionLength(credited[i]) >= o.line_min_coverage * length) ++s.found;
+  }
+  s.frames = s.instances > 0 ? 1 : 0;
+
+  // False positives: detections mostly off every true marking.
+  TrueLineMarkings markings;
+  for (const auto& l : truth.field_lines) markings.straight_lines.push_back({l.a_m, l.b_m, l.name});
+  if (truth.centre_circle) {
+    markings.circle_center_m = truth.centre_circle->center_m;
+    markings.circle_radius_m = truth.centre_circle->radius_m;
+  }
+  markings.marks = marks;
+  for (const auto& l : det.lines) {
+    const double share =
+        OnMarkingsShare(l.a_m, l.b_m, markings, o.line_max_distance_m, max_angle, o.mark_max_distance_m);
+    if (share < o.line_min_on_field_share) ++s.false_positives;
+  }
+  s.detections = static_cast<int64_t>(det.lines.size());
+  return s;
+}
+
+}  // namespace
+
+std::vector<FieldSegment> MarksInEgo(const FieldDimensions& field, const FieldPose& pose) {
+  const Eigen::Isometry2d ego_from_field = pose.FieldFromEgo().inverse();
+  std::vector<FieldSegment> out = FieldMarks(field);
+  for (auto& m : out) {
+    m.a = ego_from_field * m.a;
+    m.b = ego_from_field * m.b;
+  }
+  return out;
+}
+
+FrameScore ScoreFrame(const FrameTruth& truth, const Detections& given, const cv::Mat& field_mask,
+                      const std::vector<FieldSegment>& marks_in_ego, const EvaluationOptions& options) {
+  std::string why;
+  SV_REQUIRE(options.Check(&why), why);
+  const Detections* use = &given;
+  Detections image_only;
+  if (!given.pose_known) {  // ego coordinates are not meaningful: score only the image-space features
+    image_only = given;
+    image_only.lines.clear();
+    image_only.centre_circle.reset();
+    image_only.goal_posts.clear();
+    image_only.obstacles.clear();
+    use = &image_only;
+  }
+  const Detections& detections = *use;
+  FrameScore out;
+  out.features[Feature::kFieldBoundary] = ScoreBoundary(truth, detections, field_mask, options, out.boundary_iou);
+  out.features[Feature::kBall] = ScoreBalls(truth, detections, options);
+  out.features[Feature::kFieldLines] = ScoreLines(truth, detections, marks_in_ego, options);
+  out.features[Feature::kCentreCircle] = ScoreCircle(truth, detections, options);
+  out.features[Feature::kGoalPosts] = ScorePosts(truth, detections, options);
+  out.features[Feature::kRobots] = ScoreRobots(truth, detections, options);
+  return out;
+}
+
+}  // namespace sv::vision

@@ -1,0 +1,94 @@
+#include "vision/synth/illumination.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sv::vision {
+
+Illumination DrawIllumination(Lighting lighting, Rng& rng, const Eigen::Vector2d& look_at, const FieldDimensions& field) {
+  // Every draw happens whatever the condition (see the header).
+  const double exposure_jitter = rng.Uniform(-0.08, 0.08);
+  const double key_azimuth = rng.Uniform(0, 2 * M_PI);
+  const double sun_azimuth = rng.Uniform(0, 2 * M_PI);
+  const double sun_elevation = rng.Uniform(0.45, 0.85);  // rad above the horizon
+  const double gradient_angle = rng.Uniform(0, 2 * M_PI);
+  const double gradient_strength = rng.Uniform(0.2, 0.28);  // 1/m: a factor of ~6-12 across the field
+  const double spot_dx = rng.Uniform(-0.8, 0.8), spot_dy = rng.Uniform(-0.8, 0.8);
+  const double spot_height = rng.Uniform(3.8, 5.0);
+  const double spot_tilt_x = rng.Uniform(-1.0, 1.0), spot_tilt_y = rng.Uniform(-1.0, 1.0);
+  const double warm = rng.Uniform(0.0, 1.0);
+
+  Illumination il;
+  il.lighting = lighting;
+  switch (lighting) {
+    case Lighting::kNormal:
+      il.exposure = static_cast<float>(1.0 + exposure_jitter);
+      il.ambient = 0.62f;
+      il.to_light = Eigen::Vector3f(static_cast<float>(0.25 * std::cos(key_azimuth)),
+                                    static_cast<float>(0.25 * std::sin(key_azimuth)), 1.0f).normalized();
+      il.directional = 0.42f;
+      il.noise_sigma = 1.8f;
+      il.noise_shot = 0.04f;
+      il.vignetting = 0.22f;
+      break;
+    case Lighting::kPoor:
+      // A dim hall: the same lamps at a third of the light, a warm cast, a noisy sensor.
+      il.exposure = static_cast<float>(0.3 + 0.5 * exposure_jitter);
+      il.white_balance = Eigen::Vector3f(static_cast<float>(1.08 + 0.1 * warm), 1.0f, static_cast<float>(0.8 - 0.1 * warm));
+      il.ambient = 0.62f;
+      il.to_light = Eigen::Vector3f(static_cast<float>(0.25 * std::cos(key_azimuth)),
+                                    static_cast<float>(0.25 * std::sin(key_azimuth)), 1.0f).normalized();
+      il.directional = 0.42f;
+      il.noise_sigma = 5.0f;
+      il.noise_shot = 0.35f;
+      il.black_level = 2.0f;
+      il.vignetting = 0.3f;
+      break;
+    case Lighting::kNatural: {
+      // Daylight from windows on one side: low sun with hard shadows, light falling off across the hall.
+      il.exposure = static_cast<float>(0.95 + exposure_jitter);
+      il.white_balance = Eigen::Vector3f(0.96f, 1.0f, 1.06f);
+      il.ambient = 0.32f;
+      const double ce = std::cos(sun_elevation);
+      il.to_light = Eigen::Vector3f(static_cast<float>(ce * std::cos(sun_azimuth)),
+                                    static_cast<float>(ce * std::sin(sun_azimuth)),
+                                    static_cast<float>(std::sin(sun_elevation))).normalized();
+      il.directional = 1.05f;
+      il.directional_shadows = true;
+      il.gradient = Eigen::Vector2f(static_cast<float>(gradient_strength * std::cos(gradient_angle)),
+                                    static_cast<float>(gradient_strength * std::sin(gradient_angle)));
+      il.gradient_min = 0.2f;
+      il.gradient_max = 2.4f;
+      il.noise_sigma = 2.2f;
+      il.noise_shot = 0.06f;
+      il.vignetting = 0.22f;
+      break;
+    }
+    case Lighting::kDark: {
+      // Lights off but one spot, aimed near where the robot looks.
+      il.exposure = static_cast<float>(1.0 + exposure_jitter);
+      il.ambient = 0.0f;
+      il.directional = 0.0f;
+      il.contact_shadow = 0.8f;
+      const double hx = field.length_m / 2 + field.border_strip_m, hy = field.width_m / 2 + field.border_strip_m;
+      const Eigen::Vector2d target(std::clamp(look_at.x() + spot_dx, -hx, hx), std::clamp(look_at.y() + spot_dy, -hy, hy));
+      il.spot = true;
+      il.spot_position = Eigen::Vector3f(static_cast<float>(target.x() + spot_tilt_x),
+                                         static_cast<float>(target.y() + spot_tilt_y), static_cast<float>(spot_height));
+      il.spot_axis = (Eigen::Vector3f(static_cast<float>(target.x()), static_cast<float>(target.y()), 0.0f) -
+                      il.spot_position).normalized();
+      il.spot_intensity = static_cast<float>(1.35 * spot_height * spot_height);
+      il.spot_cos_inner = static_cast<float>(std::cos(0.26));
+      il.spot_cos_outer = static_cast<float>(std::cos(0.46));
+      il.spot_shadows = true;
+      il.noise_sigma = 3.0f;
+      il.noise_shot = 0.12f;
+      il.black_level = 3.0f;
+      il.vignetting = 0.25f;
+      break;
+    }
+  }
+  return il;
+}
+
+}  // namespace sv::vision

@@ -1,0 +1,75 @@
+#pragma once
+// Renderer: draws a Scene on the field as the robot's camera sees it, through the real camera
+// model. One ray per pixel is cast through the camera's undistortion table (the ray of pixel (u, v)
+// is (x/z, y/z, 1) from UndistortionLut::RowData), so the lens distortion of the rendered image is
+// exactly the camera model's, and Projection::EgoToPixel lands on the rendered objects.
+//
+// What it draws:
+//  - the carpet (FieldRaster: grass, stripes, painted lines, sampled with each pixel's ground
+//    footprint so distant lines fade instead of flickering), the hall floor beyond it, walls and
+//    ceiling: analytic (a plane hit per pixel);
+//  - the scene's primitives (boxes, cylinders, spheres, see-through net panels), culled per image
+//    tile: each primitive's bounding box is projected onto the normalized plane once per frame and
+//    tested against each tile's normalized-plane bounds;
+//  - lighting (Illumination): ambient, a directional light and a spotlight with hard cast shadows on
+//    the ground, contact shadows, vignetting, the sRGB tone curve, lens softness, optional linear
+//    motion blur, sensor noise.
+// Pixels outside the lens' image circle (invalid in the table) are black with id kIdNone.
+//
+// Cost: ~20-40 ms per 640x480 frame on one core (bench/render_bench.cpp). Deterministic: the same
+// inputs give the same bytes (no threads, noise from Illumination::noise_seed).
+#include <string>
+
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include "vision/camera/camera.h"
+#include "vision/geometry/field_model.h"
+#include "vision/synth/field_raster.h"
+#include "vision/synth/illumination.h"
+#include "vision/synth/scene.h"
+
+namespace sv::vision {
+
+struct RenderOutput {
+  cv::Mat bgr;         // CV_8UC3, the frame
+  cv::Mat object_ids;  // CV_16U, the nearest opaque surface per pixel (scene.h ids; nets are see-through)
+  cv::Mat field_mask;  // CV_8U, 255 where the pixel's ray meets the carpet, objects on it ignored
+};
+
+struct RendererOptions {
+  int tile_px = 16;                  // culling tile side, px; [4, 128]
+  double lens_blur_sigma_px = 0.55;  // softness of lens and demosaicing (Gaussian sigma), px; [0, 3]
+  FieldRaster::Options field_raster;
+  bool Check(std::string* why = nullptr) const;
+};
+
+class Renderer {
+ public:
+  using Options = RendererOptions;
+
+  Renderer(Camera camera, const FieldDimensions& field, const Options& options = {});
+
+  const Camera& camera() const { return camera_; }
+  const FieldRaster& field_raster() const { return raster_; }
+  const FieldDimensions& field() const { return field_; }
+
+  // Renders the scene for a camera at field_from_camera (camera frame: x right, y down, z along the
+  // optical axis; kinematics.h). scene.field must equal the renderer's field.
+  RenderOutput Render(const Scene& scene, const Eigen::Isometry3d& field_from_camera,
+                      const Illumination& illumination) const;
+
+ private:
+  struct TileBounds {
+    float x0, y0, x1, y1;  // normalized-plane bounds of the tile's valid pixel rays
+    bool any = false;
+  };
+  Camera camera_;
+  FieldDimensions field_;
+  Options options_;
+  FieldRaster raster_;
+  int tiles_x_ = 0, tiles_y_ = 0;
+  std::vector<TileBounds> tiles_;
+};
+
+}  // namespace sv::vision
