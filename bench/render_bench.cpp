@@ -2,10 +2,10 @@
 // condition, alone and with what `synth` adds per frame (ground truth, PNG encoding of the frame and
 // the field mask). The scenes are the first 8 segments of seed 1, cycled. Run with
 // --benchmark_repetitions=N and read the medians (the budget: <= 50 ms per frame).
-#include <vector>
-
 #include <benchmark/benchmark.h>
+
 #include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 #include "vision/camera/camera.h"
 #include "vision/geometry/projection.h"
@@ -63,6 +63,22 @@ void BM_RenderFrameTruthAndPng(benchmark::State& state) {
   state.SetLabel(ToString(LightingArg(state)));
 }
 BENCHMARK(BM_RenderFrameTruthAndPng)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+// The ground truth alone (id-buffer lookups and projections), on pre-rendered frames.
+void BM_GroundTruth(benchmark::State& state) {
+  Fixture f(Lighting::kNormal);
+  std::vector<RenderOutput> renders;
+  for (const SynthFrameSpec& s : f.frames)
+    renders.push_back(f.renderer.Render(*s.scene, s.field_from_camera, s.illumination));
+  size_t i = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % f.frames.size();
+    const SynthFrameSpec& s = f.frames[k];
+    FrameTruth truth = BuildFrameTruth(*s.scene, Projection(f.camera, s.ego_from_camera), s.robot_pose, renders[k]);
+    benchmark::DoNotOptimize(truth.lines.data());
+  }
+}
+BENCHMARK(BM_GroundTruth)->Unit(benchmark::kMillisecond);
 
 void BM_RendererSetup(benchmark::State& state) {
   const Camera camera(DefaultWideAngleCamera());

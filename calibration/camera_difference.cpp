@@ -1,13 +1,21 @@
 #include "calibration/camera_difference.h"
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "vision/core/error.h"
 
 namespace sv::calibration {
 
-CameraDifference CompareCameras(const vision::CameraModel& reference, const vision::CameraModel& other, int step_px) {
+std::vector<cv::Point2f> ConvexRegion(const std::vector<cv::Point2f>& points) {
+  std::vector<cv::Point2f> hull;
+  if (points.size() >= 3) cv::convexHull(points, hull);
+  return hull;
+}
+
+CameraDifference CompareCameras(const vision::CameraModel& reference, const vision::CameraModel& other, int step_px,
+                                const std::vector<cv::Point2f>& region) {
   SV_REQUIRE(step_px >= 1, "step_px must be >= 1");
   SV_REQUIRE(reference.image_size() == other.image_size(), "cameras of different image sizes");
   auto axis = [&](int n) {
@@ -21,6 +29,9 @@ CameraDifference CompareCameras(const vision::CameraModel& reference, const visi
   for (const int v : axis(reference.height()))
     for (const int u : axis(reference.width())) {
       const Eigen::Vector2d pixel(u, v);
+      if (!region.empty() &&
+          cv::pointPolygonTest(region, cv::Point2f(static_cast<float>(u), static_cast<float>(v)), false) < 0)
+        continue;
       const vision::UndistortResult n = reference.Undistort(pixel);
       if (!n.ok() || !other.IsInvertible(n.normalized)) {
         ++d.skipped;

@@ -3,9 +3,13 @@
 namespace sv::calibration {
 
 bool ChessboardSpec::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (inner_corners.width < 2 || inner_corners.height < 2) return fail("board: needs at least 2x2 inner corners");
-  if (inner_corners.width > 100 || inner_corners.height > 100) return fail("board: more than 100 inner corners per side");
+  if (inner_corners.width > 100 || inner_corners.height > 100)
+    return fail("board: more than 100 inner corners per side");
   if (!(square_size_m > 0.0 && square_size_m <= 1.0)) return fail("square_size_m: must be in (0, 1] m");
   return true;
 }

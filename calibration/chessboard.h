@@ -6,10 +6,9 @@
 // who sees x right and y down). Inner corner (column c, row r) sits at (c s, r s, 0); the painted
 // squares span x in [-s, cols s] and y in [-s, rows s], with the square at the origin's upper left
 // black. This is the order OpenCV's detectors return corners in (row by row, columns fastest).
+#include <opencv2/core/types.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core/types.hpp>
 
 namespace sv::calibration {
 

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <system_error>
-
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <system_error>
 
 #include "vision/core/error.h"
 
@@ -20,7 +19,7 @@ double MinCornerSpacing(const std::vector<cv::Point2f>& c, cv::Size grid) {
   double best = 1e30;
   for (int r = 0; r < grid.height; ++r)
     for (int k = 0; k < grid.width; ++k) {
-      const size_t i = static_cast<size_t>(r * grid.width + k);
+      const size_t i = static_cast<size_t>(r) * static_cast<size_t>(grid.width) + static_cast<size_t>(k);
       if (k + 1 < grid.width) best = std::min(best, static_cast<double>(cv::norm(c[i] - c[i + 1])));
       if (r + 1 < grid.height)
         best = std::min(best, static_cast<double>(cv::norm(c[i] - c[i + static_cast<size_t>(grid.width)])));
@@ -32,16 +31,23 @@ double MinCornerSpacing(const std::vector<cv::Point2f>& c, cv::Size grid) {
 
 const char* ToString(ViewStatus status) {
   switch (status) {
-    case ViewStatus::kFound: return "found";
-    case ViewStatus::kUnreadable: return "unreadable";
-    case ViewStatus::kWrongSize: return "wrong size";
-    case ViewStatus::kNoBoard: return "no board";
+    case ViewStatus::kFound:
+      return "found";
+    case ViewStatus::kUnreadable:
+      return "unreadable";
+    case ViewStatus::kWrongSize:
+      return "wrong size";
+    case ViewStatus::kNoBoard:
+      return "no board";
   }
   return "?";
 }
 
 bool DetectionOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (!sector_based && !classic_fallback) return fail("sector_based/classic_fallback: enable at least one detector");
   if (max_subpix_half_window_px < 1 || max_subpix_half_window_px > 30)
     return fail("max_subpix_half_window_px: must be in [1, 30]");
@@ -67,8 +73,10 @@ ViewDetection DetectChessboard(const cv::Mat& image, const std::string& name, co
     return d;
   }
   cv::Mat grey;
-  if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  else grey = image;
+  if (image.channels() == 3)
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  else
+    grey = image;
 
   std::vector<cv::Point2f> corners;
   auto refine = [&] {
@@ -78,7 +86,8 @@ ViewDetection DetectChessboard(const cv::Mat& image, const std::string& name, co
     cv::cornerSubPix(grey, corners, cv::Size(half, half), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 50, 1e-3));
   };
-  if (options.sector_based && cv::findChessboardCornersSB(grey, board.inner_corners, corners, cv::CALIB_CB_NORMALIZE_IMAGE) &&
+  if (options.sector_based &&
+      cv::findChessboardCornersSB(grey, board.inner_corners, corners, cv::CALIB_CB_NORMALIZE_IMAGE) &&
       static_cast<int>(corners.size()) == board.corner_count()) {
     refine();
     d.status = ViewStatus::kFound;
@@ -88,8 +97,9 @@ ViewDetection DetectChessboard(const cv::Mat& image, const std::string& name, co
   }
   corners.clear();
   if (options.classic_fallback &&
-      cv::findChessboardCorners(grey, board.inner_corners, corners,
-                                cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK) &&
+      cv::findChessboardCorners(
+          grey, board.inner_corners, corners,
+          cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK) &&
       static_cast<int>(corners.size()) == board.corner_count()) {
     refine();
     d.status = ViewStatus::kFound;

@@ -4,19 +4,18 @@
 // cv::findChessboardCornersSB (the sector-based detector of Duda and Frese 2018) is tried first:
 // it finds boards under the strong distortion of a wide-angle lens where the classic detector
 // fails (and the classic one can take seconds to give up). Its corners are then refined with
-// cv::cornerSubPix: on boards rendered through the project's 150 deg lens that halves the corner
-// error (RMS 0.18 -> 0.08 px, worst 0.69 -> 0.27 px), and SB's own CALIB_CB_ACCURACY is both less
-// accurate and four times slower. Where SB finds nothing, cv::findChessboardCorners (fast check
-// on) + cv::cornerSubPix is tried. The refinement window is sized to the detected corner spacing
-// (a window wider than the squares near a wide-angle image's edge would pull corners onto the
-// neighbouring squares).
-// Not finding a board is a data outcome (ViewStatus), never an exception.
+// cv::cornerSubPix: on boards rendered through the project's 150 deg lens (4x4 supersampling,
+// 0.5 px blur) that halves the corner error (RMS 0.18 -> 0.08 px, worst 0.69 -> 0.27 px), and
+// SB's own CALIB_CB_ACCURACY is both less accurate and four times slower. Where SB finds nothing,
+// cv::findChessboardCorners (fast check on) + cv::cornerSubPix is tried. The refinement window is
+// sized to the detected corner spacing (a window wider than the squares near a wide-angle image's
+// edge would pull corners onto the neighbouring squares). Not finding a board is a data outcome
+// (ViewStatus), never an exception.
 #include <filesystem>
+#include <opencv2/core/mat.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core/mat.hpp>
 
 #include "calibration/chessboard.h"
 
@@ -32,14 +31,14 @@ const char* ToString(ViewStatus status);
 
 // One view with its detected corners: the input of intrinsic calibration and of coverage.
 struct ChessboardView {
-  std::string name;                 // file name or "frame N": how the view is reported to the user
-  cv::Size image_size;              // px
-  std::vector<cv::Point2f> corners; // inner corners in detection order (chessboard.h), distorted px
+  std::string name;                  // file name or "frame N": how the view is reported to the user
+  cv::Size image_size;               // px
+  std::vector<cv::Point2f> corners;  // inner corners in detection order (chessboard.h), distorted px
 };
 
 struct DetectionOptions {
-  bool sector_based = true;      // try cv::findChessboardCornersSB first
-  bool classic_fallback = true;  // then cv::findChessboardCorners + cv::cornerSubPix
+  bool sector_based = true;           // try cv::findChessboardCornersSB first
+  bool classic_fallback = true;       // then cv::findChessboardCorners + cv::cornerSubPix
   int max_subpix_half_window_px = 5;  // cornerSubPix half window cap, px; [1, 30]
   bool Check(std::string* why = nullptr) const;
 };

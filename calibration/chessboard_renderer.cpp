@@ -1,16 +1,19 @@
 #include "calibration/chessboard_renderer.h"
 
 #include <cmath>
-#include <random>
-
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "vision/core/error.h"
 
 namespace sv::calibration {
 
 bool ChessboardRenderOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (supersampling < 1 || supersampling > 8) return fail("supersampling: must be in [1, 8]");
   if (!(black >= 0 && black <= 255)) return fail("black: must be in [0, 255]");
   if (!(white >= 0 && white <= 255 && white > black)) return fail("white: must be in [0, 255] and above black");
@@ -41,34 +44,36 @@ cv::Mat ChessboardRenderer::Render(const Eigen::Isometry3d& camera_from_board, u
   const double inv_samples = 1.0 / (n * n);
 
   cv::Mat grey(camera_.height(), camera_.width(), CV_32F);
-  for (int v = 0; v < camera_.height(); ++v) {
-    float* row = grey.ptr<float>(v);
-    for (int u = 0; u < camera_.width(); ++u) {
-      double sum = 0.0;
-      for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-          const Eigen::Vector2d pixel(u + (i + 0.5) / n - 0.5, v + (j + 0.5) / n - 0.5);
-          Eigen::Vector2d nrm;
-          double value = options_.background;
-          if (lut_.Undistort(pixel, nrm)) {
-            const Eigen::Vector3d d = r * Eigen::Vector3d(nrm.x(), nrm.y(), 1.0);
-            const double lambda = d.z() != 0.0 ? -o.z() / d.z() : -1.0;
-            if (lambda > 0.0) {
-              const double x = o.x() + lambda * d.x(), y = o.y() + lambda * d.y();
-              if (x >= x_min && x < x_max && y >= y_min && y < y_max) {
-                value = options_.white;
-                if (x >= -s && y >= -s && x < (board_.inner_corners.width) * s && y < (board_.inner_corners.height) * s) {
-                  const long cx = static_cast<long>(std::floor(x / s)), cy = static_cast<long>(std::floor(y / s));
-                  if (((cx + cy) & 1L) == 0) value = options_.black;
+  cv::parallel_for_(cv::Range(0, camera_.height()), [&](const cv::Range& rows) {
+    for (int v = rows.start; v < rows.end; ++v) {
+      float* row = grey.ptr<float>(v);
+      for (int u = 0; u < camera_.width(); ++u) {
+        double sum = 0.0;
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < n; ++i) {
+            const Eigen::Vector2d pixel(u + (i + 0.5) / n - 0.5, v + (j + 0.5) / n - 0.5);
+            Eigen::Vector2d nrm;
+            double value = options_.background;
+            if (lut_.Undistort(pixel, nrm)) {
+              const Eigen::Vector3d d = r * Eigen::Vector3d(nrm.x(), nrm.y(), 1.0);
+              const double lambda = d.z() != 0.0 ? -o.z() / d.z() : -1.0;
+              if (lambda > 0.0) {
+                const double x = o.x() + lambda * d.x(), y = o.y() + lambda * d.y();
+                if (x >= x_min && x < x_max && y >= y_min && y < y_max) {
+                  value = options_.white;
+                  if (x >= -s && y >= -s && x < board_.inner_corners.width * s && y < board_.inner_corners.height * s) {
+                    const long cx = static_cast<long>(std::floor(x / s)), cy = static_cast<long>(std::floor(y / s));
+                    if (((cx + cy) & 1L) == 0) value = options_.black;
+                  }
                 }
               }
             }
+            sum += value;
           }
-          sum += value;
-        }
-      row[u] = static_cast<float>(sum * inv_samples);
+        row[u] = static_cast<float>(sum * inv_samples);
+      }
     }
-  }
+  });
   if (options_.blur_sigma_px > 0.0) cv::GaussianBlur(grey, grey, cv::Size(0, 0), options_.blur_sigma_px);
   if (options_.noise_sigma > 0.0) {
     std::mt19937 rng(seed);
@@ -99,7 +104,8 @@ bool ChessboardRenderer::FullyVisible(const Eigen::Isometry3d& camera_from_board
   // The squares' outline grown by up to half a square of the white border: the detectors need
   // that quiet zone around the outer squares.
   const double q = std::min(options_.border_squares, 0.5) * s;
-  const double x0 = -s - q, y0 = -s - q, x1 = board_.inner_corners.width * s + q, y1 = board_.inner_corners.height * s + q;
+  const double x0 = -s - q, y0 = -s - q, x1 = board_.inner_corners.width * s + q,
+               y1 = board_.inner_corners.height * s + q;
   // the outline of the squares, sampled (its image is curved)
   for (int k = 0; k <= 20; ++k) {
     const double f = k / 20.0;
@@ -126,23 +132,22 @@ std::vector<Eigen::Isometry3d> PlanCalibrationPoses(const ChessboardRenderer& re
   const ChessboardSpec& board = renderer.board();
   const double s = board.square_size_m;
   const Eigen::Vector2d half_extent((board.inner_corners.width - 1) * s / 2, (board.inner_corners.height - 1) * s / 2);
-  const double board_extent = (std::max(board.inner_corners.width, board.inner_corners.height) + 1) * s;
   // Aim points in image fractions: the image centre, the four corners, points along the four
   // edges, then four interior points; the poses cycle through them. The board point put on the
   // aim moves with it from the board centre (aim at the image centre) to a corner of the board
   // (aim at an image corner), so the board reaches into the image's corners and edges, where the
   // lens model is least constrained, as a careful user holds it there.
-  const std::vector<Eigen::Vector2d> aims{
-      {0.5, 0.5}, {0, 0},     {1, 1},     {1, 0},     {0, 1},     {0.5, 0},   {0.5, 1},    {0, 0.5},  {1, 0.5},
-      {0.25, 0},  {0.75, 1},  {0, 0.75},  {1, 0.25},  {0.75, 0},  {0.25, 1},  {0, 0.25},   {1, 0.75}, {0.3, 0.3},
-      {0.7, 0.7}, {0.7, 0.3}, {0.3, 0.7}};
+  const std::vector<Eigen::Vector2d> aims{{0.5, 0.5}, {0, 0},     {1, 1},    {1, 0},    {0, 1},    {0.5, 0},
+                                          {0.5, 1},   {0, 0.5},   {1, 0.5},  {0.25, 0}, {0.75, 1}, {0, 0.75},
+                                          {1, 0.25},  {0.75, 0},  {0.25, 1}, {0, 0.25}, {1, 0.75}, {0.3, 0.3},
+                                          {0.7, 0.7}, {0.7, 0.3}, {0.3, 0.7}};
   const double inset = margin_px + 1.0;
   const double renderer_border_squares = renderer.options().border_squares;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   std::vector<Eigen::Isometry3d> poses;
   for (int k = 0; static_cast<int>(poses.size()) < count && k < 50 * count; ++k) {
-    const Eigen::Vector2d aim = aims[static_cast<size_t>(poses.size()) % aims.size()];
+    const Eigen::Vector2d& aim = aims[static_cast<size_t>(poses.size()) % aims.size()];
     const Eigen::Vector2d corner_pixel(inset + aim.x() * (cam.width() - 1 - 2 * inset) + 4.0 * uniform(rng),
                                        inset + aim.y() * (cam.height() - 1 - 2 * inset) + 4.0 * uniform(rng));
     const Eigen::Vector2d centre_pixel(cam.cx(), cam.cy());
@@ -155,7 +160,8 @@ std::vector<Eigen::Isometry3d> PlanCalibrationPoses(const ChessboardRenderer& re
     if (!n.ok()) continue;
     const Eigen::Vector3d aim_ray = Eigen::Vector3d(n.normalized.x(), n.normalized.y(), 1.0).normalized();
     // Face the camera (board z along the ray), roll about the ray, then tilt about the board axes.
-    const Eigen::Matrix3d facing = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), aim_ray).toRotationMatrix();
+    const Eigen::Matrix3d facing =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), aim_ray).toRotationMatrix();
     // (less on the image border: a rolled or tilted board's far corner would stick out).
     const bool on_border = aim.x() == 0.0 || aim.x() == 1.0 || aim.y() == 0.0 || aim.y() == 1.0;
     const double tilt = on_border ? 0.4 * max_tilt_rad : max_tilt_rad, roll = on_border ? 0.05 : 0.3;

@@ -8,13 +8,12 @@
 // plane, and coloured by the square it hits. The box average of the samples is the anti-aliased
 // pixel; optional Gaussian blur and noise follow. So the image is what the lens model predicts, and
 // ProjectCorners() (the forward model) gives where the corners truly are.
+#include <Eigen/Geometry>
 #include <cstdint>
+#include <opencv2/core/mat.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
-#include <opencv2/core/mat.hpp>
 
 #include "calibration/chessboard.h"
 #include "vision/camera/camera_model.h"
@@ -23,13 +22,13 @@
 namespace sv::calibration {
 
 struct ChessboardRenderOptions {
-  int supersampling = 4;         // sub-samples per pixel side (box-filter anti-aliasing); [1, 8]
-  double black = 35.0;           // grey level of the black squares; [0, 255]
-  double white = 220.0;          // grey level of the white squares and the border; [0, 255], > black
-  double background = 120.0;     // grey level where a ray misses the board; [0, 255]
-  double border_squares = 1.0;   // white border around the squares, in squares; [0, 10]
-  double blur_sigma_px = 0.5;    // Gaussian optical blur after sampling, px; 0 = none; [0, 5]
-  double noise_sigma = 1.0;      // additive Gaussian noise, grey levels; 0 = none; [0, 50]
+  int supersampling = 6;        // sub-samples per pixel side (box-filter anti-aliasing); [1, 8]
+  double black = 35.0;          // grey level of the black squares; [0, 255]
+  double white = 220.0;         // grey level of the white squares and the border; [0, 255], > black
+  double background = 120.0;    // grey level where a ray misses the board; [0, 255]
+  double border_squares = 1.0;  // white border around the squares, in squares; [0, 10]
+  double blur_sigma_px = 0.8;   // Gaussian optical blur after sampling, px; 0 = none; [0, 5]
+  double noise_sigma = 1.0;     // additive Gaussian noise, grey levels; 0 = none; [0, 50]
   bool Check(std::string* why = nullptr) const;
 };
 
@@ -63,12 +62,15 @@ class ChessboardRenderer {
   vision::UndistortionLut lut_;
 };
 
-// `count` board poses (camera_from_board) that together cover the image, the corners included, as
-// a careful user would take them: the board centre is aimed at the cells of a grid over the image
-// (cycling through them, centre first), faced towards the camera and tilted by up to
-// max_tilt_rad about both board axes, at a distance where it fills a good part of the view; each
-// pose is moved back until the whole board is visible margin_px inside the image. Deterministic
-// for a seed.
+// `count` board poses (camera_from_board) that together cover the image, its corners and edges
+// included, as a careful user takes them: the poses cycle through 21 aim points (the image
+// centre, the 4 corners, 12 points along the edges, 4 inside). The board is faced towards the
+// camera, rolled and tilted (up to max_tilt_rad about both board axes; less on the image border,
+// where a tilted board's far corner would stick out), and placed with the matching board corner
+// or edge on the aim point at the distance where its squares are ~18 px (border) or ~31 px
+// (inside) there; it backs off, then slides towards the image centre, until the whole board with
+// its quiet zone is visible margin_px inside the image (FullyVisible). Fewer than `count` poses
+// only if no placement fits. Deterministic for a seed.
 std::vector<Eigen::Isometry3d> PlanCalibrationPoses(const ChessboardRenderer& renderer, int count, uint32_t seed = 1,
                                                     double max_tilt_rad = 0.6, double margin_px = 4.0);
 

@@ -63,15 +63,22 @@ std::optional<Eigen::Isometry3d> Transform(const Json& j, const std::string& whe
   bool shape_ok = j.is_array();
   if (shape_ok && j.as_array().size() == 16) {
     for (const Json& x : j.as_array()) {
-      if (!x.is_number()) shape_ok = false;
-      else v.push_back(x.as_number());
+      if (!x.is_number())
+        shape_ok = false;
+      else
+        v.push_back(x.as_number());
     }
   } else if (shape_ok && j.as_array().size() == 4) {
     for (const Json& row : j.as_array()) {
-      if (!row.is_array() || row.as_array().size() != 4) { shape_ok = false; break; }
+      if (!row.is_array() || row.as_array().size() != 4) {
+        shape_ok = false;
+        break;
+      }
       for (const Json& x : row.as_array()) {
-        if (!x.is_number()) shape_ok = false;
-        else v.push_back(x.as_number());
+        if (!x.is_number())
+          shape_ok = false;
+        else
+          v.push_back(x.as_number());
       }
     }
   } else {
@@ -83,7 +90,7 @@ std::optional<Eigen::Isometry3d> Transform(const Json& j, const std::string& whe
   }
   Eigen::Matrix4d m;
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = v[static_cast<size_t>(4 * r + c)];
+    for (int c = 0; c < 4; ++c) m(r, c) = v[4 * static_cast<size_t>(r) + static_cast<size_t>(c)];
   if (!m.allFinite()) {
     p.Fail(where, "contains a value that is not a finite number");
     return std::nullopt;
@@ -132,12 +139,16 @@ vision::Result<CorrespondenceSet> ParseCorrespondences(const std::string& text, 
   if (const Json* v = root.Find("version"); v && !(v->is_number() && v->as_number() == 1.0))
     p.Fail("version", "only version 1 is known");
   CorrespondenceSet set;
-  if (const Json* c = root.Find("camera"); !c) p.Fail("camera", "missing (required)");
-  else if (auto s = Text(c, "camera", p)) set.camera = *s;
+  if (const Json* c = root.Find("camera"); !c)
+    p.Fail("camera", "missing (required)");
+  else if (auto s = Text(c, "camera", p))
+    set.camera = *s;
   if (auto s = Text(root.Find("robot"), "robot", p)) set.robot = std::filesystem::path(*s);
   const Json* samples = root.Find("samples");
-  if (!samples) p.Fail("samples", "missing (required)");
-  else if (!samples->is_array()) p.Fail("samples", "expected an array of samples");
+  if (!samples)
+    p.Fail("samples", "missing (required)");
+  else if (!samples->is_array())
+    p.Fail("samples", "expected an array of samples");
   if (!p.ok()) return Error{p.message()};
 
   const Json::Array& list = samples->as_array();
@@ -151,8 +162,10 @@ vision::Result<CorrespondenceSet> ParseCorrespondences(const std::string& text, 
     CheckKeys(s, {"name", "T_ego_torso", "head_yaw", "head_pitch", "T_torso_camera", "pixel", "field"}, where, p);
     CorrespondenceSample out;
     if (auto n = Text(s.Find("name"), where + ".name", p)) out.name = *n;
-    if (const Json* t = s.Find("T_ego_torso"); !t) p.Fail(where + ".T_ego_torso", "missing (required)");
-    else if (auto m = Transform(*t, where + ".T_ego_torso", p)) out.ego_from_torso = *m;
+    if (const Json* t = s.Find("T_ego_torso"); !t)
+      p.Fail(where + ".T_ego_torso", "missing (required)");
+    else if (auto m = Transform(*t, where + ".T_ego_torso", p))
+      out.ego_from_torso = *m;
     const Json* yaw = s.Find("head_yaw");
     const Json* pitch = s.Find("head_pitch");
     const Json* tc = s.Find("T_torso_camera");
@@ -166,9 +179,12 @@ vision::Result<CorrespondenceSet> ParseCorrespondences(const std::string& text, 
       if (p.ok() && std::abs(*out.head_yaw_rad) > M_PI) p.Fail(where + ".head_yaw", "must be in [-pi, pi] rad");
       if (p.ok() && std::abs(*out.head_pitch_rad) > M_PI) p.Fail(where + ".head_pitch", "must be in [-pi, pi] rad");
     } else {
-      if (yaw) p.Fail(where + ".head_pitch", "missing (head_yaw needs head_pitch)");
-      else if (pitch) p.Fail(where + ".head_yaw", "missing (head_pitch needs head_yaw)");
-      else p.Fail(where, "no camera kinematics: give head_yaw and head_pitch, or T_torso_camera");
+      if (yaw)
+        p.Fail(where + ".head_pitch", "missing (head_yaw needs head_pitch)");
+      else if (pitch)
+        p.Fail(where + ".head_yaw", "missing (head_pitch needs head_yaw)");
+      else
+        p.Fail(where, "no camera kinematics: give head_yaw and head_pitch, or T_torso_camera");
     }
     if (auto v = Vector2(s.Find("pixel"), where + ".pixel", "[u, v]", p)) out.pixel = *v;
     if (auto v = Vector2(s.Find("field"), where + ".field", "[x, y]", p)) out.field_in_ego = *v;
@@ -185,13 +201,13 @@ vision::Result<CorrespondenceSet> ReadCorrespondenceFile(const std::filesystem::
 }
 
 std::string FormatCorrespondences(const CorrespondenceSet& set) {
-  Json root = Json::MakeObject();
-  root.Set("format", kFormat);
-  root.Set("version", 1);
-  root.Set("camera", set.camera.string());
-  if (set.robot) root.Set("robot", set.robot->string());
-  Json samples = Json::MakeArray();
-  for (const CorrespondenceSample& s : set.samples) {
+  // One sample per line: readable, and diffs show which clicks changed.
+  std::string text = "{\"format\": " + Json(kFormat).Dump() +
+                     ", \"version\": 1,\n \"camera\": " + Json(set.camera.string()).Dump() + ",\n";
+  if (set.robot) text += " \"robot\": " + Json(set.robot->string()).Dump() + ",\n";
+  text += " \"samples\": [";
+  for (size_t i = 0; i < set.samples.size(); ++i) {
+    const CorrespondenceSample& s = set.samples[i];
     Json j = Json::MakeObject();
     if (!s.name.empty()) j.Set("name", s.name);
     j.Set("T_ego_torso", TransformJson(s.ego_from_torso));
@@ -203,10 +219,10 @@ std::string FormatCorrespondences(const CorrespondenceSet& set) {
     }
     j.Set("pixel", Json(Json::Array{s.pixel.x(), s.pixel.y()}));
     j.Set("field", Json(Json::Array{s.field_in_ego.x(), s.field_in_ego.y()}));
-    samples.Push(std::move(j));
+    text += (i ? ",\n  " : "\n  ") + j.Dump();
   }
-  root.Set("samples", std::move(samples));
-  return root.Dump(1) + "\n";
+  text += set.samples.empty() ? "]}\n" : "\n ]}\n";
+  return text;
 }
 
 vision::Status WriteCorrespondenceFile(const std::filesystem::path& path, const CorrespondenceSet& set) {
@@ -221,9 +237,9 @@ std::vector<KinematicSample> ToKinematicSamples(const std::vector<Correspondence
     KinematicSample k;
     k.name = s.name.empty() ? "sample " + std::to_string(i) : s.name;
     k.ego_from_torso = s.ego_from_torso;
-    k.torso_from_camera = s.torso_from_camera
-                              ? *s.torso_from_camera
-                              : vision::TorsoFromCamera(robot, s.head_yaw_rad.value_or(0.0), s.head_pitch_rad.value_or(0.0));
+    k.torso_from_camera = s.torso_from_camera ? *s.torso_from_camera
+                                              : vision::TorsoFromCamera(robot, s.head_yaw_rad.value_or(0.0),
+                                                                        s.head_pitch_rad.value_or(0.0));
     k.pixel = s.pixel;
     k.ground_in_ego = s.field_in_ego;
     out.push_back(std::move(k));

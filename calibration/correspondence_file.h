@@ -20,12 +20,11 @@
 //       "pixel": [u, v],                 distorted image, px
 //       "field": [x, y]},                ego frame on the ground, m
 //      ...]}
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "calibration/kinematic_sample.h"
 #include "vision/camera/camera_model.h"
@@ -35,12 +34,12 @@
 namespace sv::calibration {
 
 struct CorrespondenceSample {
-  std::string name;                                   // optional ("" -> "sample N" when reported)
+  std::string name;  // optional ("" -> "sample N" when reported)
   Eigen::Isometry3d ego_from_torso = Eigen::Isometry3d::Identity();
   std::optional<double> head_yaw_rad, head_pitch_rad;  // both, or else torso_from_camera
   std::optional<Eigen::Isometry3d> torso_from_camera;
-  Eigen::Vector2d pixel{0, 0};                        // px, distorted
-  Eigen::Vector2d field_in_ego{0, 0};                 // m, ego frame, on the ground
+  Eigen::Vector2d pixel{0, 0};         // px, distorted
+  Eigen::Vector2d field_in_ego{0, 0};  // m, ego frame, on the ground
 };
 
 struct CorrespondenceSet {

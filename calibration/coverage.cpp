@@ -8,7 +8,10 @@
 namespace sv::calibration {
 
 bool CoverageOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (grid_columns < 1 || grid_columns > 64) return fail("grid_columns: must be in [1, 64]");
   if (grid_rows < 1 || grid_rows > 64) return fail("grid_rows: must be in [1, 64]");
   return true;
@@ -58,7 +61,7 @@ Coverage ComputeCoverage(const std::vector<ChessboardView>& views, const Chessbo
   Coverage cov;
   cov.grid_columns = options.grid_columns;
   cov.grid_rows = options.grid_rows;
-  cov.corners_per_cell.assign(static_cast<size_t>(cov.grid_columns * cov.grid_rows), 0);
+  cov.corners_per_cell.assign(static_cast<size_t>(cov.grid_columns) * static_cast<size_t>(cov.grid_rows), 0);
   if (views.empty()) return cov;
   const cv::Size size = views.front().image_size;
   ViewPoseMeasure lo{1e9, 1e9, 0.0, 0.0}, hi{-1e9, -1e9, -1e9, -1e9};
@@ -75,10 +78,11 @@ Coverage ComputeCoverage(const std::vector<ChessboardView>& views, const Chessbo
     for (const cv::Point2f& k : v.corners) {
       const int c = std::clamp(static_cast<int>((k.x + 0.5) * cov.grid_columns / size.width), 0, cov.grid_columns - 1);
       const int r = std::clamp(static_cast<int>((k.y + 0.5) * cov.grid_rows / size.height), 0, cov.grid_rows - 1);
-      ++cov.corners_per_cell[static_cast<size_t>(r * cov.grid_columns + c)];
+      ++cov.corners_per_cell[static_cast<size_t>(r) * static_cast<size_t>(cov.grid_columns) + static_cast<size_t>(c)];
     }
   }
-  const auto covered = std::count_if(cov.corners_per_cell.begin(), cov.corners_per_cell.end(), [](int n) { return n > 0; });
+  const auto covered =
+      std::count_if(cov.corners_per_cell.begin(), cov.corners_per_cell.end(), [](int n) { return n > 0; });
   cov.covered_fraction = static_cast<double>(covered) / static_cast<double>(cov.corners_per_cell.size());
   cov.x_progress = std::min(1.0, (hi.x - lo.x) / 0.7);
   cov.y_progress = std::min(1.0, (hi.y - lo.y) / 0.7);

@@ -11,10 +11,9 @@
 //    (how far the board's top-right angle is from 90 deg, 0..1); each bar's progress is the range
 //    the views span over the range ROS asks for (X 0.7, Y 0.7, size 0.4, skew 0.5; size and skew
 //    count from 0), capped at 1.
+#include <opencv2/core/types.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core/types.hpp>
 
 #include "calibration/chessboard.h"
 #include "calibration/chessboard_detector.h"
@@ -41,7 +40,7 @@ struct Coverage {
   double x_progress = 0.0, y_progress = 0.0, size_progress = 0.0, skew_progress = 0.0;
 
   int corners_in(int column, int row) const {
-    return corners_per_cell[static_cast<size_t>(row * grid_columns + column)];
+    return corners_per_cell[static_cast<size_t>(row) * static_cast<size_t>(grid_columns) + static_cast<size_t>(column)];
   }
   // The cells no corner fell in, as (column, row), row-major.
   std::vector<cv::Point> EmptyCells() const;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-
 #include <opencv2/calib3d.hpp>
 
 #include "vision/core/error.h"
@@ -10,8 +9,7 @@
 namespace sv::calibration {
 namespace {
 
-constexpr const char* kParameterNames[] = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2",
-                                           "k3", "k4", "k5", "k6"};
+constexpr const char* kParameterNames[] = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
 
 std::string SizeText(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
@@ -33,13 +31,111 @@ double RmsOf(const std::vector<cv::Point2f>& measured, const std::vector<cv::Poi
   return std::sqrt(sum / static_cast<double>(measured.size()));
 }
 
+struct Fit {
+  vision::CameraParameters params;
+  std::vector<double> std_devs;  // OpenCV order: fx fy cx cy k1 k2 p1 p2 k3 k4 k5 k6 ...; empty for fisheye
+  std::vector<double> per_view;  // RMS per view, px
+  std::vector<std::string> notes;
+};
+
+// True when the model can undistort every pixel of the image border (and so, the radial map being
+// monotone, the whole image).
+bool CoversImage(const vision::CameraParameters& p) {
+  if (!vision::ValidateCameraParameters(p).empty()) return false;
+  const vision::CameraModel camera(p);
+  const int w = p.image_size.width, h = p.image_size.height;
+  for (int u = 0; u < w; u += 4)
+    if (!camera.Undistort(Eigen::Vector2d(u, 0)).ok() || !camera.Undistort(Eigen::Vector2d(u, h - 1)).ok())
+      return false;
+  for (int v = 0; v < h; v += 4)
+    if (!camera.Undistort(Eigen::Vector2d(0, v)).ok() || !camera.Undistort(Eigen::Vector2d(w - 1, v)).ok())
+      return false;
+  return camera.Undistort(Eigen::Vector2d(w - 1, h - 1)).ok();
+}
+
+Fit FitPinhole(const std::vector<std::vector<cv::Point3f>>& object_points,
+               const std::vector<std::vector<cv::Point2f>>& image_points, cv::Size size,
+               const IntrinsicOptions& options, const cv::TermCriteria& criteria, int extra_flags) {
+  int flags = extra_flags;
+  if (options.model == IntrinsicModel::kRational) flags |= cv::CALIB_RATIONAL_MODEL;
+  cv::Mat k = cv::Mat::eye(3, 3, CV_64F);
+  if (options.fix_aspect_ratio) {
+    flags |= cv::CALIB_FIX_ASPECT_RATIO;
+    k.at<double>(0, 0) = options.aspect_ratio;  // OpenCV keeps fx/fy of the input matrix
+  }
+  cv::Mat d, sd_intrinsics, sd_extrinsics, errors;
+  std::vector<cv::Mat> rvecs, tvecs;
+  cv::calibrateCamera(object_points, image_points, size, k, d, rvecs, tvecs, sd_intrinsics, sd_extrinsics, errors,
+                      flags, criteria);
+  Fit fit;
+  vision::CameraParameters& p = fit.params;
+  p.image_size = size;
+  p.fx = k.at<double>(0, 0);
+  p.fy = k.at<double>(1, 1);
+  p.cx = k.at<double>(0, 2);
+  p.cy = k.at<double>(1, 2);
+  p.model = vision::DistortionModel::kRational;
+  const int n = options.model == IntrinsicModel::kRational ? 8 : 5;
+  d = d.reshape(1, 1);
+  for (int i = 0; i < n; ++i) p.distortion.push_back(i < d.cols ? d.at<double>(0, i) : 0.0);
+  sd_intrinsics = sd_intrinsics.reshape(1, 1);
+  for (int i = 0; i < sd_intrinsics.cols; ++i) fit.std_devs.push_back(sd_intrinsics.at<double>(0, i));
+  errors = errors.reshape(1, 1);
+  for (int i = 0; i < errors.cols; ++i) fit.per_view.push_back(errors.at<double>(0, i));
+  return fit;
+}
+
+Fit FitFisheye(const std::vector<cv::Point3f>& board_points, const std::vector<std::vector<cv::Point2f>>& image_points,
+               cv::Size size, const cv::TermCriteria& criteria) {
+  std::vector<cv::Mat> obj, img;
+  const int n = static_cast<int>(board_points.size());
+  for (const auto& view : image_points) {
+    cv::Mat o(1, n, CV_64FC3), m(1, n, CV_64FC2);
+    for (int k = 0; k < n; ++k) {
+      const cv::Point3f& b = board_points[static_cast<size_t>(k)];
+      o.at<cv::Vec3d>(0, k) = {b.x, b.y, b.z};
+      m.at<cv::Vec2d>(0, k) = {view[static_cast<size_t>(k)].x, view[static_cast<size_t>(k)].y};
+    }
+    obj.push_back(o);
+    img.push_back(m);
+  }
+  cv::Matx33d k = cv::Matx33d::eye();
+  cv::Vec4d d;
+  std::vector<cv::Vec3d> rvecs, tvecs;
+  cv::fisheye::calibrate(obj, img, size, k, d, rvecs, tvecs,
+                         cv::fisheye::CALIB_RECOMPUTE_EXTRINSIC | cv::fisheye::CALIB_FIX_SKEW, criteria);
+  Fit fit;
+  vision::CameraParameters& p = fit.params;
+  p.image_size = size;
+  p.fx = k(0, 0);
+  p.fy = k(1, 1);
+  p.cx = k(0, 2);
+  p.cy = k(1, 2);
+  p.model = vision::DistortionModel::kFisheye;
+  p.distortion = {d[0], d[1], d[2], d[3]};
+  for (size_t i = 0; i < img.size(); ++i) {
+    cv::Mat projected;
+    cv::fisheye::projectPoints(obj[i], projected, rvecs[i], tvecs[i], k, d);
+    std::vector<cv::Point2f> predicted;
+    for (int j = 0; j < projected.cols; ++j) {
+      const cv::Vec2d q = projected.at<cv::Vec2d>(0, j);
+      predicted.emplace_back(static_cast<float>(q[0]), static_cast<float>(q[1]));
+    }
+    fit.per_view.push_back(RmsOf(image_points[i], predicted));
+  }
+  return fit;
+}
+
 }  // namespace
 
 const char* ToString(IntrinsicModel model) {
   switch (model) {
-    case IntrinsicModel::kRational: return "rational";
-    case IntrinsicModel::kPlumbBob: return "plumb_bob";
-    case IntrinsicModel::kFisheye: return "fisheye";
+    case IntrinsicModel::kRational:
+      return "rational";
+    case IntrinsicModel::kPlumbBob:
+      return "plumb_bob";
+    case IntrinsicModel::kFisheye:
+      return "fisheye";
   }
   return "?";
 }
@@ -52,7 +148,10 @@ std::optional<IntrinsicModel> ParseIntrinsicModel(const std::string& name) {
 }
 
 bool IntrinsicOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (!board.Check(why)) return false;
   if (fix_aspect_ratio && model == IntrinsicModel::kFisheye)
     return fail("fix_aspect_ratio: not supported by the fisheye model (cv::fisheye has no such flag)");
@@ -78,8 +177,9 @@ vision::CalibrationRecord IntrinsicCalibration::Record(const std::string& time) 
 }
 
 vision::Result<IntrinsicCalibration> CalibrateIntrinsics(const std::vector<ChessboardView>& views,
-                                                 const IntrinsicOptions& options, std::vector<RejectedView> rejected,
-                                                 const JobCallbacks& callbacks) {
+                                                         const IntrinsicOptions& options,
+                                                         std::vector<RejectedView> rejected,
+                                                         const JobCallbacks& callbacks) {
   std::string why;
   SV_REQUIRE(options.Check(&why), why);
   if (static_cast<int>(views.size()) < options.min_views) {
@@ -103,71 +203,33 @@ vision::Result<IntrinsicCalibration> CalibrateIntrinsics(const std::vector<Chess
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, options.max_iterations,
                                   std::numeric_limits<double>::epsilon());
 
-  vision::CameraParameters p;
-  p.image_size = size;
-  std::vector<double> std_devs;  // OpenCV order: fx fy cx cy k1 k2 p1 p2 k3 k4 k5 k6 ...
-  std::vector<double> per_view;
+  Fit fit;
   try {
     if (options.model == IntrinsicModel::kFisheye) {
-      std::vector<cv::Mat> obj, img;
-      for (size_t i = 0; i < views.size(); ++i) {
-        cv::Mat o(1, static_cast<int>(board_points.size()), CV_64FC3), m(1, static_cast<int>(board_points.size()), CV_64FC2);
-        for (size_t k = 0; k < board_points.size(); ++k) {
-          o.at<cv::Vec3d>(0, static_cast<int>(k)) = {board_points[k].x, board_points[k].y, board_points[k].z};
-          m.at<cv::Vec2d>(0, static_cast<int>(k)) = {image_points[i][k].x, image_points[i][k].y};
-        }
-        obj.push_back(o);
-        img.push_back(m);
-      }
-      cv::Matx33d k = cv::Matx33d::eye();
-      cv::Vec4d d;
-      std::vector<cv::Vec3d> rvecs, tvecs;
-      cv::fisheye::calibrate(obj, img, size, k, d, rvecs, tvecs,
-                             cv::fisheye::CALIB_RECOMPUTE_EXTRINSIC | cv::fisheye::CALIB_FIX_SKEW, criteria);
-      p.fx = k(0, 0);
-      p.fy = k(1, 1);
-      p.cx = k(0, 2);
-      p.cy = k(1, 2);
-      p.model = vision::DistortionModel::kFisheye;
-      p.distortion = {d[0], d[1], d[2], d[3]};
-      for (size_t i = 0; i < views.size(); ++i) {
-        std::vector<cv::Point2f> predicted;
-        cv::Mat projected;
-        cv::fisheye::projectPoints(obj[i], projected, rvecs[i], tvecs[i], k, d);
-        for (int j = 0; j < projected.cols; ++j) {
-          const cv::Vec2d q = projected.at<cv::Vec2d>(0, j);
-          predicted.emplace_back(static_cast<float>(q[0]), static_cast<float>(q[1]));
-        }
-        per_view.push_back(RmsOf(image_points[i], predicted));
-      }
+      fit = FitFisheye(board_points, image_points, size, criteria);
     } else {
-      int flags = 0;
-      if (options.model == IntrinsicModel::kRational) flags |= cv::CALIB_RATIONAL_MODEL;
-      cv::Mat k = cv::Mat::eye(3, 3, CV_64F);
-      if (options.fix_aspect_ratio) {
-        flags |= cv::CALIB_FIX_ASPECT_RATIO;
-        k.at<double>(0, 0) = options.aspect_ratio;  // OpenCV keeps fx/fy of the input matrix
+      fit = FitPinhole(object_points, image_points, size, options, criteria, 0);
+      // The rational model is degenerate when its numerator and denominator share a factor
+      // (1 + e r^2): the data cannot fix e, and noise can put the common root, a pole, inside the
+      // image, where the model then cannot be inverted. Refit without k3 and k6 (which removes
+      // that freedom) and keep the refit when it covers the image and the first fit did not.
+      if (options.model == IntrinsicModel::kRational && !CoversImage(fit.params)) {
+        Fit refit =
+            FitPinhole(object_points, image_points, size, options, criteria, cv::CALIB_FIX_K3 | cv::CALIB_FIX_K6);
+        if (CoversImage(refit.params)) {
+          fit = std::move(refit);
+          fit.notes.push_back(
+              "rational model refitted with k3 = k6 = 0: the full fit put a pole of the model inside the image "
+              "(more views near the image corners help)");
+        }
       }
-      cv::Mat d, sd_intrinsics, sd_extrinsics, errors;
-      std::vector<cv::Mat> rvecs, tvecs;
-      cv::calibrateCamera(object_points, image_points, size, k, d, rvecs, tvecs, sd_intrinsics, sd_extrinsics, errors,
-                          flags, criteria);
-      p.fx = k.at<double>(0, 0);
-      p.fy = k.at<double>(1, 1);
-      p.cx = k.at<double>(0, 2);
-      p.cy = k.at<double>(1, 2);
-      p.model = vision::DistortionModel::kRational;
-      const int n = options.model == IntrinsicModel::kRational ? 8 : 5;
-      d = d.reshape(1, 1);
-      for (int i = 0; i < n; ++i) p.distortion.push_back(i < d.cols ? d.at<double>(0, i) : 0.0);
-      sd_intrinsics = sd_intrinsics.reshape(1, 1);
-      for (int i = 0; i < sd_intrinsics.cols; ++i) std_devs.push_back(sd_intrinsics.at<double>(0, i));
-      errors = errors.reshape(1, 1);
-      for (int i = 0; i < errors.cols; ++i) per_view.push_back(errors.at<double>(0, i));
     }
   } catch (const cv::Exception& e) {
     return vision::Error{std::string("the chessboard calibration failed (OpenCV: ") + e.err + ")"};
   }
+  const vision::CameraParameters& p = fit.params;
+  const std::vector<double>& std_devs = fit.std_devs;
+  const std::vector<double>& per_view = fit.per_view;
 
   auto camera = vision::CameraModel::Create(p);
   if (!camera) return vision::Error{"the calibration gave an unusable camera: " + camera.error()};
@@ -195,6 +257,7 @@ vision::Result<IntrinsicCalibration> CalibrateIntrinsics(const std::vector<Chess
     const double sd = i < std_devs.size() ? std_devs[i] : std::numeric_limits<double>::quiet_NaN();
     out.parameters.push_back({name, value, sd});
   }
+  out.notes = fit.notes;
   out.rejected = std::move(rejected);
   out.coverage = ComputeCoverage(views, options.board, options.coverage);
   callbacks.Report(1.0, "done");
@@ -202,7 +265,8 @@ vision::Result<IntrinsicCalibration> CalibrateIntrinsics(const std::vector<Chess
 }
 
 vision::Result<IntrinsicCalibration> CalibrateIntrinsicsFromFiles(const std::vector<std::filesystem::path>& images,
-                                                          const IntrinsicOptions& options, const JobCallbacks& callbacks) {
+                                                                  const IntrinsicOptions& options,
+                                                                  const JobCallbacks& callbacks) {
   std::string why;
   SV_REQUIRE(options.Check(&why), why);
   std::vector<ChessboardView> views;
@@ -213,8 +277,10 @@ vision::Result<IntrinsicCalibration> CalibrateIntrinsicsFromFiles(const std::vec
     callbacks.Report(0.9 * static_cast<double>(i) / static_cast<double>(images.size()), "detecting corners");
     ViewDetection d = DetectChessboardFile(images[i], options.board, options.detection, size);
     if (d.status != ViewStatus::kUnreadable && !size) size = d.view.image_size;
-    if (d.found()) views.push_back(std::move(d.view));
-    else rejected.push_back({d.view.name, d.status, d.why});
+    if (d.found())
+      views.push_back(std::move(d.view));
+    else
+      rejected.push_back({d.view.name, d.status, d.why});
   }
   JobCallbacks solve = callbacks;
   if (callbacks.progress)

@@ -33,14 +33,14 @@ const char* ToString(IntrinsicModel model);  // "rational", "plumb_bob", "fishey
 std::optional<IntrinsicModel> ParseIntrinsicModel(const std::string& name);
 
 struct IntrinsicOptions {
-  ChessboardSpec board;                         // inner corners and square size
+  ChessboardSpec board;  // inner corners and square size
   IntrinsicModel model = IntrinsicModel::kRational;
-  bool fix_aspect_ratio = false;                // keep fx/fy = aspect_ratio (not with fisheye)
-  double aspect_ratio = 1.0;                    // fx/fy when fixed; [0.2, 5]
-  int min_views = 3;                            // fewer usable views is an error; [1, 10000]
-  int max_iterations = 100;                     // Levenberg-Marquardt iterations of OpenCV; [1, 10000]
-  DetectionOptions detection;                   // corner detection
-  CoverageOptions coverage;                     // the coverage grid
+  bool fix_aspect_ratio = false;  // keep fx/fy = aspect_ratio (not with fisheye)
+  double aspect_ratio = 1.0;      // fx/fy when fixed; [0.2, 5]
+  int min_views = 3;              // fewer usable views is an error; [1, 10000]
+  int max_iterations = 100;       // Levenberg-Marquardt iterations of OpenCV; [1, 10000]
+  DetectionOptions detection;     // corner detection
+  CoverageOptions coverage;       // the coverage grid
   bool Check(std::string* why = nullptr) const;
 };
 
@@ -61,16 +61,17 @@ struct EstimatedParameter {
 
 struct IntrinsicCalibration {
   explicit IntrinsicCalibration(vision::CameraModel c) : camera(std::move(c)) {}
-  vision::CameraModel camera;
-  IntrinsicModel model = IntrinsicModel::kRational;
-  double rms_px = 0.0;                      // over all corners of all used views
-  std::vector<std::string> view_names;      // the views used, in input order
-  std::vector<double> per_view_rms_px;      // parallel to view_names
-  std::vector<EstimatedParameter> parameters;
-  std::vector<RejectedView> rejected;       // in input order
-  Coverage coverage;                        // of the used views
-  ChessboardSpec board;
-  bool fix_aspect_ratio = false;
+  vision::CameraModel camera;                        // the result
+  IntrinsicModel model = IntrinsicModel::kRational;  // the model fitted
+  double rms_px = 0.0;                               // over all corners of all used views
+  std::vector<std::string> view_names;               // the views used, in input order
+  std::vector<double> per_view_rms_px;               // parallel to view_names
+  std::vector<EstimatedParameter> parameters;        // fx fy cx cy and the model's coefficients, with std devs
+  std::vector<RejectedView> rejected;                // in input order
+  std::vector<std::string> notes;                    // what the user should know (e.g. a refit), one line each
+  Coverage coverage;                                 // of the used views
+  ChessboardSpec board;                              // the board it was calibrated with
+  bool fix_aspect_ratio = false;                     // whether fx/fy was held at aspect_ratio
   double aspect_ratio = 1.0;
 
   // What the camera file records of this calibration (camera_file.h); `time` is free text.
@@ -82,16 +83,16 @@ struct IntrinsicCalibration {
 // the caller already turned down). Progress: "calibrating" at the start and 1 at the end; cancel is
 // polled before the solve (OpenCV's solver itself cannot be interrupted).
 vision::Result<IntrinsicCalibration> CalibrateIntrinsics(const std::vector<ChessboardView>& views,
-                                                 const IntrinsicOptions& options,
-                                                 std::vector<RejectedView> rejected = {},
-                                                 const JobCallbacks& callbacks = {});
+                                                         const IntrinsicOptions& options,
+                                                         std::vector<RejectedView> rejected = {},
+                                                         const JobCallbacks& callbacks = {});
 
 // Reads and detects every image (the first readable one sets the image size; a file of another
 // size, an unreadable file or one with no board is rejected by name, never an error), then
 // calibrates. Progress runs over the detections (0 .. 0.9), then the solve; cancel is polled
 // between images.
 vision::Result<IntrinsicCalibration> CalibrateIntrinsicsFromFiles(const std::vector<std::filesystem::path>& images,
-                                                          const IntrinsicOptions& options,
-                                                          const JobCallbacks& callbacks = {});
+                                                                  const IntrinsicOptions& options,
+                                                                  const JobCallbacks& callbacks = {});
 
 }  // namespace sv::calibration

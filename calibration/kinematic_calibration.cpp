@@ -2,14 +2,15 @@
 // KinematicResidual with ceres::Jet (autodiff compiles slowly; keep it here).
 #include "calibration/kinematic_calibration.h"
 
+#include <ceres/ceres.h>
+
+#include <Eigen/SVD>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <sstream>
-
-#include <ceres/ceres.h>
 
 #include "calibration/kinematic_residual.h"
 #include "vision/core/error.h"
@@ -21,7 +22,8 @@ using Clock = std::chrono::steady_clock;
 using Parameters = std::array<double, kNumOffsetParameters>;
 
 Parameters ToParameters(const vision::KinematicOffset& o) {
-  return {o.translation_m.x(), o.translation_m.y(), o.translation_m.z(), o.rotation_rad.x(), o.rotation_rad.y(), o.rotation_rad.z()};
+  return {o.translation_m.x(), o.translation_m.y(), o.translation_m.z(),
+          o.rotation_rad.x(),  o.rotation_rad.y(),  o.rotation_rad.z()};
 }
 
 vision::KinematicOffset ToOffset(const Parameters& x) {
@@ -63,6 +65,7 @@ struct SolveOutcome {
   std::string message;
   int iterations = 0, evaluations = 0;
   std::optional<Eigen::Matrix<double, 6, 1>> std_dev;
+  double covariance_seconds = 0.0;
 };
 
 SolveOutcome HillClimb(const std::vector<KinematicResidual>& residuals, const KinematicOptions& o,
@@ -71,8 +74,10 @@ SolveOutcome HillClimb(const std::vector<KinematicResidual>& residuals, const Ki
   out.x = ToParameters(o.initial);
   double f = Cost(residuals, o, out.x);
   out.evaluations = 1;
-  Parameters step = {o.initial_step_m, o.initial_step_m, o.initial_step_m, o.initial_step_rad, o.initial_step_rad, o.initial_step_rad};
-  const Parameters min_step = {o.min_step_m, o.min_step_m, o.min_step_m, o.min_step_rad, o.min_step_rad, o.min_step_rad};
+  Parameters step = {o.initial_step_m,   o.initial_step_m,   o.initial_step_m,
+                     o.initial_step_rad, o.initial_step_rad, o.initial_step_rad};
+  const Parameters min_step = {o.min_step_m,   o.min_step_m,   o.min_step_m,
+                               o.min_step_rad, o.min_step_rad, o.min_step_rad};
   const double halvings = std::max(1.0, std::log2(o.initial_step_m / o.min_step_m));
   out.termination = SolverTermination::kIterationLimit;
   while (out.iterations < o.max_iterations) {
@@ -132,6 +137,22 @@ class CancelCallback : public ceres::IterationCallback {
   bool& cancelled_;
 };
 
+// Whether the (robustified) Jacobian at the solution has full rank with margin. ceres::Covariance
+// would find out too, but it reports a rank-deficient problem through glog on stderr, and a library
+// does not print: a degenerate sample set (all clicks at one head pose and place) just gets no
+// standard deviations.
+bool WellConditioned(ceres::Problem& problem) {
+  ceres::CRSMatrix crs;
+  if (!problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &crs)) return false;
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r)
+    for (int k = crs.rows[static_cast<size_t>(r)]; k < crs.rows[static_cast<size_t>(r) + 1]; ++k)
+      j(r, crs.cols[static_cast<size_t>(k)]) = crs.values[static_cast<size_t>(k)];
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(j).singularValues();
+  // Ceres' default min_reciprocal_condition_number (1e-14) is on J^T J, i.e. on sv^2; keep 1e-12.
+  return sv.size() > 0 && sv(0) > 0.0 && (sv(sv.size() - 1) / sv(0)) * (sv(sv.size() - 1) / sv(0)) > 1e-12;
+}
+
 SolveOutcome SolveWithCeres(const std::vector<KinematicResidual>& residuals, const KinematicOptions& o,
                             const JobCallbacks& callbacks) {
   SolveOutcome out;
@@ -149,7 +170,7 @@ SolveOutcome SolveWithCeres(const std::vector<KinematicResidual>& residuals, con
   ceres::Solver::Options options;
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  options.linear_solver_type = ceres::DENSE_QR;
+  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 2n x 6: the normal equations are tiny
   options.max_num_iterations = o.max_iterations;
   options.function_tolerance = 1e-12;
   options.parameter_tolerance = 1e-12;
@@ -166,17 +187,22 @@ SolveOutcome SolveWithCeres(const std::vector<KinematicResidual>& residuals, con
   out.iterations = static_cast<int>(summary.iterations.size()) - 1;  // entry 0 is the starting point
   out.evaluations = summary.num_residual_evaluations + summary.num_jacobian_evaluations;
   out.message = "ceres: " + summary.message;
-  if (cancelled) out.termination = SolverTermination::kCancelled;
-  else if (summary.termination_type == ceres::CONVERGENCE) out.termination = SolverTermination::kConverged;
-  else if (summary.termination_type == ceres::NO_CONVERGENCE) out.termination = SolverTermination::kIterationLimit;
-  else out.termination = SolverTermination::kFailed;
+  if (cancelled)
+    out.termination = SolverTermination::kCancelled;
+  else if (summary.termination_type == ceres::CONVERGENCE)
+    out.termination = SolverTermination::kConverged;
+  else if (summary.termination_type == ceres::NO_CONVERGENCE)
+    out.termination = SolverTermination::kIterationLimit;
+  else
+    out.termination = SolverTermination::kFailed;
   if (out.termination == SolverTermination::kFailed) {
     out.x = ToParameters(o.initial);
     return out;
   }
 
   const int dof = 2 * static_cast<int>(residuals.size()) - kNumOffsetParameters;
-  if (o.compute_covariance && dof > 0 && !cancelled) {
+  const auto covariance_start = Clock::now();
+  if (o.compute_covariance && dof > 0 && !cancelled && WellConditioned(problem)) {
     ceres::Covariance::Options cov_options;
     cov_options.algorithm_type = ceres::DENSE_SVD;
     cov_options.num_threads = 1;
@@ -190,14 +216,13 @@ SolveOutcome SolveWithCeres(const std::vector<KinematicResidual>& residuals, con
       out.std_dev = (c.diagonal() * sigma2).cwiseMax(0.0).cwiseSqrt();
     }
   }
+  out.covariance_seconds = std::chrono::duration<double>(Clock::now() - covariance_start).count();
   return out;
 }
 
 }  // namespace
 
-const char* ToString(KinematicMethod method) {
-  return method == KinematicMethod::kHillClimbing ? "hill" : "ceres";
-}
+const char* ToString(KinematicMethod method) { return method == KinematicMethod::kHillClimbing ? "hill" : "ceres"; }
 
 std::optional<KinematicMethod> ParseKinematicMethod(const std::string& name) {
   if (name == "hill") return KinematicMethod::kHillClimbing;
@@ -207,16 +232,23 @@ std::optional<KinematicMethod> ParseKinematicMethod(const std::string& name) {
 
 const char* ToString(SolverTermination t) {
   switch (t) {
-    case SolverTermination::kConverged: return "converged";
-    case SolverTermination::kIterationLimit: return "iteration limit";
-    case SolverTermination::kCancelled: return "cancelled";
-    case SolverTermination::kFailed: return "failed";
+    case SolverTermination::kConverged:
+      return "converged";
+    case SolverTermination::kIterationLimit:
+      return "iteration limit";
+    case SolverTermination::kCancelled:
+      return "cancelled";
+    case SolverTermination::kFailed:
+      return "failed";
   }
   return "?";
 }
 
 bool KinematicOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (!initial.translation_m.allFinite() || !initial.rotation_rad.allFinite()) return fail("initial: must be finite");
   if (!(huber_px > 0.0 && huber_px <= 1000.0)) return fail("huber_px: must be in (0, 1000]");
   if (min_samples < 4 || min_samples > 100000) return fail("min_samples: must be in [4, 100000]");
@@ -224,7 +256,8 @@ bool KinematicOptions::Check(std::string* why) const {
   if (!(initial_step_m > 0.0 && initial_step_m <= 0.5)) return fail("initial_step_m: must be in (0, 0.5]");
   if (!(initial_step_rad > 0.0 && initial_step_rad <= 0.5)) return fail("initial_step_rad: must be in (0, 0.5]");
   if (!(min_step_m > 0.0 && min_step_m <= initial_step_m)) return fail("min_step_m: must be in (0, initial_step_m]");
-  if (!(min_step_rad > 0.0 && min_step_rad <= initial_step_rad)) return fail("min_step_rad: must be in (0, initial_step_rad]");
+  if (!(min_step_rad > 0.0 && min_step_rad <= initial_step_rad))
+    return fail("min_step_rad: must be in (0, initial_step_rad]");
   return true;
 }
 
@@ -236,7 +269,8 @@ int KinematicCalibration::used_count() const {
 
 vision::Result<KinematicCalibration> CalibrateKinematics(const vision::CameraModel& camera,
                                                          const std::vector<KinematicSample>& samples,
-                                                         const KinematicOptions& options, const JobCallbacks& callbacks) {
+                                                         const KinematicOptions& options,
+                                                         const JobCallbacks& callbacks) {
   std::string why;
   SV_REQUIRE(options.Check(&why), why);
   KinematicCalibration out;
@@ -273,7 +307,8 @@ vision::Result<KinematicCalibration> CalibrateKinematics(const vision::CameraMod
   }
   if (static_cast<int>(residuals.size()) < options.min_samples) {
     std::string m = "kinematic calibration needs at least " + std::to_string(options.min_samples) +
-                    " usable samples, got " + std::to_string(residuals.size()) + " of " + std::to_string(samples.size());
+                    " usable samples, got " + std::to_string(residuals.size()) + " of " +
+                    std::to_string(samples.size());
     if (!skipped_names.empty()) m += " (skipped: " + skipped_names + ")";
     return vision::Error{m};
   }
@@ -281,7 +316,8 @@ vision::Result<KinematicCalibration> CalibrateKinematics(const vision::CameraMod
   const auto t0 = Clock::now();
   const SolveOutcome solved = options.method == KinematicMethod::kCeres ? SolveWithCeres(residuals, options, callbacks)
                                                                         : HillClimb(residuals, options, callbacks);
-  out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  out.seconds = std::chrono::duration<double>(Clock::now() - t0).count() - solved.covariance_seconds;
+  out.covariance_seconds = solved.covariance_seconds;
   out.offset = ToOffset(solved.x);
   out.termination = solved.termination;
   out.solver_message = solved.message;

@@ -14,11 +14,10 @@
 // Samples are screened at the initial offset: a pixel outside the image, or a ground point behind
 // the camera or beyond the lens model, is skipped and named in the result. Fewer than
 // min_samples usable samples is an error.
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "calibration/job_callbacks.h"
 #include "calibration/kinematic_sample.h"
@@ -43,43 +42,44 @@ enum class SolverTermination {
 const char* ToString(SolverTermination termination);
 
 struct KinematicOptions {
-  KinematicMethod method = KinematicMethod::kCeres;
-  vision::KinematicOffset initial;     // starting offsets (the robot config's current ones)
-  RobustLoss loss = RobustLoss::kHuber;
-  double huber_px = 3.0;               // Huber scale, px: residuals above it count linearly; (0, 1000]
-  int min_samples = 4;                 // fewer usable samples is an error; [4, 100000] (6 unknowns, 2 equations each)
-  int max_iterations = 10000;          // hill: rounds; Ceres: LM iterations; [1, 1e7]
+  KinematicMethod method = KinematicMethod::kCeres;  // which solver
+  vision::KinematicOffset initial;                   // starting offsets (the robot config's current ones)
+  RobustLoss loss = RobustLoss::kHuber;              // of both solvers
+  double huber_px = 3.0;                             // Huber scale, px: residuals above it count linearly; (0, 1000]
+  int min_samples = 4;         // fewer usable samples is an error; [4, 100000] (6 unknowns, 2 equations each)
+  int max_iterations = 10000;  // hill: rounds; Ceres: LM iterations; [1, 1e7]
   // Hill-climbing steps: initial and smallest, per kind of parameter.
-  double initial_step_m = 0.01;        // m; (0, 0.5]
-  double initial_step_rad = 0.01;      // rad; (0, 0.5]
-  double min_step_m = 1e-7;            // m; (0, initial_step_m]
-  double min_step_rad = 1e-7;          // rad; (0, initial_step_rad]
-  bool compute_covariance = true;      // Ceres: parameter standard deviations
+  double initial_step_m = 0.01;    // m; (0, 0.5]
+  double initial_step_rad = 0.01;  // rad; (0, 0.5]
+  double min_step_m = 1e-7;        // m; (0, initial_step_m]
+  double min_step_rad = 1e-7;      // rad; (0, initial_step_rad]
+  bool compute_covariance = true;  // Ceres: parameter standard deviations
   bool Check(std::string* why = nullptr) const;
 };
 
 struct SampleOutcome {
   std::string name;
   bool used = false;
-  std::string why_skipped;        // for skipped samples: "pixel (700, 10) outside the 640x480 image", ...
-  double before_px = 0.0;         // |residual| at the initial offset (used samples)
-  double after_px = 0.0;          // |residual| at the result
+  std::string why_skipped;  // for skipped samples: "pixel (700, 10) outside the 640x480 image", ...
+  double before_px = 0.0;   // |residual| at the initial offset (used samples)
+  double after_px = 0.0;    // |residual| at the result
 };
 
 struct KinematicCalibration {
-  vision::KinematicOffset offset;             // the result
-  KinematicMethod method = KinematicMethod::kCeres;
-  SolverTermination termination = SolverTermination::kConverged;
-  std::string solver_message;                 // Ceres' summary message, or the hill-climber's
-  double rms_before_px = 0.0, rms_after_px = 0.0;  // plain RMS of |residual| over the used samples
-  std::vector<SampleOutcome> samples;         // every input sample, in input order
-  std::vector<double> residuals_px;           // |residual| after, of the used samples, in order
+  vision::KinematicOffset offset;                                 // the result
+  KinematicMethod method = KinematicMethod::kCeres;               // the solver that found it
+  SolverTermination termination = SolverTermination::kConverged;  // why the solver stopped
+  std::string solver_message;                                     // Ceres' summary message, or the hill-climber's
+  double rms_before_px = 0.0, rms_after_px = 0.0;                 // plain RMS of |residual| over the used samples
+  std::vector<SampleOutcome> samples;                             // every input sample, in input order
+  std::vector<double> residuals_px;                               // |residual| after, of the used samples, in order
   // Standard deviations [tx, ty, tz (m), roll, pitch, yaw (rad)] from the covariance of the Ceres
   // solution scaled by the residual variance (2 cost / (2n - 6)); absent for hill-climbing.
   std::optional<Eigen::Matrix<double, 6, 1>> std_dev;
-  int iterations = 0;    // hill: rounds; Ceres: LM iterations
-  int evaluations = 0;   // full objective evaluations (hill) or residual-block evaluations / n (Ceres)
-  double seconds = 0.0;  // wall time of the solve (covariance included), s
+  int iterations = 0;               // hill: rounds; Ceres: LM iterations
+  int evaluations = 0;              // evaluations of the whole objective (Ceres: residual + Jacobian evaluations)
+  double seconds = 0.0;             // wall time of the solve, s (what the two solvers compare by)
+  double covariance_seconds = 0.0;  // wall time of the standard deviations after it (Ceres), s
   int used_count() const;
 };
 

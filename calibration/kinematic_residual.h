@@ -26,10 +26,14 @@ class KinematicResidual {
   KinematicResidual(const vision::CameraModel& camera, const KinematicSample& sample)
       : model_(camera.distortion_model()),
         coefficients_(camera.coefficients()),
-        fx_(camera.fx()), fy_(camera.fy()), cx_(camera.cx()), cy_(camera.cy()),
+        fx_(camera.fx()),
+        fy_(camera.fy()),
+        cx_(camera.cx()),
+        cy_(camera.cy()),
         max_radius2_(camera.max_radius() * camera.max_radius()),
         pixel_(sample.pixel) {
-    point_in_torso_ = sample.ego_from_torso.inverse() * Eigen::Vector3d(sample.ground_in_ego.x(), sample.ground_in_ego.y(), 0.0);
+    point_in_torso_ =
+        sample.ego_from_torso.inverse() * Eigen::Vector3d(sample.ground_in_ego.x(), sample.ground_in_ego.y(), 0.0);
     camera_from_offset_ = sample.torso_from_camera.inverse().matrix().topLeftCorner<3, 4>();
   }
 
@@ -41,7 +45,8 @@ class KinematicResidual {
     const Eigen::Matrix<T, 3, 1> t(offset[0], offset[1], offset[2]);
     // Into the frame after the offset: T_offset^-1 p = R^T (p - t).
     const Eigen::Matrix<T, 3, 1> q = r.transpose() * (point_in_torso_.cast<T>() - t);
-    const Eigen::Matrix<T, 3, 1> p = camera_from_offset_.leftCols<3>().cast<T>() * q + camera_from_offset_.col(3).cast<T>();
+    const Eigen::Matrix<T, 3, 1> p =
+        camera_from_offset_.leftCols<3>().cast<T>() * q + camera_from_offset_.col(3).cast<T>();
     if (!(p.z() > T(kMinDepthM))) return false;
     const T a = p.x() / p.z(), b = p.y() / p.z();
     if (!(a * a + b * b < T(max_radius2_))) return false;
@@ -54,8 +59,9 @@ class KinematicResidual {
 
   // The same with an offset value; the residual vector, or false as above.
   bool Evaluate(const vision::KinematicOffset& offset, Eigen::Vector2d& residual) const {
-    const double x[kNumOffsetParameters] = {offset.translation_m.x(), offset.translation_m.y(), offset.translation_m.z(),
-                                            offset.rotation_rad.x(), offset.rotation_rad.y(), offset.rotation_rad.z()};
+    const double x[kNumOffsetParameters] = {offset.translation_m.x(), offset.translation_m.y(),
+                                            offset.translation_m.z(), offset.rotation_rad.x(),
+                                            offset.rotation_rad.y(),  offset.rotation_rad.z()};
     return (*this)(x, residual.data());
   }
   // Camera-frame depth of the ground point at this offset, m (why a sample fails: behind or beyond).
@@ -70,7 +76,7 @@ class KinematicResidual {
   double fx_, fy_, cx_, cy_;
   double max_radius2_;
   Eigen::Vector2d pixel_;
-  Eigen::Vector3d point_in_torso_;                // the ground point in the torso frame (T_ego_torso^-1 p)
+  Eigen::Vector3d point_in_torso_;                  // the ground point in the torso frame (T_ego_torso^-1 p)
   Eigen::Matrix<double, 3, 4> camera_from_offset_;  // T_torso_camera^-1, top 3 rows
 };
 

@@ -16,7 +16,10 @@ vision::KinematicOffset SyntheticSampleOptions::DefaultTrueOffset() {
 }
 
 bool SyntheticSampleOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (count < 1 || count > 100000) return fail("count: must be in [1, 100000]");
   if (head_poses < 1 || head_poses > count) return fail("head_poses: must be in [1, count]");
   if (!(pixel_noise_px >= 0 && pixel_noise_px <= 50)) return fail("pixel_noise_px: must be in [0, 50]");
@@ -72,7 +75,8 @@ std::vector<CorrespondenceSample> MakeSyntheticSamples(const vision::CameraModel
         const double angle = 2.0 * M_PI * unit(rng);
         s.pixel = pixel + o.outlier_px * Eigen::Vector2d(std::cos(angle), std::sin(angle));
         // keep the mis-click inside the image (a click is always on the image)
-        s.pixel = s.pixel.cwiseMax(Eigen::Vector2d(0, 0)).cwiseMin(Eigen::Vector2d(camera.width() - 1, camera.height() - 1));
+        s.pixel =
+            s.pixel.cwiseMax(Eigen::Vector2d(0, 0)).cwiseMin(Eigen::Vector2d(camera.width() - 1, camera.height() - 1));
       }
       break;
     }

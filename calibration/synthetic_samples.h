@@ -16,19 +16,19 @@
 namespace sv::calibration {
 
 struct SyntheticSampleOptions {
-  int count = 20;                     // samples; [1, 100000]
-  int head_poses = 5;                 // the samples cycle through this many head poses; [1, count]
+  int count = 20;      // samples; [1, 100000]
+  int head_poses = 5;  // the samples cycle through this many head poses; [1, count]
   vision::KinematicOffset true_offset = DefaultTrueOffset();
-  double pixel_noise_px = 1.0;        // click noise, sigma per coordinate, px; [0, 50]
-  int outliers = 0;                   // gross mis-clicks among the samples (the first ones); [0, count]
-  double outlier_px = 80.0;           // how far a mis-click lands from the truth, px; [0, 1000]
-  double head_yaw_max_rad = 0.8;      // head yaw spread over [-max, max]; [0, pi]
-  double head_pitch_min_rad = 0.25;   // head pitch spread (down positive); within [-pi/2, pi/2]
+  double pixel_noise_px = 1.0;       // click noise, sigma per coordinate, px; [0, 50]
+  int outliers = 0;                  // gross mis-clicks among the samples (the first ones); [0, count]
+  double outlier_px = 80.0;          // how far a mis-click lands from the truth, px; [0, 1000]
+  double head_yaw_max_rad = 0.8;     // head yaw spread over [-max, max]; [0, pi]
+  double head_pitch_min_rad = 0.25;  // head pitch spread (down positive); within [-pi/2, pi/2]
   double head_pitch_max_rad = 0.9;
-  double torso_tilt_max_rad = 0.05;   // IMU roll and pitch, uniform in [-max, max]; [0, 0.5]
-  double min_range_m = 0.3;           // ground points this far from the robot at least; >= 0
-  double max_range_m = 6.0;           // and at most; > min_range_m
-  double margin_px = 10.0;            // clicks this far inside the image; [0, 100]
+  double torso_tilt_max_rad = 0.05;  // IMU roll and pitch, uniform in [-max, max]; [0, 0.5]
+  double min_range_m = 0.3;          // ground points this far from the robot at least; >= 0
+  double max_range_m = 6.0;          // and at most; > min_range_m
+  double margin_px = 10.0;           // clicks this far inside the image; [0, 100]
   uint32_t seed = 1;
   bool Check(std::string* why = nullptr) const;
 

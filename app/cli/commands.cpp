@@ -4,6 +4,7 @@ namespace sv::app {
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> kCommands = {
+      {"demo", "render a small recording, run the pipeline on it and print the paper's Table II", RunDemo},
       {"bench-undistort", "round-trip error and cost of undistortion: Newton, LUT, OpenCV", RunBenchUndistort},
       {"synth", "render a synthetic recording with ground truth (frames, metadata, truth, field masks)", RunSynth},
       {"detect", "run the vision pipeline over a recording, one JSON object per frame", RunDetect},
@@ -11,6 +12,10 @@ const std::vector<Command>& Commands() {
       {"bench", "time the pipeline per stage over a recording against a cvtColor+Canny+Hough floor", RunBench},
       {"config-defaults", "print the pipeline config with every key, its default and meaning", RunConfigDefaults},
       {"evaluate", "score detections against a rendered recording's ground truth (the paper's Table II)", RunEvaluate},
+      {"calibrate-intrinsics", "chessboard calibration of the camera (rational, plumb_bob or fisheye model)",
+       RunCalibrateIntrinsics},
+      {"calibrate-kinematics", "torso-camera offsets from clicked correspondences (hill-climbing or Ceres)",
+       RunCalibrateKinematics},
   };
   return kCommands;
 }

@@ -19,11 +19,14 @@ struct Command {
 const std::vector<Command>& Commands();
 
 int RunBenchUndistort(const Argv& args, std::ostream& out, std::ostream& err);
+int RunDemo(const Argv& args, std::ostream& out, std::ostream& err);
 int RunDetect(const Argv& args, std::ostream& out, std::ostream& err);
 int RunOverlay(const Argv& args, std::ostream& out, std::ostream& err);
 int RunBench(const Argv& args, std::ostream& out, std::ostream& err);
 int RunConfigDefaults(const Argv& args, std::ostream& out, std::ostream& err);
 int RunEvaluate(const Argv& args, std::ostream& out, std::ostream& err);
 int RunSynth(const Argv& args, std::ostream& out, std::ostream& err);
+int RunCalibrateIntrinsics(const Argv& args, std::ostream& out, std::ostream& err);
+int RunCalibrateKinematics(const Argv& args, std::ostream& out, std::ostream& err);
 
 }  // namespace sv::app

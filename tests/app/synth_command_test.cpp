@@ -1,9 +1,9 @@
 // soccer-vision-cli synth, run as a user runs it: bad arguments exit 2 with one line naming the
 // option; a run writes the complete recording folder.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
@@ -48,11 +48,12 @@ TEST(SynthCommandTest, BadArgumentsExitWithTwoAndNameTheOption) {
 TEST(SynthCommandTest, WritesACompleteRecordingAndRefusesToOverwriteIt) {
   test::ScratchDir dir;
   const fs::path out = dir / "rec";
-  const test::CliRun r = test::RunCli({"synth", "--out", out.string(), "--frames", "2", "--seed", "5", "--lighting", "dark", "--blur"});
+  const test::CliRun r =
+      test::RunCli({"synth", "--out", out.string(), "--frames", "2", "--seed", "5", "--lighting", "dark", "--blur"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote 2 frames"), std::string::npos) << r.out;
-  for (const char* f : {"recording.json", "camera.yaml", "robot.yaml", "metadata.jsonl", "ground_truth.jsonl", "frames/000000.png",
-                        "frames/000001.png", "labels/field/000000.png", "labels/field/000001.png"})
+  for (const char* f : {"recording.json", "camera.yaml", "robot.yaml", "metadata.jsonl", "ground_truth.jsonl",
+                        "frames/000000.png", "frames/000001.png", "labels/field/000000.png", "labels/field/000001.png"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   EXPECT_EQ(Lines(out / "metadata.jsonl"), 2);
   EXPECT_EQ(Lines(out / "ground_truth.jsonl"), 2);

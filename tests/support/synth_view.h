@@ -18,7 +18,7 @@ const vision::Renderer& SharedRenderer();
 
 struct SynthView {
   vision::Scene scene;
-  vision::FieldPose pose;                 // the camera robot
+  vision::FieldPose pose;  // the camera robot
   vision::KinematicState state;
   Eigen::Isometry3d ego_from_camera = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d field_from_camera = Eigen::Isometry3d::Identity();

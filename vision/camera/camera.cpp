@@ -1,6 +1,7 @@
 #include "vision/camera/camera.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace sv::vision {
 
@@ -29,6 +30,17 @@ CameraModel DefaultWideAngleCamera() {
   // 0..78.7 deg off-axis, plus a little decentring.
   p.distortion = {0.557334509, 0.043037609, 0.00021, -0.00034, 0.000247071964,
                   0.908203834, 0.151834717, 0.00347300114};
+  return CameraModel(p);
+}
+
+CameraModel PinholeCamera(cv::Size size, double horizontal_fov_rad) {
+  SV_REQUIRE(horizontal_fov_rad > 0 && horizontal_fov_rad < M_PI, "horizontal_fov_rad must be in (0, pi)");
+  CameraParameters p;
+  p.image_size = size;
+  p.fx = p.fy = 0.5 * size.width / std::tan(0.5 * horizontal_fov_rad);
+  p.cx = 0.5 * (size.width - 1);
+  p.cy = 0.5 * (size.height - 1);
+  p.distortion = {0.0, 0.0, 0.0, 0.0, 0.0};
   return CameraModel(p);
 }
 

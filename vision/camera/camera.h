@@ -55,4 +55,8 @@ class Camera {
 // projection; it is the default of the renderer and of every command that takes --camera.
 CameraModel DefaultWideAngleCamera();
 
+// A distortion-free pinhole camera of the given size and horizontal field of view (rad, in
+// (0, pi)), centred: the stand-in for images from a camera nobody calibrated.
+CameraModel PinholeCamera(cv::Size size, double horizontal_fov_rad);
+
 }  // namespace sv::vision

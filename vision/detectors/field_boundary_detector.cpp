@@ -15,7 +15,9 @@ bool FieldBoundaryOptions::Check(std::string* why) const {
   if (max_regions < 1) return fail("max_regions: must be >= 1");
   if (!(contour_epsilon_px >= 0)) return fail("contour_epsilon_px: must be >= 0");
   if (edge_points < 0 || edge_points > 100) return fail("edge_points: must be in [0, 100]");
+  if (open_px < 0 || open_px > 15) return fail("open_px: must be in [0, 15]");
   if (close_px < 0 || close_px > 15) return fail("close_px: must be in [0, 15]");
+  if (!(min_region_fraction >= 0 && min_region_fraction <= 1)) return fail("min_region_fraction: must be in [0, 1]");
   return true;
 }
 
@@ -53,6 +55,8 @@ FieldBoundaryResult DetectFieldBoundary(const FrameContext& ctx, const FieldBoun
   cv::Mat green;
   cv::bitwise_and(ctx.green_mask, ctx.below_horizon, green);
   if (s > 1) cv::resize(green, green, cv::Size(full.width / s, full.height / s), 0, 0, cv::INTER_NEAREST);
+  if (o.open_px > 0)
+    cv::morphologyEx(green, green, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {o.open_px, o.open_px}));
   if (o.close_px > 0)
     cv::morphologyEx(green, green, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {o.close_px, o.close_px}));
 
@@ -73,6 +77,12 @@ FieldBoundaryResult DetectFieldBoundary(const FrameContext& ctx, const FieldBoun
     regions.push_back({i, score});
   }
   if (regions.empty()) return out;
+  // The field is one large region cut by lines and robots; specks far smaller than it are not field.
+  int largest = 0;
+  for (const Region& r : regions) largest = std::max(largest, stats.at<int>(r.label, cv::CC_STAT_AREA));
+  regions.erase(std::remove_if(regions.begin(), regions.end(),
+                               [&](const Region& r) { return stats.at<int>(r.label, cv::CC_STAT_AREA) < o.min_region_fraction * largest; }),
+                regions.end());
   std::sort(regions.begin(), regions.end(), [](const Region& a, const Region& b) { return a.score > b.score; });
   if (static_cast<int>(regions.size()) > o.max_regions) regions.resize(static_cast<size_t>(o.max_regions));
 

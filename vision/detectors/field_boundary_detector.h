@@ -18,7 +18,9 @@ struct FieldBoundaryOptions {
   int max_regions = 8;              // at most this many regions, by size and closeness to the image bottom; >= 1
   double contour_epsilon_px = 1.5;  // Ramer-Douglas-Peucker tolerance on the region outlines (px at 1/scale); >= 0
   int edge_points = 12;             // intermediate points per hull edge when distorting back; 0..100
+  int open_px = 3;                  // opening kernel (px at 1/scale) removing green speckle off the field; 0 = off; 0..15
   int close_px = 3;                 // closing kernel (px at 1/scale) bridging thin gaps in the green mask; 0 = off; 0..15
+  double min_region_fraction = 0.02;  // regions smaller than this fraction of the largest are ignored; [0, 1]
   bool Check(std::string* why = nullptr) const;
 };
 

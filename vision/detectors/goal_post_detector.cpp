@@ -12,6 +12,7 @@ namespace sv::vision {
 bool GoalPostOptions::Check(std::string* why) const {
   auto fail = [&](const char* m) { if (why) *why = m; return false; };
   if (scale < 1 || scale > 4) return fail("scale: must be in [1, 4]");
+  if (strip_px < 16 || strip_px > 4096) return fail("strip_px: must be in [16, 4096]");
   if (!(hough_threshold >= 1)) return fail("hough_threshold: must be >= 1");
   if (!(hough_min_length_px > 0)) return fail("hough_min_length_px: must be > 0");
   if (!(hough_max_gap_px >= 0)) return fail("hough_max_gap_px: must be >= 0");
@@ -30,11 +31,13 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (hue_points < 1 || hue_points > 50) return fail("hue_points: must be in [1, 50]");
   if (hue_window_px < 1 || hue_window_px > 10) return fail("hue_window_px: must be in [1, 10]");
   if (hue_saturation_min < 0 || hue_saturation_min > 255) return fail("hue_saturation_min: must be in [0, 255]");
+  if (hue_value_min < 0 || hue_value_min > 255) return fail("hue_value_min: must be in [0, 255]");
   if (!(hue_coloured_fraction > 0 && hue_coloured_fraction <= 1)) return fail("hue_coloured_fraction: must be in (0, 1]");
   if (max_hue_changes < 0) return fail("max_hue_changes: must be >= 0");
   if (!(duplicate_distance_m >= 0)) return fail("duplicate_distance_m: must be >= 0");
   if (!(no_pose_min_length_px > 0)) return fail("no_pose_min_length_px: must be > 0");
   if (!(duplicate_distance_px >= 0)) return fail("duplicate_distance_px: must be >= 0");
+  if (base_search_gap_px < 0 || base_search_gap_px > 50) return fail("base_search_gap_px: must be in [0, 50]");
   return true;
 }
 
@@ -68,7 +71,8 @@ bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, const GoalPostOpt
       const int u = p.x + du, v = p.y + dv;
       if (u < 0 || v < 0 || u >= sat.cols || v >= sat.rows) continue;
       ++total;
-      if (sat.at<uint8_t>(v, u) < o.hue_saturation_min) continue;
+      // Colour needs light: in dark pixels S and H are noise.
+      if (sat.at<uint8_t>(v, u) < o.hue_saturation_min || ctx.planes[2].at<uint8_t>(v, u) < o.hue_value_min) continue;
       ++coloured;
       const int h = ctx.planes[0].at<uint8_t>(v, u);
       h_min = std::min(h_min, h);
@@ -78,6 +82,31 @@ bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, const GoalPostOpt
   // A white post is unsaturated throughout; coloured parts (a robot's joints, markers, cables)
   // show up as saturated pixels, of one hue or several.
   return coloured > o.hue_coloured_fraction * total || (coloured >= 2 && h_max - h_min > 20);
+}
+
+// Walks from a candidate's lower end further down its line while the white mask continues (gaps
+// up to max_gap px, +-1 px sideways): Hough often finds only the upper part of a post standing in
+// front of something bright, and the base is what the rejections and the ego position need.
+Eigen::Vector2d ExtendDown(const cv::Mat& white, const Eigen::Vector2d& bottom, const Eigen::Vector2d& top, int max_gap) {
+  const Eigen::Vector2d d = bottom - top;
+  const double n = d.norm();
+  if (n < 1e-9) return bottom;
+  const Eigen::Vector2d step = d / n;
+  Eigen::Vector2d last = bottom;
+  int gap = 0;
+  for (int k = 1; k < 400 && gap <= max_gap; ++k) {
+    const Eigen::Vector2d q = bottom + k * step;
+    const int u = cvRound(q.x()), v = cvRound(q.y());
+    if (u < 1 || v < 0 || u >= white.cols - 1 || v >= white.rows) break;
+    const uint8_t* row = white.ptr<uint8_t>(v);
+    if (row[u - 1] | row[u] | row[u + 1]) {
+      last = q;
+      gap = 0;
+    } else {
+      ++gap;
+    }
+  }
+  return last;
 }
 
 }  // namespace
@@ -106,13 +135,22 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     }
     cv::Mat edges;
     cv::Canny(white, edges, 50, 150, 3);
-    cv::HoughLinesP(edges, segments, 1.0, M_PI / 180.0, static_cast<int>(o.hough_threshold), o.hough_min_length_px / k,
-                    o.hough_max_gap_px / k);
-    for (cv::Vec4i& s : segments)
-      for (int i = 0; i < 4; i += 2) {
-        s[i] = s[i] * k + k / 2 + roi.x;
-        s[i + 1] = s[i + 1] * k + k / 2 + roi.y;
+    // Hough per vertical strip: in one global accumulator every edge pixel of a column votes for
+    // that column's vertical, and a short thin post loses its pixels to walks started elsewhere.
+    const int strip = std::max(16, o.strip_px / k), overlap = std::max(4, 12 / k);
+    for (int x0 = 0; x0 < edges.cols; x0 += strip) {
+      const cv::Rect band = cv::Rect(x0 - overlap, 0, strip + 2 * overlap, edges.rows) & cv::Rect(0, 0, edges.cols, edges.rows);
+      std::vector<cv::Vec4i> found;
+      cv::HoughLinesP(edges(band), found, 1.0, M_PI / 180.0, static_cast<int>(o.hough_threshold), o.hough_min_length_px / k,
+                      o.hough_max_gap_px / k);
+      for (cv::Vec4i s : found) {
+        for (int i = 0; i < 4; i += 2) {
+          s[i] = (s[i] + band.x) * k + k / 2 + roi.x;
+          s[i + 1] = s[i + 1] * k + k / 2 + roi.y;
+        }
+        segments.push_back(s);
       }
+    }
   }
   const bool posed = ctx.frame.has_pose;
   // Without a pose "up" is the image's up: the vanishing point at infinity above the image.
@@ -150,9 +188,15 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
   for (const Segment2& s : vertical) {
     // The bottom is the end whose ray points lower (without a pose: lower in the image).
     const bool a_lower = posed ? proj.NormalizedToRay(s.a)->z() < proj.NormalizedToRay(s.b)->z() : s.a.y() > s.b.y();
-    const Eigen::Vector2d bottom_n = a_lower ? s.a : s.b, top_n = a_lower ? s.b : s.a;
-    const auto base_px = cam.NormalizedToPixel(bottom_n), top_px = cam.NormalizedToPixel(top_n);
+    Eigen::Vector2d bottom_n = a_lower ? s.a : s.b;
+    const Eigen::Vector2d top_n = a_lower ? s.b : s.a;
+    auto base_px = cam.NormalizedToPixel(bottom_n);
+    const auto top_px = cam.NormalizedToPixel(top_n);
     if (!base_px || !top_px) continue;
+    if (o.base_search_gap_px > 0) {
+      base_px = ExtendDown(ctx.white_mask, *base_px, *top_px, o.base_search_gap_px);
+      if (const auto n = cam.PixelToNormalized(*base_px)) bottom_n = *n;
+    }
     auto reject = [&](const char* why) { out.rejected.push_back({*base_px, *top_px, why}); };
     // Base inside the field.
     if (field.empty() || !cam.model().InImage(*base_px) ||

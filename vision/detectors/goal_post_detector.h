@@ -20,6 +20,7 @@ namespace sv::vision {
 
 struct GoalPostOptions {
   int scale = 2;                        // the white mask is searched at 1/scale resolution (speed); [1, 4]
+  int strip_px = 128;                   // Hough runs per vertical strip this wide (full-resolution px); [16, 4096]
   double hough_threshold = 12;          // votes (at 1/scale); >= 1
   double hough_min_length_px = 14;      // full-resolution px; > 0
   double hough_max_gap_px = 4;          // full-resolution px; >= 0
@@ -34,9 +35,11 @@ struct GoalPostOptions {
   double crossbar_distance_m = 2.0;     // beyond this a crossbar must be near the candidate; >= 0
   double crossbar_search_ratio = 0.35;  // crossbar endpoint within this fraction of the post's pixel length of its top
   int base_field_margin_px = 8;         // the base may be this far outside the field mask; [0, 50]
+  int base_search_gap_px = 3;           // extend a candidate down the white mask across gaps up to this (0: off); [0, 50]
   int hue_points = 10;                  // points of the hue-homogeneity check; [1, 50]
   int hue_window_px = 3;                // half-size of the window around each; [1, 10]
   int hue_saturation_min = 60;          // pixels this saturated count as coloured; [0, 255]
+  int hue_value_min = 60;               // ... if at least this bright (dark pixels' hue is noise); [0, 255]
   double hue_coloured_fraction = 0.3;   // a window with more coloured pixels than this is a "change"; (0, 1]
   int max_hue_changes = 3;              // candidates with more changing points are rejected; >= 0
   double duplicate_distance_m = 0.3;    // posts whose bases are closer are one post (the longer kept); >= 0

@@ -13,6 +13,11 @@ bool ObstacleOptions::Check(std::string* why) const {
   if (!(max_distance_m > min_distance_m)) return fail("max_distance_m: must be > min_distance_m");
   if (!(cluster_distance_m >= 0)) return fail("cluster_distance_m: must be >= 0");
   if (open_px < 0 || open_px > 15) return fail("open_px: must be in [0, 15]");
+  if (!(darkness_ratio > 0 && darkness_ratio <= 1)) return fail("darkness_ratio: must be in (0, 1]");
+  if (surround_min_px < 1) return fail("surround_min_px: must be >= 1");
+  if (!(max_white_surround > 0 && max_white_surround <= 1)) return fail("max_white_surround: must be in (0, 1]");
+  if (!(max_width_m > 0)) return fail("max_width_m: must be > 0");
+  if (!(min_green_below >= 0 && min_green_below <= 1)) return fail("min_green_below: must be in [0, 1]");
   std::string w;
   if (!body.Check(&w)) {
     if (why) *why = "body." + w;
@@ -55,11 +60,60 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       if (lab[u] == i) { sum += u; ++count; }
     if (count == 0) continue;
     const cv::Rect box = local + roi.tl();
+    // A foot stands on the grass: below its lowest row there is field green (a ball's or a body's
+    // dark pattern, or a dark torso above the legs, has something else under it).
+    {
+      int green_below = 0, below = 0;
+      for (int dv = 2; dv <= 6; ++dv) {
+        const int v = row + roi.y + dv;
+        if (v >= ctx.green_mask.rows) break;
+        const uint8_t* g = ctx.green_mask.ptr<uint8_t>(v);
+        for (int u = local.x; u < local.x + local.width; ++u)
+          if (lab[u] == i) {
+            ++below;
+            green_below += g[u + roi.x] != 0;
+          }
+      }
+      if (below > 0 && green_below < o.min_green_below * below) continue;
+    }
+    // Darker than the lit field around it?
+    const int grow = std::max(8, std::max(box.width, box.height) / 2);
+    const cv::Rect around = cv::Rect(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow) & image;
+    double inside_v = 0, around_v = 0;
+    int inside_n = 0, around_n = 0, white_n = 0, ring_n = 0;
+    for (int v = around.y; v < around.y + around.height; ++v) {
+      const uint8_t* value = ctx.planes[2].ptr<uint8_t>(v);
+      const uint8_t* green = ctx.green_mask.ptr<uint8_t>(v);
+      const uint8_t* white = ctx.white_mask.ptr<uint8_t>(v);
+      const bool in_roi_row = v >= roi.y && v < roi.y + roi.height;
+      const int* lab_row = in_roi_row ? labels.ptr<int>(v - roi.y) : nullptr;
+      for (int u = around.x; u < around.x + around.width; ++u) {
+        const bool mine = lab_row && u >= roi.x && u < roi.x + roi.width && lab_row[u - roi.x] == i;
+        if (mine) {
+          inside_v += value[u];
+          ++inside_n;
+          continue;
+        }
+        ++ring_n;
+        white_n += white[u] != 0;
+        if (green[u]) {
+          around_v += value[u];
+          ++around_n;
+        }
+      }
+    }
+    if (around_n < o.surround_min_px || inside_n == 0) continue;
+    if (inside_v / inside_n > o.darkness_ratio * (around_v / around_n)) continue;
+    if (white_n > o.max_white_surround * ring_n) continue;
     const Eigen::Vector2d px(sum / count + roi.x, row + roi.y);
     const auto g = ctx.projection.PixelToGround(px, o.max_distance_m + 1.0);
     if (!g) continue;
     const double d = g->norm();
     if (d < o.min_distance_m || d > o.max_distance_m) continue;
+    // As wide on the ground as a robot's feet at most.
+    const auto left = ctx.projection.PixelToGround({box.x, row + roi.y}, o.max_distance_m + 5.0);
+    const auto right = ctx.projection.PixelToGround({box.x + box.width - 1, row + roi.y}, o.max_distance_m + 5.0);
+    if (!left || !right || (*left - *right).norm() > o.max_width_m) continue;
     feet.push_back({px, *g, box, area});
   }
   // One robot, two feet: greedy clustering on the ground.

@@ -2,7 +2,8 @@
 // Obstacles (paper, "Obstacle Detection"): black connected components inside the field boundary,
 // large enough and within a distance interval; the lowest point of each, projected to the ground,
 // is the obstacle. The own body is masked out (body_mask.h). The two feet of one robot, closer
-// than cluster_distance_m on the ground, are reported as one obstacle.
+// than cluster_distance_m on the ground, are reported as one obstacle. Black is judged against the
+// field around each component (see ObstacleOptions::darkness_ratio).
 #include <string>
 #include <vector>
 
@@ -18,6 +19,14 @@ struct ObstacleOptions {
   double max_distance_m = 3.5;       // > min_distance_m
   double cluster_distance_m = 0.3;   // feet closer than this are one robot; >= 0
   int open_px = 3;                   // opening kernel against speckle in the black mask; 0 = off; [0, 15]
+  // Beyond the paper: black is relative. A component counts only when it is darker than this
+  // fraction of the lit field around it (cast shadows are darker grass, not black; in an unlit part
+  // of the field everything is "black"), and only with at least surround_min_px green pixels around.
+  double darkness_ratio = 0.35;      // component mean V / surrounding green mean V, at most; (0, 1]
+  int surround_min_px = 30;          // green pixels needed in the surroundings; >= 1
+  double max_white_surround = 0.5;   // a component ringed mostly by white is a pattern on a ball or a body; (0, 1]
+  double max_width_m = 0.6;          // wider on the ground than a robot's feet: not a robot; > 0
+  double min_green_below = 0.3;      // share of green 2..6 px under the lowest row (feet stand on grass); [0, 1]
   BodyMaskOptions body;
   bool Check(std::string* why = nullptr) const;
 };

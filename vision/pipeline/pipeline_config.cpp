@@ -23,7 +23,9 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Int("max_regions", f.max_regions, 1, 1000, "at most this many regions, by size and closeness to the image bottom");
     v.Real("contour_epsilon_px", f.contour_epsilon_px, 0, 50, "Ramer-Douglas-Peucker tolerance on region outlines (px at 1/scale)");
     v.Int("edge_points", f.edge_points, 0, 100, "intermediate points per hull edge when distorting back");
-    v.Int("close_px", f.close_px, 0, 15, "closing kernel bridging thin gaps in the green mask (0: off)");
+    v.Int("open_px", f.open_px, 0, 15, "opening kernel removing green speckle off the field (px at 1/scale; 0: off)");
+    v.Int("close_px", f.close_px, 0, 15, "closing kernel bridging thin gaps in the green mask (px at 1/scale; 0: off)");
+    v.Real("min_region_fraction", f.min_region_fraction, 0, 1, "regions smaller than this fraction of the largest are ignored");
   });
   v.Section("field_lines", "Canny on V, Hough segments, the V_W/V_G/V_E checks, Algorithms 2 and 3", [&] {
     FieldLineOptions& l = c.field_lines;
@@ -57,6 +59,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
   v.Section("goal_posts", "white-mask Hough segments, merged, then the paper's rejections and the hue check", [&] {
     GoalPostOptions& g = c.goal_posts;
     v.Int("scale", g.scale, 1, 4, "the white mask is searched at 1/scale resolution");
+    v.Int("strip_px", g.strip_px, 16, 4096, "Hough runs per vertical strip this wide, full-resolution px");
     v.Real("hough_threshold", g.hough_threshold, 1, 1000, "HoughLinesP accumulator votes (at 1/scale)");
     v.Real("hough_min_length_px", g.hough_min_length_px, 1, 2000, "shortest Hough segment, full-resolution px");
     v.Real("hough_max_gap_px", g.hough_max_gap_px, 0, 100, "largest gap bridged within a segment, px");
@@ -72,9 +75,11 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("crossbar_distance_m", g.crossbar_distance_m, 0, 50, "beyond this a crossbar must be near the post's top, m (paper: 2)");
     v.Real("crossbar_search_ratio", g.crossbar_search_ratio, 0.01, 5, "crossbar search radius, fraction of the post's pixel length");
     v.Int("base_field_margin_px", g.base_field_margin_px, 0, 50, "the base may be this far outside the field mask, px");
+    v.Int("base_search_gap_px", g.base_search_gap_px, 0, 50, "extend candidates down the white mask across gaps up to this, px (0: off)");
     v.Int("hue_points", g.hue_points, 1, 50, "points of the hue-homogeneity check (paper: 10)");
     v.Int("hue_window_px", g.hue_window_px, 1, 10, "half-size of the window around each point, px");
     v.Int("hue_saturation_min", g.hue_saturation_min, 0, 255, "pixels at least this saturated count as coloured");
+    v.Int("hue_value_min", g.hue_value_min, 0, 255, "... if at least this bright (dark pixels' hue is noise)");
     v.Real("hue_coloured_fraction", g.hue_coloured_fraction, 0.001, 1, "a window with more coloured pixels than this changes hue");
     v.Int("max_hue_changes", g.max_hue_changes, 0, 50, "candidates with more changing points are rejected");
     v.Real("duplicate_distance_m", g.duplicate_distance_m, 0, 5, "posts with closer bases are one post, m");
@@ -88,6 +93,11 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("max_distance_m", ob.max_distance_m, 0.01, 50, "farthest obstacle distance, m");
     v.Real("cluster_distance_m", ob.cluster_distance_m, 0, 5, "feet closer than this are one robot, m");
     v.Int("open_px", ob.open_px, 0, 15, "opening kernel against speckle in the black mask (0: off)");
+    v.Real("darkness_ratio", ob.darkness_ratio, 0.01, 1, "a component's mean V over the surrounding green's, at most");
+    v.Int("surround_min_px", ob.surround_min_px, 1, 1000000, "green pixels needed around a component");
+    v.Real("max_white_surround", ob.max_white_surround, 0.01, 1, "components ringed by more white than this are patterns, not feet");
+    v.Real("max_width_m", ob.max_width_m, 0.01, 10, "components wider on the ground than this are not robots, m");
+    v.Real("min_green_below", ob.min_green_below, 0, 1, "share of green 2..6 px under a component's lowest row (feet stand on grass)");
     v.Vec3("body_min_m", ob.body.min_m, "own body box, ego frame: lower corner [x, y, z], m");
     v.Vec3("body_max_m", ob.body.max_m, "own body box, ego frame: upper corner [x, y, z], m");
     v.Int("body_dilate_px", ob.body.dilate_px, 0, 50, "grow the own-body mask by this much, px");

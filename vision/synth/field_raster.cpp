@@ -33,7 +33,10 @@ uint16_t ToU16(double v) { return static_cast<uint16_t>(std::lround(std::clamp(v
 }  // namespace
 
 bool FieldRaster::Options::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (!(texel_m > 0.002 && texel_m <= 0.1)) return fail("texel_m: must be in (0.002, 0.1]");
   if (!(paint_mix >= 0 && paint_mix <= 1)) return fail("paint_mix: must be in [0, 1]");
   if (!(stripe_width_m > 0)) return fail("stripe_width_m: must be positive");
@@ -89,9 +92,8 @@ FieldRaster::FieldRaster(const FieldDimensions& field, const Options& o) {
   for (const FieldSegment& seg : FieldLines(field)) paint_segment(seg, lw / 2);
   for (const FieldSegment& seg : FieldMarks(field)) paint_segment(seg, 0.0);
   const double rc = CentreCircleRadius(field);
-  paint_box(-rc - lw, -rc - lw, rc + lw, rc + lw, [&](double x, double y) {
-    return std::abs(std::hypot(x, y) - rc) <= lw / 2;
-  });
+  paint_box(-rc - lw, -rc - lw, rc + lw, rc + lw,
+            [&](double x, double y) { return std::abs(std::hypot(x, y) - rc) <= lw / 2; });
 
   // Grass: base colour, mowing stripes, patchy wear, fine blade noise; then the paint over it.
   const Eigen::Vector3f grass = AlbedoFromSrgb(48, 124, 40), grass_dark = AlbedoFromSrgb(40, 104, 38);
@@ -104,7 +106,8 @@ FieldRaster::FieldRaster(const FieldDimensions& field, const Options& o) {
       const size_t k = static_cast<size_t>(j) * static_cast<size_t>(l0.w) + static_cast<size_t>(i);
       const int stripe = static_cast<int>(std::floor((x + half_x_) / o.stripe_width_m));
       const double stripe_gain = 1.0 + (stripe % 2 == 0 ? o.stripe_contrast : -o.stripe_contrast);
-      const double patch = ValueNoise(x / 1.3, y / 1.3, o.seed ^ 0x1111) * 0.05 + ValueNoise(x / 0.11, y / 0.11, o.seed ^ 0x2222) * 0.06;
+      const double patch =
+          ValueNoise(x / 1.3, y / 1.3, o.seed ^ 0x1111) * 0.05 + ValueNoise(x / 0.11, y / 0.11, o.seed ^ 0x2222) * 0.06;
       const uint64_t h = HashCombine(o.seed, k);
       const double blade = (HashUnit(h) - 0.5) * 2.0 * o.fine_noise;
       const double tint = ValueNoise(x / 0.4, y / 0.4, o.seed ^ 0x3333) * 0.5 + 0.5;  // 0..1 dark-green share
@@ -135,11 +138,13 @@ FieldRaster::FieldRaster(const FieldDimensions& field, const Options& o) {
         const int i0 = 2 * i, i1 = std::min(2 * i + 1, a.w - 1), j0 = 2 * j, j1 = std::min(2 * j + 1, a.h - 1);
         for (int c = 0; c < 4; ++c) {
           auto at = [&](int ii, int jj) {
-            return static_cast<uint32_t>(a.rgba[4 * (static_cast<size_t>(jj) * static_cast<size_t>(a.w) + static_cast<size_t>(ii)) + static_cast<size_t>(c)]);
+            return static_cast<uint32_t>(
+                a.rgba[4 * (static_cast<size_t>(jj) * static_cast<size_t>(a.w) + static_cast<size_t>(ii)) +
+                       static_cast<size_t>(c)]);
           };
           const uint32_t sum = at(i0, j0) + at(i1, j0) + at(i0, j1) + at(i1, j1);
-          b.rgba[4 * (static_cast<size_t>(j) * static_cast<size_t>(b.w) + static_cast<size_t>(i)) + static_cast<size_t>(c)] =
-              static_cast<uint16_t>((sum + 2) / 4);
+          b.rgba[4 * (static_cast<size_t>(j) * static_cast<size_t>(b.w) + static_cast<size_t>(i)) +
+                 static_cast<size_t>(c)] = static_cast<uint16_t>((sum + 2) / 4);
         }
       }
     levels_.push_back(std::move(b));
@@ -161,8 +166,7 @@ void FieldRaster::Bilinear(const Level& l, float x, float y, float out[3]) const
   const uint16_t* p11 = &l.rgba[4 * (static_cast<size_t>(j1) * static_cast<size_t>(l.w) + static_cast<size_t>(i1))];
   const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
   constexpr float kScale = 1.0f / 65535.0f;
-  for (int c = 0; c < 3; ++c)
-    out[c] = (w00 * p00[c] + w10 * p10[c] + w01 * p01[c] + w11 * p11[c]) * kScale;
+  for (int c = 0; c < 3; ++c) out[c] = (w00 * p00[c] + w10 * p10[c] + w01 * p01[c] + w11 * p11[c]) * kScale;
 }
 
 void FieldRaster::Sample(float x, float y, float footprint_m, float rgb[3]) const {

@@ -7,11 +7,10 @@
 // The raster covers the carpet: |x| <= length/2 + border_strip, |y| <= width/2 + border_strip.
 // Paint is a partial mix towards white (Options::paint_mix), so a line keeps the grass texture and
 // is only moderately brighter than the grass, as on the artificial turf of the 2015 rules.
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vision/geometry/field_model.h"
 
@@ -20,12 +19,12 @@ namespace sv::vision {
 class FieldRaster {
  public:
   struct Options {
-    double texel_m = 0.01;        // level-0 grid spacing, m; (0.002, 0.1]
-    double paint_mix = 0.45;      // a fully painted texel is mix(grass, paint, paint_mix); [0, 1]
-    double stripe_width_m = 0.75; // mowing stripes along x (bands across the field), m; > 0
+    double texel_m = 0.01;          // level-0 grid spacing, m; (0.002, 0.1]
+    double paint_mix = 0.45;        // a fully painted texel is mix(grass, paint, paint_mix); [0, 1]
+    double stripe_width_m = 0.75;   // mowing stripes along x (bands across the field), m; > 0
     double stripe_contrast = 0.07;  // relative brightness change between stripes; [0, 0.5]
-    double fine_noise = 0.14;     // relative brightness noise per texel (grass blades); [0, 0.5]
-    uint64_t seed = 1;            // of the grass noise
+    double fine_noise = 0.14;       // relative brightness noise per texel (grass blades); [0, 0.5]
+    uint64_t seed = 1;              // of the grass noise
     bool Check(std::string* why = nullptr) const;
   };
 

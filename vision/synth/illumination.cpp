@@ -5,7 +5,30 @@
 
 namespace sv::vision {
 
-Illumination DrawIllumination(Lighting lighting, Rng& rng, const Eigen::Vector2d& look_at, const FieldDimensions& field) {
+bool Illumination::Check(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(exposure >= 0)) return fail("exposure: must be >= 0");
+  if (!(white_balance.minCoeff() >= 0)) return fail("white_balance: must be >= 0");
+  if (!(ambient >= 0)) return fail("ambient: must be >= 0");
+  if (!(directional >= 0)) return fail("directional: must be >= 0");
+  if (!(std::abs(to_light.norm() - 1.0f) < 1e-3f)) return fail("to_light: must be a unit vector");
+  if (!(gradient_min > 0 && gradient_max > gradient_min)) return fail("gradient_min: must be in (0, gradient_max)");
+  if (!gradient.allFinite()) return fail("gradient: must be finite");
+  if (spot && !(std::abs(spot_axis.norm() - 1.0f) < 1e-3f)) return fail("spot_axis: must be a unit vector");
+  if (!(spot_intensity >= 0)) return fail("spot_intensity: must be >= 0");
+  if (spot && !(spot_cos_inner > spot_cos_outer)) return fail("spot_cos_inner: must be above spot_cos_outer");
+  if (!(contact_shadow >= 0 && contact_shadow <= 1)) return fail("contact_shadow: must be in [0, 1]");
+  if (!(noise_sigma >= 0 && noise_shot >= 0)) return fail("noise_sigma/noise_shot: must be >= 0");
+  if (!(vignetting >= 0 && vignetting < 1)) return fail("vignetting: must be in [0, 1)");
+  if (!(motion_blur_px >= 0 && motion_blur_px <= 64)) return fail("motion_blur_px: must be in [0, 64]");
+  return true;
+}
+
+Illumination DrawIllumination(Lighting lighting, Rng& rng, const Eigen::Vector2d& robot_xy,
+                              const Eigen::Vector2d& look_at, const FieldDimensions& field) {
   // Every draw happens whatever the condition (see the header).
   const double exposure_jitter = rng.Uniform(-0.08, 0.08);
   const double key_azimuth = rng.Uniform(0, 2 * M_PI);
@@ -25,7 +48,8 @@ Illumination DrawIllumination(Lighting lighting, Rng& rng, const Eigen::Vector2d
       il.exposure = static_cast<float>(1.0 + exposure_jitter);
       il.ambient = 0.62f;
       il.to_light = Eigen::Vector3f(static_cast<float>(0.25 * std::cos(key_azimuth)),
-                                    static_cast<float>(0.25 * std::sin(key_azimuth)), 1.0f).normalized();
+                                    static_cast<float>(0.25 * std::sin(key_azimuth)), 1.0f)
+                        .normalized();
       il.directional = 0.42f;
       il.noise_sigma = 1.8f;
       il.noise_shot = 0.04f;
@@ -33,11 +57,13 @@ Illumination DrawIllumination(Lighting lighting, Rng& rng, const Eigen::Vector2d
       break;
     case Lighting::kPoor:
       // A dim hall: the same lamps at a third of the light, a warm cast, a noisy sensor.
-      il.exposure = static_cast<float>(0.3 + 0.5 * exposure_jitter);
-      il.white_balance = Eigen::Vector3f(static_cast<float>(1.08 + 0.1 * warm), 1.0f, static_cast<float>(0.8 - 0.1 * warm));
+      il.exposure = static_cast<float>(0.22 + 0.4 * exposure_jitter);
+      il.white_balance =
+          Eigen::Vector3f(static_cast<float>(1.08 + 0.1 * warm), 1.0f, static_cast<float>(0.8 - 0.1 * warm));
       il.ambient = 0.62f;
       il.to_light = Eigen::Vector3f(static_cast<float>(0.25 * std::cos(key_azimuth)),
-                                    static_cast<float>(0.25 * std::sin(key_azimuth)), 1.0f).normalized();
+                                    static_cast<float>(0.25 * std::sin(key_azimuth)), 1.0f)
+                        .normalized();
       il.directional = 0.42f;
       il.noise_sigma = 5.0f;
       il.noise_shot = 0.35f;
@@ -50,9 +76,10 @@ Illumination DrawIllumination(Lighting lighting, Rng& rng, const Eigen::Vector2d
       il.white_balance = Eigen::Vector3f(0.96f, 1.0f, 1.06f);
       il.ambient = 0.32f;
       const double ce = std::cos(sun_elevation);
-      il.to_light = Eigen::Vector3f(static_cast<float>(ce * std::cos(sun_azimuth)),
-                                    static_cast<float>(ce * std::sin(sun_azimuth)),
-                                    static_cast<float>(std::sin(sun_elevation))).normalized();
+      il.to_light =
+          Eigen::Vector3f(static_cast<float>(ce * std::cos(sun_azimuth)),
+                          static_cast<float>(ce * std::sin(sun_azimuth)), static_cast<float>(std::sin(sun_elevation)))
+              .normalized();
       il.directional = 1.05f;
       il.directional_shadows = true;
       il.gradient = Eigen::Vector2f(static_cast<float>(gradient_strength * std::cos(gradient_angle)),
@@ -65,21 +92,25 @@ Illumination DrawIllumination(Lighting lighting, Rng& rng, const Eigen::Vector2d
       break;
     }
     case Lighting::kDark: {
-      // Lights off but one spot, aimed near where the robot looks.
+      // Lights off but one spot, hanging above between the robot and where it looks, aimed near
+      // that point (so what the robot sees is mostly lit from the front).
       il.exposure = static_cast<float>(1.0 + exposure_jitter);
       il.ambient = 0.0f;
       il.directional = 0.0f;
       il.contact_shadow = 0.8f;
       const double hx = field.length_m / 2 + field.border_strip_m, hy = field.width_m / 2 + field.border_strip_m;
-      const Eigen::Vector2d target(std::clamp(look_at.x() + spot_dx, -hx, hx), std::clamp(look_at.y() + spot_dy, -hy, hy));
+      const Eigen::Vector2d target(std::clamp(look_at.x() + spot_dx, -hx, hx),
+                                   std::clamp(look_at.y() + spot_dy, -hy, hy));
+      const Eigen::Vector2d lamp = 0.5 * (target + robot_xy) + 0.6 * Eigen::Vector2d(spot_tilt_x, spot_tilt_y);
       il.spot = true;
-      il.spot_position = Eigen::Vector3f(static_cast<float>(target.x() + spot_tilt_x),
-                                         static_cast<float>(target.y() + spot_tilt_y), static_cast<float>(spot_height));
-      il.spot_axis = (Eigen::Vector3f(static_cast<float>(target.x()), static_cast<float>(target.y()), 0.0f) -
-                      il.spot_position).normalized();
+      il.spot_position =
+          Eigen::Vector3f(static_cast<float>(lamp.x()), static_cast<float>(lamp.y()), static_cast<float>(spot_height));
+      il.spot_axis =
+          (Eigen::Vector3f(static_cast<float>(target.x()), static_cast<float>(target.y()), 0.0f) - il.spot_position)
+              .normalized();
       il.spot_intensity = static_cast<float>(1.35 * spot_height * spot_height);
-      il.spot_cos_inner = static_cast<float>(std::cos(0.26));
-      il.spot_cos_outer = static_cast<float>(std::cos(0.46));
+      il.spot_cos_inner = static_cast<float>(std::cos(0.34));
+      il.spot_cos_outer = static_cast<float>(std::cos(0.58));
       il.spot_shadows = true;
       il.noise_sigma = 3.0f;
       il.noise_shot = 0.12f;

@@ -4,10 +4,14 @@ namespace sv::vision {
 
 const char* ToString(Lighting lighting) {
   switch (lighting) {
-    case Lighting::kNormal: return "normal";
-    case Lighting::kPoor: return "poor";
-    case Lighting::kNatural: return "natural";
-    case Lighting::kDark: return "dark";
+    case Lighting::kNormal:
+      return "normal";
+    case Lighting::kPoor:
+      return "poor";
+    case Lighting::kNatural:
+      return "natural";
+    case Lighting::kDark:
+      return "dark";
   }
   return "normal";
 }

@@ -14,7 +14,7 @@ namespace sv::vision {
 enum class Lighting { kNormal, kPoor, kNatural, kDark };
 
 inline constexpr std::array<Lighting, 4> kAllLightings = {Lighting::kNormal, Lighting::kPoor, Lighting::kNatural,
-                                                         Lighting::kDark};
+                                                          Lighting::kDark};
 
 // "normal", "poor", "natural", "dark" (the names in metadata.jsonl and ground_truth.jsonl).
 const char* ToString(Lighting lighting);

@@ -73,6 +73,10 @@ struct FramePrim {
   float albedo[3], patch[3];
   float patch_cos = 1.0f;
   bool casts_shadow = true;
+  float fs_c[3];   // bounding sphere centre, field frame (shadow rays)
+  float bs_c[3];   // bounding sphere centre, camera frame
+  float bs_c2_r2;  // |bs_c|^2 - radius^2 (< 0: the camera is inside it)
+  float bs_r2;     // radius^2
 };
 
 void StoreRotation(const Eigen::Matrix3d& r, float out[9]) {
@@ -179,7 +183,9 @@ inline bool Intersect(const FramePrim& p, const float o[3], const float d[3], fl
 inline void LocalNormal(const FramePrim& p, const float q[3], int face, float n[3]) {
   n[0] = n[1] = n[2] = 0.0f;
   switch (p.shape) {
-    case Shape::kBox: n[face / 2] = (face & 1) ? 1.0f : -1.0f; break;
+    case Shape::kBox:
+      n[face / 2] = (face & 1) ? 1.0f : -1.0f;
+      break;
     case Shape::kCylinder:
       if (face == 0) {
         const float inv = 1.0f / p.half[0];
@@ -196,7 +202,9 @@ inline void LocalNormal(const FramePrim& p, const float q[3], int face, float n[
       n[2] = q[2] * inv;
       break;
     }
-    case Shape::kNet: n[2] = 1.0f; break;
+    case Shape::kNet:
+      n[2] = 1.0f;
+      break;
   }
 }
 
@@ -223,7 +231,8 @@ inline float Noise2(float x, float y, uint64_t seed) {
   const float fx = std::floor(x), fy = std::floor(y);
   const int64_t ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy);
   auto lattice = [&](int64_t i, int64_t j) {
-    return static_cast<float>(2.0 * HashUnit(HashCombine(seed, (static_cast<uint64_t>(i) << 32) ^ static_cast<uint64_t>(j))) - 1.0);
+    return static_cast<float>(
+        2.0 * HashUnit(HashCombine(seed, (static_cast<uint64_t>(i) << 32) ^ static_cast<uint64_t>(j))) - 1.0);
   };
   float tx = x - fx, ty = y - fy;
   tx = tx * tx * (3 - 2 * tx);
@@ -254,10 +263,12 @@ inline void WallAlbedo(int wall, float along, float z, float out[3]) {
   const Palette& c = Colours();
   const Eigen::Vector3f* a = &c.wall;
   if (z < 1.1f) {
-    const uint64_t h = HashCombine(0xB0A2D5ULL + static_cast<uint64_t>(wall), static_cast<uint64_t>(static_cast<int64_t>(std::floor(along / 2.2f))));
+    const uint64_t h = HashCombine(0xB0A2D5ULL + static_cast<uint64_t>(wall),
+                                   static_cast<uint64_t>(static_cast<int64_t>(std::floor(along / 2.2f))));
     a = &c.boards[h % 4];
   } else if (z > 1.6f && z < 2.4f) {
-    const uint64_t h = HashCombine(0xBA22E2ULL + static_cast<uint64_t>(wall), static_cast<uint64_t>(static_cast<int64_t>(std::floor(along / 3.0f))));
+    const uint64_t h = HashCombine(0xBA22E2ULL + static_cast<uint64_t>(wall),
+                                   static_cast<uint64_t>(static_cast<int64_t>(std::floor(along / 3.0f))));
     if (HashUnit(h) < 0.4) a = &c.banners[(h >> 20) % 4];
   } else if (z > 3.2f) {
     a = &c.wall_high;
@@ -276,9 +287,22 @@ struct FrameLights {
   float S[3], axis[3], spot_i, cos_in, cos_out;
   float contact;
 
+  // exp() tabulated between log(gmin) and log(gmax) (the clamp), linear between entries.
+  std::array<float, 257> exp_table{};
+  float log_min = 0, log_scale = 1;
+  void TabulateGradient() {
+    log_min = std::log(gmin);
+    const float log_max = std::log(gmax);
+    log_scale = 256.0f / (log_max - log_min);
+    for (int i = 0; i <= 256; ++i)
+      exp_table[static_cast<size_t>(i)] = std::exp(log_min + static_cast<float>(i) / log_scale);
+  }
   float Gradient(float x, float y) const {
     if (!grad) return 1.0f;
-    return std::clamp(std::exp(gx * x + gy * y), gmin, gmax);
+    const float f = std::clamp((gx * x + gy * y - log_min) * log_scale, 0.0f, 255.999f);
+    const int i = static_cast<int>(f);
+    return exp_table[static_cast<size_t>(i)] +
+           (f - static_cast<float>(i)) * (exp_table[static_cast<size_t>(i) + 1] - exp_table[static_cast<size_t>(i)]);
   }
   // Irradiance at field point p with normal n; shadow_dir/shadow_spot in {0, 1}.
   float Irradiance(const float p[3], const float n[3], float shadow_dir, float shadow_spot) const {
@@ -336,7 +360,8 @@ void SoftenInPlace(cv::Mat& img, double sigma) {
     uint8_t* d = tmp.ptr<uint8_t>(v);
     for (int u = 0; u < cols; ++u) {
       const int l = std::max(u - 1, 0) * 3, r = std::min(u + 1, cols - 1) * 3, c = u * 3;
-      for (int k = 0; k < 3; ++k) d[c + k] = static_cast<uint8_t>((side * (s[l + k] + s[r + k]) + mid * s[c + k] + 128) >> 8);
+      for (int k = 0; k < 3; ++k)
+        d[c + k] = static_cast<uint8_t>((side * (s[l + k] + s[r + k]) + mid * s[c + k] + 128) >> 8);
     }
   }
   for (int v = 0; v < rows; ++v) {
@@ -409,7 +434,10 @@ void AddNoiseInPlace(cv::Mat& img, const Illumination& il) {
 }  // namespace
 
 bool RendererOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (!(tile_px >= 4 && tile_px <= 128)) return fail("tile_px: must be in [4, 128]");
   if (!(lens_blur_sigma_px >= 0 && lens_blur_sigma_px <= 3)) return fail("lens_blur_sigma_px: must be in [0, 3]");
   return field_raster.Check(why);
@@ -441,6 +469,8 @@ Renderer::Renderer(Camera camera, const FieldDimensions& field, const Options& o
 
 RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field_from_camera,
                               const Illumination& il) const {
+  std::string why;
+  SV_REQUIRE(il.Check(&why), "illumination." + why);
   const UndistortionLut& lut = camera_.undistortion_lut();
   const int w = lut.width(), h = lut.height(), tile = options_.tile_px;
   const Eigen::Isometry3d camera_from_field = field_from_camera.inverse();
@@ -450,9 +480,23 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
   SV_REQUIRE(np < 65535, "too many primitives");
   std::vector<FramePrim> prims(np);
   const size_t ntiles = tiles_.size();
-  std::vector<std::vector<uint16_t>> tile_prims(ntiles), tile_blobs(ntiles);
-  auto bin = [&](const std::array<Eigen::Vector3d, 8>& field_corners, uint16_t index, std::vector<std::vector<uint16_t>>& lists) {
+  std::vector<std::vector<uint16_t>> tile_prims(ntiles), tile_blobs(ntiles);  // group / shadow indices
+  // Normalized-plane bounds of a set of field points; `everywhere` when one is not in front of the
+  // camera (the set straddles the camera plane: no finite projection), `none` when all are behind.
+  struct Bounds {
     float x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
+    bool everywhere = false, none = true;
+    void Add(const Bounds& b) {
+      x0 = std::min(x0, b.x0);
+      y0 = std::min(y0, b.y0);
+      x1 = std::max(x1, b.x1);
+      y1 = std::max(y1, b.y1);
+      everywhere = everywhere || b.everywhere;
+      none = none && b.none;
+    }
+  };
+  auto bounds_of = [&](const std::array<Eigen::Vector3d, 8>& field_corners) {
+    Bounds b;
     int behind = 0;
     for (const Eigen::Vector3d& fc : field_corners) {
       const Eigen::Vector3d c = camera_from_field * fc;
@@ -461,19 +505,33 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
         continue;
       }
       const float x = static_cast<float>(c.x() / c.z()), y = static_cast<float>(c.y() / c.z());
-      x0 = std::min(x0, x);
-      x1 = std::max(x1, x);
-      y0 = std::min(y0, y);
-      y1 = std::max(y1, y);
+      b.x0 = std::min(b.x0, x);
+      b.x1 = std::max(b.x1, x);
+      b.y0 = std::min(b.y0, y);
+      b.y1 = std::max(b.y1, y);
     }
-    if (behind == 8) return;
-    const bool everywhere = behind > 0;  // straddles the camera plane: no finite projection
+    b.none = behind == 8;
+    b.everywhere = behind > 0 && behind < 8;
+    return b;
+  };
+  auto bin = [&](const Bounds& b, uint16_t index, std::vector<std::vector<uint16_t>>& lists) {
+    if (b.none) return;
     for (size_t k = 0; k < ntiles; ++k) {
-      const TileBounds& b = tiles_[k];
-      if (!b.any) continue;
-      if (everywhere || (x0 <= b.x1 && x1 >= b.x0 && y0 <= b.y1 && y1 >= b.y0)) lists[k].push_back(index);
+      const TileBounds& t = tiles_[k];
+      if (!t.any) continue;
+      if (b.everywhere || (b.x0 <= t.x1 && b.x1 >= t.x0 && b.y0 <= t.y1 && b.y1 >= t.y0)) lists[k].push_back(index);
     }
   };
+  // Consecutive primitives with the same Primitive::group are culled together: one bounding sphere
+  // and one tile list entry per group, then each member's own sphere.
+  struct Group {
+    uint16_t first = 0, count = 0;
+    float bs_c[3], bs_c2_r2, bs_r2;  // bounding sphere, camera frame (as FramePrim)
+    float fs_c[3];                   // its centre in the field frame (shadow rays)
+    Bounds bounds;
+  };
+  std::vector<Group> groups;
+  std::vector<Eigen::Vector4d> spheres(np);  // camera-frame centre, radius
   for (size_t i = 0; i < np; ++i) {
     const Primitive& src = scene.primitives[i];
     FramePrim& p = prims[i];
@@ -494,14 +552,56 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
       p.patch[k] = src.material.patch_albedo[k];
     }
     p.patch_cos = std::cos(src.material.patch_radius_rad);
-    bin(FieldCorners(src), static_cast<uint16_t>(i), tile_prims);
+    {
+      const Eigen::Vector3d c = camera_from_field * src.field_from_local.translation();
+      double r2 = src.half_size.squaredNorm();
+      if (src.shape == Shape::kSphere) r2 = src.half_size.x() * src.half_size.x();
+      if (src.shape == Shape::kCylinder)
+        r2 = 2 * src.half_size.x() * src.half_size.x() + src.half_size.z() * src.half_size.z();
+      r2 = r2 * 1.001 + 1e-4;  // margin for float rounding: the sphere test must never reject a hit
+      for (int k = 0; k < 3; ++k) {
+        p.bs_c[k] = static_cast<float>(c[k]);
+        p.fs_c[k] = static_cast<float>(src.field_from_local.translation()[k]);
+      }
+      p.bs_r2 = static_cast<float>(r2);
+      p.bs_c2_r2 = static_cast<float>(c.squaredNorm() - r2);
+      spheres[i] = Eigen::Vector4d(c.x(), c.y(), c.z(), std::sqrt(r2));
+    }
+    const Bounds b = bounds_of(FieldCorners(src));
+    if (i == 0 || src.group != scene.primitives[i - 1].group) {
+      groups.emplace_back();
+      groups.back().first = static_cast<uint16_t>(i);
+    }
+    ++groups.back().count;
+    groups.back().bounds.Add(b);
+  }
+  for (size_t g = 0; g < groups.size(); ++g) {
+    Group& gr = groups[g];
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = Eigen::Vector3d::Constant(-1e30);
+    for (size_t i = gr.first; i < static_cast<size_t>(gr.first) + gr.count; ++i) {
+      lo = lo.cwiseMin(spheres[i].head<3>() - Eigen::Vector3d::Constant(spheres[i].w()));
+      hi = hi.cwiseMax(spheres[i].head<3>() + Eigen::Vector3d::Constant(spheres[i].w()));
+    }
+    const Eigen::Vector3d c = 0.5 * (lo + hi);
+    double r = 0;
+    for (size_t i = gr.first; i < static_cast<size_t>(gr.first) + gr.count; ++i)
+      r = std::max(r, (spheres[i].head<3>() - c).norm() + spheres[i].w());
+    const double r2 = r * r * 1.001 + 1e-4;
+    const Eigen::Vector3d c_field = field_from_camera * c;
+    for (int k = 0; k < 3; ++k) {
+      gr.bs_c[k] = static_cast<float>(c[k]);
+      gr.fs_c[k] = static_cast<float>(c_field[k]);
+    }
+    gr.bs_r2 = static_cast<float>(r2);
+    gr.bs_c2_r2 = static_cast<float>(c.squaredNorm() - r2);
+    bin(gr.bounds, static_cast<uint16_t>(g), tile_prims);
   }
   for (size_t i = 0; i < scene.contact_shadows.size(); ++i) {
     const ContactShadow& cs = scene.contact_shadows[i];
     Primitive disc;
     disc.field_from_local.translation() = Eigen::Vector3d(cs.center.x(), cs.center.y(), 0.0);
     disc.half_size = Eigen::Vector3d(4 * cs.radius_m, 4 * cs.radius_m, 0.0);
-    bin(FieldCorners(disc), static_cast<uint16_t>(i), tile_blobs);
+    bin(bounds_of(FieldCorners(disc)), static_cast<uint16_t>(i), tile_blobs);
   }
 
   // Lights.
@@ -518,6 +618,7 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
   lights.gy = il.gradient.y();
   lights.gmin = il.gradient_min;
   lights.gmax = il.gradient_max;
+  if (lights.grad) lights.TabulateGradient();
   lights.spot = il.spot && il.spot_intensity > 0.0f;
   lights.spot_i = il.spot_intensity;
   lights.cos_in = il.spot_cos_inner;
@@ -534,30 +635,48 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
     g.ny = static_cast<int>(std::ceil(2 * hall.half_y_m / g.cell));
     g.cells.resize(static_cast<size_t>(g.nx) * static_cast<size_t>(g.ny));
     const Eigen::Vector3d L = il.to_light.cast<double>(), S = il.spot_position.cast<double>();
-    for (size_t i = 0; i < np; ++i) {
-      if (!prims[i].casts_shadow) continue;
+    for (size_t gi = 0; gi < groups.size(); ++gi) {
+      const Group& gr = groups[gi];
       double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-      bool ok = true;
-      for (const Eigen::Vector3d& c : FieldCorners(scene.primitives[i])) {
-        Eigen::Vector3d q;
-        if (directional) {
-          q = c - std::max(c.z(), 0.0) / L.z() * L;
-        } else {
-          if (c.z() >= S.z() - 0.05) { ok = false; break; }
-          q = S + (c - S) * (S.z() / (S.z() - c.z()));
+      bool any = false;
+      for (size_t i = gr.first; i < static_cast<size_t>(gr.first) + gr.count; ++i) {
+        if (!prims[i].casts_shadow) continue;
+        bool ok = true;
+        double px0 = 1e9, py0 = 1e9, px1 = -1e9, py1 = -1e9;
+        for (const Eigen::Vector3d& c : FieldCorners(scene.primitives[i])) {
+          Eigen::Vector3d q;
+          if (directional) {
+            q = c - std::max(c.z(), 0.0) / L.z() * L;
+          } else {
+            if (c.z() >= S.z() - 0.05) {  // at or above the lamp: no shadow on the ground
+              ok = false;
+              break;
+            }
+            q = S + (c - S) * (S.z() / (S.z() - c.z()));
+          }
+          for (const Eigen::Vector3d& pt : {c, q}) {
+            px0 = std::min(px0, pt.x());
+            px1 = std::max(px1, pt.x());
+            py0 = std::min(py0, pt.y());
+            py1 = std::max(py1, pt.y());
+          }
         }
-        for (const Eigen::Vector3d& pt : {c, q}) {
-          x0 = std::min(x0, pt.x());
-          x1 = std::max(x1, pt.x());
-          y0 = std::min(y0, pt.y());
-          y1 = std::max(y1, pt.y());
-        }
+        if (!ok) continue;
+        any = true;
+        x0 = std::min(x0, px0);
+        x1 = std::max(x1, px1);
+        y0 = std::min(y0, py0);
+        y1 = std::max(y1, py1);
       }
-      if (!ok) continue;
-      const int i0 = std::max(0, static_cast<int>((x0 - g.x0) / g.cell)), i1 = std::min(g.nx - 1, static_cast<int>((x1 - g.x0) / g.cell));
-      const int j0 = std::max(0, static_cast<int>((y0 - g.y0) / g.cell)), j1 = std::min(g.ny - 1, static_cast<int>((y1 - g.y0) / g.cell));
+      if (!any) continue;
+      const int i0 = std::max(0, static_cast<int>((x0 - g.x0) / g.cell)),
+                i1 = std::min(g.nx - 1, static_cast<int>((x1 - g.x0) / g.cell));
+      const int j0 = std::max(0, static_cast<int>((y0 - g.y0) / g.cell)),
+                j1 = std::min(g.ny - 1, static_cast<int>((y1 - g.y0) / g.cell));
       for (int j = j0; j <= j1; ++j)
-        for (int k = i0; k <= i1; ++k) g.cells[static_cast<size_t>(j) * static_cast<size_t>(g.nx) + static_cast<size_t>(k)].push_back(static_cast<uint16_t>(i));
+        for (int k = i0; k <= i1; ++k)
+          g.cells[static_cast<size_t>(j) * static_cast<size_t>(g.nx) + static_cast<size_t>(k)].push_back(
+              static_cast<uint16_t>(gi));
     }
     return g;
   };
@@ -566,24 +685,37 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
   ShadowGrid dir_grid, spot_grid;
   if (dir_shadows) dir_grid = build_grid(true);
   if (spot_shadows) spot_grid = build_grid(false);
-  // 1 if nothing in `cell` blocks the segment from field point p along dir (t in (0, t_max)).
+  // 1 if nothing in `cell` blocks the ray from field point p along dir (t in (0, t_max)).
   auto lit = [&](const std::vector<uint16_t>* cell, const float p[3], const float dir[3], float t_max) {
     if (!cell) return 1.0f;
-    for (const uint16_t k : *cell) {
-      const FramePrim& q = prims[k];
-      float o[3], d[3], t;
-      int face;
-      Rotate(q.lf, p[0], p[1], p[2], o);
-      for (int c = 0; c < 3; ++c) o[c] += q.lf_t[c];
-      Rotate(q.lf, dir[0], dir[1], dir[2], d);
-      if (Intersect(q, o, d, t_max, t, face)) return 0.0f;
+    const float inv_dd = 1.0f / (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+    auto misses = [&](const float* c, float r2) {
+      const float oc[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
+      const float ocd = oc[0] * dir[0] + oc[1] * dir[1] + oc[2] * dir[2];
+      const float oc2 = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2];
+      return oc2 > r2 && (ocd <= 0.0f || oc2 - ocd * ocd * inv_dd > r2);
+    };
+    for (const uint16_t g : *cell) {
+      const Group& gr = groups[g];
+      if (misses(gr.fs_c, gr.bs_r2)) continue;
+      for (int k = gr.first; k < gr.first + gr.count; ++k) {
+        const FramePrim& q = prims[static_cast<size_t>(k)];
+        if (!q.casts_shadow || misses(q.fs_c, q.bs_r2)) continue;
+        float o[3], d[3], t;
+        int face;
+        Rotate(q.lf, p[0], p[1], p[2], o);
+        for (int c = 0; c < 3; ++c) o[c] += q.lf_t[c];
+        Rotate(q.lf, dir[0], dir[1], dir[2], d);
+        if (Intersect(q, o, d, t_max, t, face)) return 0.0f;
+      }
     }
     return 1.0f;
   };
 
   float R[9];
   StoreRotation(field_from_camera.linear(), R);
-  const float C[3] = {static_cast<float>(field_from_camera.translation().x()), static_cast<float>(field_from_camera.translation().y()),
+  const float C[3] = {static_cast<float>(field_from_camera.translation().x()),
+                      static_cast<float>(field_from_camera.translation().y()),
                       static_cast<float>(field_from_camera.translation().z())};
   const float hall_x = static_cast<float>(hall.half_x_m), hall_y = static_cast<float>(hall.half_y_m),
               hall_z = static_cast<float>(hall.height_m);
@@ -595,7 +727,8 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
   const float corner2 = std::max({cx * cx + cy * cy, (w - cx) * (w - cx) + cy * cy, cx * cx + (h - cy) * (h - cy),
                                   (w - cx) * (w - cx) + (h - cy) * (h - cy)});
   const float vig_k = il.vignetting / corner2;
-  const float gain[3] = {il.exposure * il.white_balance[0], il.exposure * il.white_balance[1], il.exposure * il.white_balance[2]};
+  const float gain[3] = {il.exposure * il.white_balance[0], il.exposure * il.white_balance[1],
+                         il.exposure * il.white_balance[2]};
   const float default_step = static_cast<float>(1.0 / camera_.model().fx());
   // Nets: square mesh of strands.
   constexpr float kMeshCell = 0.1f, kStrand = 0.012f;
@@ -635,39 +768,69 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
           // Background: ground, walls or ceiling (the hall encloses the camera).
           float t_bg = kInf;
           int bg = 0;  // 0 ground, 1 x-wall, 2 y-wall, 3 ceiling
-          if (D[2] < 0.0f) t_bg = -C[2] / D[2];
-          else if (D[2] > 0.0f) { t_bg = (hall_z - C[2]) / D[2]; bg = 3; }
+          if (D[2] < 0.0f)
+            t_bg = -C[2] / D[2];
+          else if (D[2] > 0.0f) {
+            t_bg = (hall_z - C[2]) / D[2];
+            bg = 3;
+          }
           if (D[0] != 0.0f) {
             const float t = ((D[0] > 0 ? hall_x : -hall_x) - C[0]) / D[0];
-            if (t < t_bg) { t_bg = t; bg = 1; }
+            if (t < t_bg) {
+              t_bg = t;
+              bg = 1;
+            }
           }
           if (D[1] != 0.0f) {
             const float t = ((D[1] > 0 ? hall_y : -hall_y) - C[1]) / D[1];
-            if (t < t_bg) { t_bg = t; bg = 2; }
+            if (t < t_bg) {
+              t_bg = t;
+              bg = 2;
+            }
           }
           const float P_bg[3] = {C[0] + t_bg * D[0], C[1] + t_bg * D[1], C[2] + t_bg * D[2]};
           const bool on_carpet = bg == 0 && std::abs(P_bg[0]) <= carpet_x && std::abs(P_bg[1]) <= carpet_y;
-          mask[u] = on_carpet ? 255 : 0;
+          // The field is visible where enough light falls on it (cast shadows aside): in the dark
+          // condition the carpet beyond the spot is there but not seen.
+          const float up_normal[3] = {0.0f, 0.0f, 1.0f};
+          const bool carpet_lit = on_carpet && il.exposure * lights.Irradiance(P_bg, up_normal, 1.0f, 1.0f) >= kVisibleIrradiance;
+          mask[u] = carpet_lit ? 255 : 0;
 
           // Objects in this tile: nearest opaque hit; net panels in front of it are blended later.
           float t_best = t_bg;
           int best = -1, best_face = 0;
-          int nets[4];
-          float net_t[4];
+          constexpr int kMaxNets = 8;  // panels one ray can cross: both goals' back, side and top
+          int nets[kMaxNets];
+          float net_t[kMaxNets];
           int n_nets = 0;
-          for (const uint16_t k : list) {
-            const FramePrim& p = prims[k];
-            float d[3], t;
-            int face;
-            Rotate(p.lc, x, y, 1.0f, d);
-            if (!Intersect(p, p.org, d, t_best, t, face)) continue;
-            if (p.shape == Shape::kNet) {
-              if (n_nets < 4) { nets[n_nets] = k; net_t[n_nets] = t; ++n_nets; }
-              continue;
+          const float inv_dd = 1.0f / (x * x + y * y + 1.0f);
+          // Bounding-sphere rejection: the ray t (x, y, 1) passes farther from the centre than the radius.
+          auto misses = [&](const float* c, float c2_r2, float r2) {
+            const float cd = c[0] * x + c[1] * y + c[2];
+            return c2_r2 > 0.0f && (cd <= 0.0f || c2_r2 + r2 - cd * cd * inv_dd > r2);
+          };
+          for (const uint16_t g : list) {
+            const Group& gr = groups[g];
+            if (misses(gr.bs_c, gr.bs_c2_r2, gr.bs_r2)) continue;
+            for (int k = gr.first; k < gr.first + gr.count; ++k) {
+              const FramePrim& p = prims[static_cast<size_t>(k)];
+              if (gr.count > 1 && misses(p.bs_c, p.bs_c2_r2, p.bs_r2)) continue;
+              float d[3], t;
+              int face;
+              Rotate(p.lc, x, y, 1.0f, d);
+              if (!Intersect(p, p.org, d, t_best, t, face)) continue;
+              if (p.shape == Shape::kNet) {
+                if (n_nets < kMaxNets) {
+                  nets[n_nets] = k;
+                  net_t[n_nets] = t;
+                  ++n_nets;
+                }
+                continue;
+              }
+              t_best = t;
+              best = k;
+              best_face = face;
             }
-            t_best = t;
-            best = k;
-            best_face = face;
           }
 
           float rgb[3];
@@ -693,9 +856,16 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
             if (on_carpet) {
               // Ground footprint of the pixel from the neighbouring rays (dP = t (dD - D dD.z / D.z)).
               auto step = [&](const float* nb, bool nb_ok, const float* alt, bool alt_ok, float& dx, float& dy) {
-                if (nb_ok) { dx = nb[0] - x; dy = nb[1] - y; }
-                else if (alt_ok) { dx = x - alt[0]; dy = y - alt[1]; }
-                else { dx = default_step; dy = 0.0f; }
+                if (nb_ok) {
+                  dx = nb[0] - x;
+                  dy = nb[1] - y;
+                } else if (alt_ok) {
+                  dx = x - alt[0];
+                  dy = y - alt[1];
+                } else {
+                  dx = default_step;
+                  dy = 0.0f;
+                }
               };
               float du[2], dv[2];
               step(&xy[2 * (u + 1)], valid[u + 1] != 0, &xy[2 * (u - 1)], u > 0 && valid[u - 1] != 0, du[0], du[1]);
@@ -720,7 +890,8 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
             float ao = 1.0f;
             for (const uint16_t k : blobs) {
               const ContactShadow& cs = scene.contact_shadows[k];
-              const float dx = P_bg[0] - static_cast<float>(cs.center.x()), dy = P_bg[1] - static_cast<float>(cs.center.y());
+              const float dx = P_bg[0] - static_cast<float>(cs.center.x()),
+                          dy = P_bg[1] - static_cast<float>(cs.center.y());
               const float r2 = static_cast<float>(cs.radius_m * cs.radius_m), d2 = dx * dx + dy * dy;
               if (d2 >= 16.0f * r2) continue;  // the tile lists cull at 4 radii: exactly nothing beyond
               const float f = r2 / (r2 + d2), f4 = 1.0f / 17.0f;
@@ -758,7 +929,10 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
             const float pixel_step = std::abs(xy[2 * (u + 1)] - x) + 1e-6f;
             for (int a = 0; a < n_nets; ++a)
               for (int b = a + 1; b < n_nets; ++b)
-                if (net_t[b] > net_t[a]) { std::swap(net_t[a], net_t[b]); std::swap(nets[a], nets[b]); }
+                if (net_t[b] > net_t[a]) {
+                  std::swap(net_t[a], net_t[b]);
+                  std::swap(nets[a], nets[b]);
+                }
             for (int a = 0; a < n_nets; ++a) {
               const FramePrim& p = prims[static_cast<size_t>(nets[a])];
               const float t = net_t[a];
@@ -767,11 +941,16 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
               Rotate(p.lc, x, y, 1.0f, d);
               const float qx = p.org[0] + t * d[0], qy = p.org[1] + t * d[1];
               const float fw = t * pixel_step;
-              const float cvx = StrandCoverage(qx, fw, kMeshCell, kStrand), cvy = StrandCoverage(qy, fw, kMeshCell, kStrand);
+              const float cvx = StrandCoverage(qx, fw, kMeshCell, kStrand),
+                          cvy = StrandCoverage(qy, fw, kMeshCell, kStrand);
               const float alpha = 1.0f - (1.0f - cvx) * (1.0f - cvy);
               float n[3];
               Rotate(p.fl, 0.0f, 0.0f, 1.0f, n);
-              if (n[0] * lights.L[0] + n[1] * lights.L[1] + n[2] * lights.L[2] < 0) { n[0] = -n[0]; n[1] = -n[1]; n[2] = -n[2]; }
+              if (n[0] * lights.L[0] + n[1] * lights.L[1] + n[2] * lights.L[2] < 0) {
+                n[0] = -n[0];
+                n[1] = -n[1];
+                n[2] = -n[2];
+              }
               const float P[3] = {C[0] + t * D[0], C[1] + t * D[1], C[2] + t * D[2]};
               const float e = lights.Irradiance(P, n, 1.0f, 1.0f);
               for (int c = 0; c < 3; ++c) rgb[c] += alpha * (p.albedo[c] * e - rgb[c]);

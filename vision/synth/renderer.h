@@ -9,19 +9,20 @@
 //    footprint so distant lines fade instead of flickering), the hall floor beyond it, walls and
 //    ceiling: analytic (a plane hit per pixel);
 //  - the scene's primitives (boxes, cylinders, spheres, see-through net panels), culled per image
-//    tile: each primitive's bounding box is projected onto the normalized plane once per frame and
-//    tested against each tile's normalized-plane bounds;
+//    tile: the bounding boxes of each object (Primitive::group) are projected onto the normalized
+//    plane once per frame and tested against each tile's normalized-plane bounds; per pixel, the
+//    object's and then each primitive's bounding sphere is tested before the exact intersection;
 //  - lighting (Illumination): ambient, a directional light and a spotlight with hard cast shadows on
 //    the ground, contact shadows, vignetting, the sRGB tone curve, lens softness, optional linear
 //    motion blur, sensor noise.
 // Pixels outside the lens' image circle (invalid in the table) are black with id kIdNone.
 //
-// Cost: ~20-40 ms per 640x480 frame on one core (bench/render_bench.cpp). Deterministic: the same
-// inputs give the same bytes (no threads, noise from Illumination::noise_seed).
-#include <string>
-
+// Cost: a 640x480 frame takes a median 22-26 ms on one core of a 2.1 GHz EPYC (bench/render_bench.cpp,
+// by lighting condition); building a Renderer (field raster, tile bounds) ~70 ms. Deterministic: the
+// same inputs give the same bytes (one thread, noise from Illumination::noise_seed).
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
+#include <string>
 
 #include "vision/camera/camera.h"
 #include "vision/geometry/field_model.h"
@@ -31,10 +32,15 @@
 
 namespace sv::vision {
 
+// The least exposure-scaled irradiance at which the carpet counts as visible: grass then records at
+// about V 30 of 255, where a camera still shows it as green.
+inline constexpr float kVisibleIrradiance = 0.06f;
+
 struct RenderOutput {
   cv::Mat bgr;         // CV_8UC3, the frame
   cv::Mat object_ids;  // CV_16U, the nearest opaque surface per pixel (scene.h ids; nets are see-through)
-  cv::Mat field_mask;  // CV_8U, 255 where the pixel's ray meets the carpet, objects on it ignored
+  cv::Mat field_mask;  // CV_8U, 255 where the pixel's ray meets the carpet where it is lit (exposure times
+                       // irradiance >= kVisibleIrradiance, cast shadows aside), objects on it ignored
 };
 
 struct RendererOptions {

@@ -67,7 +67,15 @@ Primitive Net(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, cons
   return p;
 }
 
+// Makes the primitives from `first` on one culling group (the first one's id: unique per object).
+void GroupFrom(Scene& s, size_t first) {
+  if (first >= s.primitives.size()) return;
+  const uint16_t group = s.primitives[first].id;
+  for (size_t i = first; i < s.primitives.size(); ++i) s.primitives[i].group = group;
+}
+
 void AddGoal(Scene& s, double side) {
+  const size_t first = s.primitives.size();
   const FieldDimensions& d = s.field;
   const double hx = d.length_m / 2, gy = d.goal_width_m / 2, r = d.goal_post_diameter_m / 2, h = d.goal_height_m;
   const double xb = side * (hx + d.goal_depth_m), xg = side * hx;
@@ -87,17 +95,18 @@ void AddGoal(Scene& s, double side) {
   s.primitives.push_back(Cylinder({xg, gy + r, h}, {xg, -gy - r, h}, r, white, frame));  // crossbar
   const double fr = 0.02;
   for (const double y : {gy, -gy}) {
-    s.primitives.push_back(Cylinder({xb, y, 0.0}, {xb, y, h}, fr, grey, frame));            // back upright
-    s.primitives.push_back(Cylinder({xg, y, h}, {xb, y, h}, fr, grey, frame));              // top side bar
-    s.primitives.push_back(Cylinder({xg, y, fr}, {xb, y, fr}, fr, grey, frame));            // ground side bar
+    s.primitives.push_back(Cylinder({xb, y, 0.0}, {xb, y, h}, fr, grey, frame));  // back upright
+    s.primitives.push_back(Cylinder({xg, y, h}, {xb, y, h}, fr, grey, frame));    // top side bar
+    s.primitives.push_back(Cylinder({xg, y, fr}, {xb, y, fr}, fr, grey, frame));  // ground side bar
   }
-  s.primitives.push_back(Cylinder({xb, gy, h}, {xb, -gy, h}, fr, grey, frame));             // top back bar
-  s.primitives.push_back(Cylinder({xb, gy, fr}, {xb, -gy, fr}, fr, grey, frame));           // ground back bar
+  s.primitives.push_back(Cylinder({xb, gy, h}, {xb, -gy, h}, fr, grey, frame));    // top back bar
+  s.primitives.push_back(Cylinder({xb, gy, fr}, {xb, -gy, fr}, fr, grey, frame));  // ground back bar
   const double xm = 0.5 * (xg + xb), half_depth = 0.5 * d.goal_depth_m;
-  s.primitives.push_back(Net({xb, 0, h / 2}, {1, 0, 0}, {0, 1, 0}, gy, h / 2, net, frame));            // back
-  s.primitives.push_back(Net({xm, gy, h / 2}, {0, 1, 0}, {1, 0, 0}, half_depth, h / 2, net, frame));   // sides
+  s.primitives.push_back(Net({xb, 0, h / 2}, {1, 0, 0}, {0, 1, 0}, gy, h / 2, net, frame));           // back
+  s.primitives.push_back(Net({xm, gy, h / 2}, {0, 1, 0}, {1, 0, 0}, half_depth, h / 2, net, frame));  // sides
   s.primitives.push_back(Net({xm, -gy, h / 2}, {0, 1, 0}, {1, 0, 0}, half_depth, h / 2, net, frame));
-  s.primitives.push_back(Net({xm, 0, h}, {0, 0, 1}, {1, 0, 0}, half_depth, gy, net, frame));           // top
+  s.primitives.push_back(Net({xm, 0, h}, {0, 0, 1}, {1, 0, 0}, half_depth, gy, net, frame));  // top
+  GroupFrom(s, first);
 }
 
 }  // namespace
@@ -139,6 +148,7 @@ int AddBall(Scene& scene, const Eigen::Vector2d& ground, const BallLook& look) {
   p.material.patch_albedo = look.patch_albedo;
   p.material.patch_radius_rad = static_cast<float>(look.patch_radius_rad);
   p.id = b.id;
+  p.group = b.id;
   scene.primitives.push_back(p);
   scene.contact_shadows.push_back({ground, look.radius_m * 0.9, 0.75});
   scene.balls.push_back(b);
@@ -149,16 +159,17 @@ int AddRobot(Scene& scene, const FieldPose& pose, const RobotLook& look) {
   SceneRobot r;
   r.pose = pose;
   r.body_id = scene.NewId();
+  const size_t first = scene.primitives.size();
   const Eigen::Isometry3d field_from_robot = pose.FieldFromEgo3d();
-  auto part = [&](const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const Eigen::Vector3f& albedo, uint16_t id,
-                  double pitch = 0.0) {
+  auto part = [&](const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const Eigen::Vector3f& albedo,
+                  uint16_t id, double pitch = 0.0) {
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
     local.translation() = centre;
     local.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
     scene.primitives.push_back(Box(field_from_robot * local, half, albedo, id));
     return field_from_robot * local;
   };
-  const Eigen::Vector3f black = AlbedoFromSrgb(22, 22, 24);
+  const Eigen::Vector3f black = AlbedoFromSrgb(16, 16, 18);
   const double foot_y = 0.07;
   for (int i = 0; i < 2; ++i) {
     const double side = i == 0 ? 1.0 : -1.0;  // left, right
@@ -168,8 +179,8 @@ int AddRobot(Scene& scene, const FieldPose& pose, const RobotLook& look) {
         part({fx, side * foot_y, r.foot_half_size.z()}, r.foot_half_size, black, r.foot_ids[static_cast<size_t>(i)]);
     const Eigen::Vector3d c = r.field_from_foot[static_cast<size_t>(i)].translation();
     scene.contact_shadows.push_back({c.head<2>(), 0.09, 0.45});
-    part({fx - 0.02, side * foot_y, 0.145}, {0.035, 0.035, 0.105}, look.limb_albedo, r.body_id);        // shank
-    part({0.5 * fx - 0.01, side * foot_y, 0.345}, {0.04, 0.045, 0.1}, look.body_albedo, r.body_id);     // thigh
+    part({fx - 0.02, side * foot_y, 0.145}, {0.035, 0.035, 0.105}, look.limb_albedo, r.body_id);     // shank
+    part({0.5 * fx - 0.01, side * foot_y, 0.345}, {0.04, 0.045, 0.1}, look.body_albedo, r.body_id);  // thigh
     part({0.0, side * 0.155, 0.58}, {0.03, 0.03, 0.16}, look.body_albedo, r.body_id, side * look.arm_swing_rad);  // arm
     part({0.0, side * 0.155, 0.70}, {0.033, 0.033, 0.04}, look.marker_albedo, r.body_id, side * look.arm_swing_rad);
   }
@@ -178,6 +189,7 @@ int AddRobot(Scene& scene, const FieldPose& pose, const RobotLook& look) {
   part({0.0, 0.0, 0.78}, {0.025, 0.025, 0.02}, look.limb_albedo, r.body_id);   // neck
   part({0.0, 0.0, 0.86}, {0.055, 0.065, 0.06}, look.body_albedo, r.body_id);   // head
   part({0.05, 0.0, 0.87}, {0.01, 0.025, 0.015}, look.limb_albedo, r.body_id);  // camera bezel
+  GroupFrom(scene, first);
   scene.robots.push_back(r);
   return static_cast<int>(scene.robots.size()) - 1;
 }
@@ -185,6 +197,7 @@ int AddRobot(Scene& scene, const FieldPose& pose, const RobotLook& look) {
 void AddPerson(Scene& scene, const Eigen::Vector2d& g, double yaw, double h, const Eigen::Vector3f& shirt,
                const Eigen::Vector3f& trousers) {
   const uint16_t id = scene.NewId();
+  const size_t first = scene.primitives.size();
   const Eigen::Isometry3d field_from_person = At({g.x(), g.y(), 0.0}, yaw);
   const Eigen::Vector3f skin = AlbedoFromSrgb(205, 160, 130), shoes = AlbedoFromSrgb(60, 55, 55);
   auto at = [&](double x, double y, double z) { return Eigen::Vector3d(field_from_person * Eigen::Vector3d(x, y, z)); };
@@ -201,12 +214,14 @@ void AddPerson(Scene& scene, const Eigen::Vector2d& g, double yaw, double h, con
   head.material.albedo = skin;
   head.id = id;
   scene.primitives.push_back(head);
+  GroupFrom(scene, first);
 }
 
-void AddBox(Scene& scene, const Eigen::Vector2d& g, double yaw, const Eigen::Vector3d& size, const Eigen::Vector3f& albedo,
-            double lift_m) {
+void AddBox(Scene& scene, const Eigen::Vector2d& g, double yaw, const Eigen::Vector3d& size,
+            const Eigen::Vector3f& albedo, double lift_m) {
   const uint16_t id = scene.NewId();
   scene.primitives.push_back(Box(At({g.x(), g.y(), lift_m + size.z() / 2}, yaw), size / 2, albedo, id));
+  scene.primitives.back().group = id;
 }
 
 }  // namespace sv::vision

@@ -4,11 +4,10 @@
 // Objects are built from a few primitive shapes (boxes, cylinders, spheres, net panels); each
 // primitive carries the id it writes into the renderer's object-id buffer, and the ids of the
 // objects the ground truth reports (balls, goal posts, robot feet) are kept with them.
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "vision/geometry/field_model.h"
 
@@ -39,10 +38,10 @@ enum class Pattern : uint8_t {
 Eigen::Vector3f AlbedoFromSrgb(int r, int g, int b);
 
 struct Material {
-  Eigen::Vector3f albedo{0.8f, 0.8f, 0.8f};        // linear RGB
+  Eigen::Vector3f albedo{0.8f, 0.8f, 0.8f};  // linear RGB
   Pattern pattern = Pattern::kSolid;
   Eigen::Vector3f patch_albedo{0.02f, 0.02f, 0.02f};
-  float patch_radius_rad = 0.3f;                     // kBallPatches: angular radius of a patch
+  float patch_radius_rad = 0.3f;  // kBallPatches: angular radius of a patch
 };
 
 struct Primitive {
@@ -50,8 +49,11 @@ struct Primitive {
   Eigen::Isometry3d field_from_local = Eigen::Isometry3d::Identity();
   Eigen::Vector3d half_size{0.1, 0.1, 0.1};  // m, meaning per Shape
   Material material;
-  uint16_t id = kFirstObjectId;              // written to the id buffer where it is the nearest surface
+  uint16_t id = kFirstObjectId;  // written to the id buffer where it is the nearest surface
   bool casts_shadow = true;
+  // Consecutive primitives with equal group form one object for culling (one bounding sphere);
+  // only speed depends on it. The builders below give each object its own group.
+  uint16_t group = 0;
 };
 
 struct SceneBall {
@@ -61,10 +63,10 @@ struct SceneBall {
 };
 
 struct SceneRobot {
-  FieldPose pose;                                      // the robot's ego frame (ground, between the feet)
-  std::array<uint16_t, 2> foot_ids{0, 0};              // left, right
+  FieldPose pose;                          // the robot's ego frame (ground, between the feet)
+  std::array<uint16_t, 2> foot_ids{0, 0};  // left, right
   std::array<Eigen::Isometry3d, 2> field_from_foot{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
-  Eigen::Vector3d foot_half_size{0.1, 0.05, 0.02};     // m
+  Eigen::Vector3d foot_half_size{0.1, 0.05, 0.02};  // m
   uint16_t body_id = 0;
 };
 
@@ -93,8 +95,8 @@ struct Scene {
   Hall hall;
   std::vector<Primitive> primitives;
   std::vector<SceneBall> balls;
-  std::vector<SceneRobot> robots;          // other robots (not the one carrying the camera)
-  std::vector<SceneGoalPost> goal_posts;   // GoalPostPositions() order
+  std::vector<SceneRobot> robots;         // other robots (not the one carrying the camera)
+  std::vector<SceneGoalPost> goal_posts;  // GoalPostPositions() order
   std::vector<ContactShadow> contact_shadows;
   uint16_t next_id = kFirstObjectId;
   uint16_t NewId();
@@ -106,10 +108,10 @@ Scene MakeFieldScene(const FieldDimensions& field);
 
 // Appearance of a ball: white with 12 round patches of patch_colour (linear RGB).
 struct BallLook {
-  double radius_m = 0.1;                                  // FIFA size 4: ~0.1 m
+  double radius_m = 0.1;                                      // FIFA size 4: ~0.1 m
   Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();  // field_from_ball rotation (pattern)
   Eigen::Vector3f patch_albedo{0.02f, 0.02f, 0.02f};
-  double patch_radius_rad = 0.3;                          // angular radius of a patch (0.3: ~27 % covered)
+  double patch_radius_rad = 0.3;  // angular radius of a patch (0.3: ~27 % covered)
 };
 // Adds a ball resting on the ground at ground_in_field; returns its index in scene.balls.
 int AddBall(Scene& scene, const Eigen::Vector2d& ground_in_field, const BallLook& look = {});
@@ -118,8 +120,8 @@ int AddBall(Scene& scene, const Eigen::Vector2d& ground_in_field, const BallLook
 struct RobotLook {
   Eigen::Vector3f body_albedo{0.75f, 0.75f, 0.75f};
   Eigen::Vector3f limb_albedo{0.5f, 0.5f, 0.5f};
-  Eigen::Vector3f marker_albedo{0.05f, 0.6f, 0.8f};   // team marker (arms)
-  double stride_m = 0.0;                              // left foot ahead by this much (walking)
+  Eigen::Vector3f marker_albedo{0.05f, 0.6f, 0.8f};  // team marker (arms)
+  double stride_m = 0.0;                             // left foot ahead by this much (walking)
   double arm_swing_rad = 0.0;
 };
 // Adds a robot standing at pose (its ego frame); returns its index in scene.robots.

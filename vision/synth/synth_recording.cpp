@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <memory>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include "vision/core/atomic_file.h"
@@ -21,7 +20,10 @@ struct FileCloser {
 }  // namespace
 
 bool SynthOptions::Check(std::string* why) const {
-  auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
   if (out.empty()) return fail("out: the recording folder is required");
   if (!(frames >= 1 && frames <= 1000000)) return fail("frames: must be in [1, 1000000]");
   if (seed > kMaxSynthSeed) return fail("seed: must be in [0, 2^53 - 1]");

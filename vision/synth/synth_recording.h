@@ -23,17 +23,17 @@ namespace sv::vision {
 inline constexpr uint64_t kMaxSynthSeed = (uint64_t{1} << 53) - 1;
 
 struct SynthOptions {
-  std::filesystem::path out;                   // the recording folder; must not hold a recording yet
-  int64_t frames = 40;                         // [1, 1000000]
-  uint64_t seed = 1;                           // [0, kMaxSynthSeed]
+  std::filesystem::path out;  // the recording folder; must not hold a recording yet
+  int64_t frames = 40;        // [1, 1000000]
+  uint64_t seed = 1;          // [0, kMaxSynthSeed]
   std::vector<Lighting> lightings{kAllLightings.begin(), kAllLightings.end()};  // equal consecutive blocks
   bool motion_blur = false;
   CameraModel camera = DefaultWideAngleCamera();
-  RobotConfig robot;                           // description and offset of the camera robot
+  RobotConfig robot;  // description and offset of the camera robot
   FieldDimensions field;
   Renderer::Options renderer;
   TruthOptions truth;
-  int png_compression = 1;                     // zlib level of the frames and masks, [0, 9]
+  int png_compression = 1;  // zlib level of the frames and masks, [0, 9]
   bool Check(std::string* why = nullptr) const;
 };
 
@@ -43,7 +43,7 @@ using SynthProgress = std::function<bool(int64_t done, int64_t total)>;
 
 struct SynthSummary {
   int64_t frames_written = 0;
-  std::vector<Lighting> lightings;             // present, in block order
+  std::vector<Lighting> lightings;  // present, in block order
   bool cancelled = false;
 };
 

@@ -72,8 +72,9 @@ Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& rob
   for (int i = 0; i < n_balls; ++i) {
     const bool in_view = rng.Chance(0.65);
     for (int attempt = 0; attempt < 30; ++attempt) {
-      const Eigen::Vector2d p = in_view ? Around(rng, robot, look, 0.75, 0.35, 4.8)
-                                        : Eigen::Vector2d(rng.Uniform(-hx - 0.5, hx + 0.5), rng.Uniform(-hy - 0.5, hy + 0.5));
+      const Eigen::Vector2d p =
+          in_view ? Around(rng, robot, look, 0.75, 0.35, 4.8)
+                  : Eigen::Vector2d(rng.Uniform(-hx - 0.5, hx + 0.5), rng.Uniform(-hy - 0.5, hy + 0.5));
       if (std::abs(p.x()) > cx - 0.15 || std::abs(p.y()) > cy - 0.15 || !place.Free(p, 0.12)) continue;
       BallLook look_b;
       look_b.radius_m = 0.1;
@@ -94,9 +95,11 @@ Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& rob
     if (side < 2) return Eigen::Vector2d(rng.Uniform(-cx - 1.0, cx + 1.0), (side == 0 ? 1 : -1) * (cy + m));
     return Eigen::Vector2d((side == 2 ? 1 : -1) * (cx + m), rng.Uniform(-cy - 1.0, cy + 1.0));
   };
-  const std::array<Eigen::Vector3f, 8> shirts{Srgb(40, 60, 140), Srgb(230, 230, 228), Srgb(160, 30, 35), Srgb(40, 40, 42),
-                                              Srgb(90, 90, 95), Srgb(220, 180, 60), Srgb(120, 80, 160), Srgb(50, 120, 70)};
-  const std::array<Eigen::Vector3f, 4> trousers{Srgb(35, 40, 60), Srgb(30, 30, 32), Srgb(110, 100, 80), Srgb(80, 80, 85)};
+  const std::array<Eigen::Vector3f, 8> shirts{Srgb(40, 60, 140),  Srgb(230, 230, 228), Srgb(160, 30, 35),
+                                              Srgb(40, 40, 42),   Srgb(90, 90, 95),    Srgb(220, 180, 60),
+                                              Srgb(120, 80, 160), Srgb(50, 120, 70)};
+  const std::array<Eigen::Vector3f, 4> trousers{Srgb(35, 40, 60), Srgb(30, 30, 32), Srgb(110, 100, 80),
+                                                Srgb(80, 80, 85)};
   const int n_people = rng.UniformInt(4, 10);
   for (int i = 0; i < n_people; ++i) {
     const Eigen::Vector2d p = outside(0.25, 2.5);
@@ -113,7 +116,8 @@ Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& rob
     const int w = rng.UniformInt(228, 245);
     const Eigen::Vector3f white = Srgb(w, w, w - 4);
     if (kind == 0) {  // a board, on the floor or on two legs
-      const double len = rng.Uniform(1.0, 2.0), height = rng.Uniform(0.6, 1.0), lift = rng.Chance(0.5) ? rng.Uniform(0.2, 0.5) : 0.0;
+      const double len = rng.Uniform(1.0, 2.0), height = rng.Uniform(0.6, 1.0),
+                   lift = rng.Chance(0.5) ? rng.Uniform(0.2, 0.5) : 0.0;
       AddBox(s, p, yaw, {len, 0.04, height}, white, lift);
       if (lift > 0)
         for (const double end : {-0.4, 0.4}) {
@@ -122,7 +126,8 @@ Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& rob
         }
     } else if (kind == 1) {
       const double e = rng.Uniform(0.3, 0.7);
-      AddBox(s, p, yaw + rng.Uniform(-0.5, 0.5), {e, e * rng.Uniform(0.7, 1.2), e * rng.Uniform(0.6, 1.0)}, white);  // crate
+      AddBox(s, p, yaw + rng.Uniform(-0.5, 0.5), {e, e * rng.Uniform(0.7, 1.2), e * rng.Uniform(0.6, 1.0)},
+             white);  // crate
     } else {
       AddBox(s, p, yaw, {rng.Uniform(1.5, 2.0), 0.7, 0.75}, white);  // table with a cloth
     }
@@ -131,12 +136,16 @@ Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& rob
 }
 
 bool SynthSequenceOptions::Check(std::string* why) const {
-  auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
   if (!(frames >= 1 && frames <= 1000000)) return fail("frames: must be in [1, 1000000]");
   if (lightings.empty() || lightings.size() > 4) return fail("lightings: give 1 to 4 conditions");
   for (size_t i = 0; i < lightings.size(); ++i)
     for (size_t j = i + 1; j < lightings.size(); ++j)
-      if (lightings[i] == lightings[j]) return fail(std::string("lightings: ") + ToString(lightings[i]) + " given twice");
+      if (lightings[i] == lightings[j])
+        return fail(std::string("lightings: ") + ToString(lightings[i]) + " given twice");
   if (!(frame_step_s > 0 && frame_step_s <= 10)) return fail("frame_step_s: must be in (0, 10]");
   if (!(segment_frames >= 1 && segment_frames <= 10000)) return fail("segment_frames: must be in [1, 10000]");
   std::string w;
@@ -208,7 +217,8 @@ std::shared_ptr<const SynthSequence::Segment> SynthSequence::SegmentAt(int64_t k
   seg->lean = seg->walking ? rng.Uniform(0.03, 0.08) : rng.Uniform(0.0, 0.03);
   const double look_distance = 0.75 / std::tan(std::clamp(seg->pitch0, 0.2, 1.2)) + 0.5;
   const double b = seg->start.theta_rad + seg->yaw0;
-  seg->look_at = Eigen::Vector2d(seg->start.x_m + look_distance * std::cos(b), seg->start.y_m + look_distance * std::sin(b));
+  seg->look_at =
+      Eigen::Vector2d(seg->start.x_m + look_distance * std::cos(b), seg->start.y_m + look_distance * std::sin(b));
   seg->scene = std::make_shared<const Scene>(GenerateScene(f, rng, seg->start, seg->yaw0));
   seg->light_rng = rng;
   cached_index_ = k;
@@ -249,15 +259,17 @@ SynthFrameSpec SynthSequence::Frame(int64_t index) {
   ks.torso_pitch_rad = seg->lean + sway * 0.015 * std::sin(2 * step);
   ks.torso_height_m = options_.robot.torso_height_m - (seg->walking ? 0.01 + 0.004 * std::cos(2 * step) : 0.0);
   const double yaw_limit = std::min(1.2, options_.robot.head_yaw_limit_rad);
-  ks.head_yaw_rad = std::clamp(seg->yaw0 + seg->yaw_amp * std::sin(2 * M_PI * seg->yaw_freq * tau + seg->yaw_phase), -yaw_limit, yaw_limit);
-  ks.head_pitch_rad = std::clamp(seg->pitch0 + seg->pitch_amp * std::sin(2 * M_PI * seg->pitch_freq * tau + seg->pitch_phase),
-                                 std::max(0.1, options_.robot.head_pitch_min_rad), std::min(1.0, options_.robot.head_pitch_max_rad));
+  ks.head_yaw_rad = std::clamp(seg->yaw0 + seg->yaw_amp * std::sin(2 * M_PI * seg->yaw_freq * tau + seg->yaw_phase),
+                               -yaw_limit, yaw_limit);
+  ks.head_pitch_rad =
+      std::clamp(seg->pitch0 + seg->pitch_amp * std::sin(2 * M_PI * seg->pitch_freq * tau + seg->pitch_phase),
+                 std::max(0.1, options_.robot.head_pitch_min_rad), std::min(1.0, options_.robot.head_pitch_max_rad));
   s.ego_from_torso = EgoFromTorso(ks.torso_roll_rad, ks.torso_pitch_rad, ks.torso_height_m);
   s.ego_from_camera = EgoFromCamera(options_.robot, ks, options_.offset);
   s.field_from_camera = s.robot_pose.FieldFromEgo3d() * s.ego_from_camera;
 
   Rng light = seg->light_rng;
-  s.illumination = DrawIllumination(s.lighting, light, seg->look_at, options_.field);
+  s.illumination = DrawIllumination(s.lighting, light, {seg->start.x_m, seg->start.y_m}, seg->look_at, options_.field);
   Rng frame_rng(HashCombine(options_.seed ^ 0xF4A3E5ULL, static_cast<uint64_t>(index)));
   s.illumination.noise_seed = frame_rng.Next();
   const double blur_len = frame_rng.Uniform(2.5, 7.0), blur_angle = frame_rng.Uniform(0, M_PI);

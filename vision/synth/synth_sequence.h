@@ -12,12 +12,11 @@
 // The lighting of frame i is lightings[floor(i * L / frames)] (L conditions in equal consecutive
 // blocks). Timestamps are i * frame_step_s. With motion_blur, every frame gets a linear blur of
 // 2.5..7 px in a random direction.
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "vision/geometry/field_model.h"
 #include "vision/geometry/kinematics.h"
@@ -34,15 +33,15 @@ namespace sv::vision {
 Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& robot_pose, double look_bearing_rad);
 
 struct SynthSequenceOptions {
-  int64_t frames = 40;                      // [1, 1000000]
-  uint64_t seed = 1;                        // any value; equal seeds give equal recordings
+  int64_t frames = 40;  // [1, 1000000]
+  uint64_t seed = 1;    // any value; equal seeds give equal recordings
   std::vector<Lighting> lightings{kAllLightings.begin(), kAllLightings.end()};  // blocks, in order; 1..4 distinct
-  bool motion_blur = false;                 // blur every frame (see above)
-  double frame_step_s = 1.0 / 30.0;         // between timestamps, s; (0, 10]
-  int segment_frames = 10;                  // frames per random pose and scene; [1, 10000]
+  bool motion_blur = false;                                                     // blur every frame (see above)
+  double frame_step_s = 1.0 / 30.0;                                             // between timestamps, s; (0, 10]
+  int segment_frames = 10;  // frames per random pose and scene; [1, 10000]
   FieldDimensions field;
   RobotDescription robot;
-  KinematicOffset offset;                   // the robot's torso-camera offset (zero: the nominal model)
+  KinematicOffset offset;  // the robot's torso-camera offset (zero: the nominal model)
   bool Check(std::string* why = nullptr) const;
 };
 
@@ -51,12 +50,12 @@ struct SynthFrameSpec {
   double stamp_s = 0.0;
   Lighting lighting = Lighting::kNormal;
   bool motion_blur = false;
-  FieldPose robot_pose;                     // the camera robot's ego frame in the field
+  FieldPose robot_pose;  // the camera robot's ego frame in the field
   KinematicState kinematics;
   Eigen::Isometry3d ego_from_torso = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d ego_from_camera = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d field_from_camera = Eigen::Isometry3d::Identity();
-  std::shared_ptr<const Scene> scene;       // shared by the frames of a segment
+  std::shared_ptr<const Scene> scene;  // shared by the frames of a segment
   Illumination illumination;
 };
 

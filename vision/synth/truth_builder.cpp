@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/core.hpp>
 
 #include "vision/core/error.h"
@@ -13,16 +12,38 @@ namespace {
 class Visibility {
  public:
   Visibility(const Projection& projection, const RenderOutput& render)
-      : projection_(projection), model_(projection.camera().model()), ids_(render.object_ids) {}
+      : projection_(projection), model_(projection.camera().model()), ids_(render.object_ids), lit_(render.field_mask) {}
 
   // The pixel of an ego point, when it is in front of the camera and within the lens model.
-  std::optional<Eigen::Vector2d> Pixel(const Eigen::Vector3d& p_in_ego) const { return projection_.EgoToPixel(p_in_ego); }
+  std::optional<Eigen::Vector2d> Pixel(const Eigen::Vector3d& p_in_ego) const {
+    return projection_.EgoToPixel(p_in_ego);
+  }
   bool InImage(const Eigen::Vector2d& px, double margin = 0.0) const { return model_.InImage(px, margin); }
   // The id at the nearest pixel (kIdNone outside the image).
   uint16_t IdAt(const Eigen::Vector2d& px) const {
     const int u = static_cast<int>(std::lround(px.x())), v = static_cast<int>(std::lround(px.y()));
     if (u < 0 || v < 0 || u >= ids_.cols || v >= ids_.rows) return kIdNone;
     return ids_.at<uint16_t>(v, u);
+  }
+  // True when the pixel shows lit carpet (the field where it can be seen).
+  bool LitCarpetAt(const Eigen::Vector2d& px) const {
+    const int u = static_cast<int>(std::lround(px.x())), v = static_cast<int>(std::lround(px.y()));
+    if (u < 0 || v < 0 || u >= ids_.cols || v >= ids_.rows) return false;
+    return ids_.at<uint16_t>(v, u) == kIdCarpet && lit_.at<uint8_t>(v, u) != 0;
+  }
+  // Whether the ground around an ego ground point is lit, from the carpet visible on a ring of the
+  // given radius around it; nullopt when no carpet of the ring is in view (then nothing is known).
+  std::optional<bool> GroundLitAround(const Eigen::Vector2d& centre, double radius) const {
+    bool any = false;
+    for (int k = 0; k < 12; ++k) {
+      const double a = 2 * M_PI * k / 12;
+      const auto px = Pixel(Eigen::Vector3d(centre.x() + radius * std::cos(a), centre.y() + radius * std::sin(a), 0.0));
+      if (!px || !InImage(*px) || IdAt(*px) != kIdCarpet) continue;
+      if (LitCarpetAt(*px)) return true;
+      any = true;
+    }
+    if (any) return false;
+    return std::nullopt;
   }
   // True when the ego point is in the image and the id buffer shows `id` there.
   bool Shows(const Eigen::Vector3d& p_in_ego, uint16_t id) const {
@@ -34,6 +55,7 @@ class Visibility {
   const Projection& projection_;
   const CameraModel& model_;
   const cv::Mat& ids_;
+  const cv::Mat& lit_;
 };
 
 Eigen::Vector3d Ground(const Eigen::Vector2d& p) { return {p.x(), p.y(), 0.0}; }
@@ -41,7 +63,10 @@ Eigen::Vector3d Ground(const Eigen::Vector2d& p) { return {p.x(), p.y(), 0.0}; }
 }  // namespace
 
 bool TruthOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   auto unit = [](double v) { return v >= 0.0 && v <= 1.0; };
   if (!unit(field_min_area_fraction)) return fail("field_min_area_fraction: must be in [0, 1]");
   if (!unit(ball_min_visible_fraction)) return fail("ball_min_visible_fraction: must be in [0, 1]");
@@ -86,7 +111,8 @@ FrameTruth BuildFrameTruth(const Scene& scene, const Projection& projection, con
     const Eigen::Vector3d c = ego_from_field * b.center_in_field;
     tb.ego_m = c.head<2>();
     tb.distance_m = tb.ego_m.norm();
-    tb.in_field = std::abs(b.center_in_field.x()) + b.radius_m <= hx && std::abs(b.center_in_field.y()) + b.radius_m <= hy;
+    tb.in_field =
+        std::abs(b.center_in_field.x()) + b.radius_m <= hx && std::abs(b.center_in_field.y()) + b.radius_m <= hy;
     const auto centre_px = vis.Pixel(c);
     const Eigen::Vector3d view = (c - camera_in_ego).normalized();
     Eigen::Vector3d e1 = view.cross(Eigen::Vector3d::UnitZ());
@@ -98,7 +124,8 @@ FrameTruth BuildFrameTruth(const Scene& scene, const Projection& projection, con
       tb.center_px = *centre_px;
       double sum = 0;
       int n = 0;
-      for (const Eigen::Vector3d& e : {Eigen::Vector3d(e1), Eigen::Vector3d(-e1), Eigen::Vector3d(e2), Eigen::Vector3d(-e2)}) {
+      for (const Eigen::Vector3d& e :
+           {Eigen::Vector3d(e1), Eigen::Vector3d(-e1), Eigen::Vector3d(e2), Eigen::Vector3d(-e2)}) {
         if (const auto px = vis.Pixel(c + b.radius_m * e)) {
           sum += (*px - *centre_px).norm();
           ++n;
@@ -114,7 +141,8 @@ FrameTruth BuildFrameTruth(const Scene& scene, const Projection& projection, con
       if (vis.Shows(c + r * (std::cos(a) * e1 + std::sin(a) * e2), b.id)) ++seen;
     }
     tb.visible_fraction = static_cast<double>(seen) / kSamples;
-    tb.observable = tb.visible_fraction >= o.ball_min_visible_fraction && tb.in_field && tb.distance_m <= o.ball_max_distance_m;
+    tb.observable = tb.visible_fraction >= o.ball_min_visible_fraction && tb.in_field &&
+                    tb.distance_m <= o.ball_max_distance_m && vis.GroundLitAround(tb.ego_m, 1.5 * b.radius_m).value_or(true);
     t.balls.push_back(tb);
   }
 
@@ -144,7 +172,7 @@ FrameTruth BuildFrameTruth(const Scene& scene, const Projection& projection, con
       std::optional<Eigen::Vector2d> px;
       if (ok) {
         px = vis.Pixel(Ground(p));
-        ok = px && vis.InImage(*px) && vis.IdAt(*px) == kIdCarpet;
+        ok = px && vis.InImage(*px) && vis.LitCarpetAt(*px);
       }
       if (ok) {
         if (run_start < 0) {
@@ -173,7 +201,7 @@ FrameTruth BuildFrameTruth(const Scene& scene, const Projection& projection, con
       const double a = 2 * M_PI * i / o.circle_samples;
       const Eigen::Vector2d p = to_ego(Eigen::Vector2d(c.radius_m * std::cos(a), c.radius_m * std::sin(a)));
       const auto px = vis.Pixel(Ground(p));
-      if (px && vis.InImage(*px) && vis.IdAt(*px) == kIdCarpet) ++seen;
+      if (px && vis.InImage(*px) && vis.LitCarpetAt(*px)) ++seen;
     }
     c.visible_fraction = static_cast<double>(seen) / o.circle_samples;
     c.observable = c.visible_fraction >= o.circle_min_visible_fraction;
@@ -203,7 +231,8 @@ FrameTruth BuildFrameTruth(const Scene& scene, const Projection& projection, con
       if (!vis.InImage(*px, o.goal_post_margin_px)) margin = false;
     }
     tg.margin_ok = any_in && margin;
-    tg.observable = tg.distance_m <= o.goal_post_max_distance_m && tg.base_visible && tg.margin_ok;
+    tg.observable = tg.distance_m <= o.goal_post_max_distance_m && tg.base_visible && tg.margin_ok &&
+                    vis.GroundLitAround(tg.base_m, 0.2).value_or(true);
     t.goal_posts.push_back(tg);
   }
 
@@ -218,15 +247,19 @@ FrameTruth BuildFrameTruth(const Scene& scene, const Projection& projection, con
       const Eigen::Isometry3d ego_from_foot = ego_from_field * r.field_from_foot[f];
       const Eigen::Vector3d centre = ego_from_foot.translation();
       if (const auto px = vis.Pixel(centre)) feet.push_back(*px);
-      // The robot's own leg stands on the foot and hides part of it from above: that is not an
-      // occlusion. Every sample must show the foot or its own body, and most the foot itself.
+      // The robot's own leg stands on the foot and hides part of it from above, and one foot can
+      // hide part of the other: that is the robot itself, not an occlusion. Every sample must show
+      // the foot or its own robot, and at least a third the foot itself (from above the shank
+      // covers up to half of it).
       int foot = 0, samples = 0;
       auto sample = [&](const Eigen::Vector3d& p_in_foot) {
         const auto px = vis.Pixel(ego_from_foot * p_in_foot);
         const uint16_t id = px && vis.InImage(*px) ? vis.IdAt(*px) : kIdNone;
         ++samples;
-        if (id == r.foot_ids[f]) ++foot;
-        else if (id != r.body_id) visible = false;
+        if (id == r.foot_ids[f])
+          ++foot;
+        else if (id != r.body_id && id != r.foot_ids[1 - f])
+          visible = false;
       };
       sample(Eigen::Vector3d::Zero());
       for (int k = 0; k < 8; ++k) {
@@ -237,9 +270,12 @@ FrameTruth BuildFrameTruth(const Scene& scene, const Projection& projection, con
         visible = visible && px && vis.InImage(*px);
         sample(0.5 * corner);
       }
-      visible = visible && 2 * foot >= samples;
+      visible = visible && 3 * foot >= samples;
     }
     if (feet.size() == 2) tr.feet_px = feet;
+    // Black feet on unlit grass are not visible at all.
+    for (size_t f = 0; f < 2 && visible; ++f)
+      visible = vis.GroundLitAround((ego_from_field * r.field_from_foot[f]).translation().head<2>(), 0.16).value_or(true);
     tr.feet_visible = visible;
     tr.observable = tr.feet_visible;
     t.robots.push_back(tr);

@@ -21,7 +21,11 @@
 //                  <= 5 m away.
 //  robots          feet_visible: both feet's box corners project into the image, and points halfway
 //                  between each corner and the foot centre (and the centre) are visible: each shows
-//                  the foot or the robot's own leg standing on it, and at least half show the foot.
+//                  the foot or its own robot (the leg standing on it, the other foot), and at least
+//                  a third show the foot itself (seen from above the shank hides up to half of it).
+// Lighting: a line or circle sample counts only on lit carpet (RenderOutput::field_mask), and balls,
+// posts and robot feet are observable only where the ground around them is lit: in the dark
+// condition what the spot leaves black is not "visible" (Table I's criteria all presume sight).
 // "From the robot" is from the ego origin (the ground point under the torso), in the ground plane.
 #include <string>
 
@@ -33,16 +37,16 @@
 namespace sv::vision {
 
 struct TruthOptions {
-  double field_min_area_fraction = 0.01;      // field "visible" from this share of the image; [0, 1]
-  double ball_min_visible_fraction = 1.0 / 3;  // [0, 1]
-  double ball_max_distance_m = 4.0;            // > 0
-  double line_max_distance_m = 4.5;            // > 0
-  double line_min_length_m = 1.0;              // >= 0
-  double line_step_m = 0.02;                   // sample spacing along the lines; (0, 0.5]
+  double field_min_area_fraction = 0.01;         // field "visible" from this share of the image; [0, 1]
+  double ball_min_visible_fraction = 1.0 / 3;    // [0, 1]
+  double ball_max_distance_m = 4.0;              // > 0
+  double line_max_distance_m = 4.5;              // > 0
+  double line_min_length_m = 1.0;                // >= 0
+  double line_step_m = 0.02;                     // sample spacing along the lines; (0, 0.5]
   double circle_min_visible_fraction = 1.0 / 3;  // [0, 1]
-  int circle_samples = 720;                    // [8, 100000]
-  double goal_post_max_distance_m = 5.0;       // > 0
-  double goal_post_margin_px = 30.0;           // >= 0
+  int circle_samples = 720;                      // [8, 100000]
+  double goal_post_max_distance_m = 5.0;         // > 0
+  double goal_post_margin_px = 30.0;             // >= 0
   bool Check(std::string* why = nullptr) const;
 };
 

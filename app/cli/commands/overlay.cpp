@@ -1,52 +1,119 @@
-// overlay: runs the pipeline over a recording and writes each frame with its detections drawn
-// (vision/pipeline/overlay.h) as PNG, to look at what the pipeline sees.
+// overlay: runs the pipeline over a recording (or a folder of foreign images, which have no pose)
+// and writes each frame with its detections drawn (vision/pipeline/overlay.h) as PNG, to look at
+// what the pipeline sees.
 #include <filesystem>
+#include <map>
 #include <ostream>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "vision/camera/camera_file.h"
 #include "vision/core/atomic_file.h"
+#include "vision/io/file_sources.h"
 #include "vision/io/recording.h"
 #include "vision/pipeline/overlay.h"
 #include "vision/pipeline/pipeline.h"
+#include "vision/synth/ground_truth.h"
 
 namespace sv::app {
+namespace {
+
+// The expected-observable truth of a rendered frame, thin and white, under the detections' colours.
+void DrawTruth(cv::Mat& image, const vision::FrameTruth& t, const vision::Projection& proj) {
+  const cv::Scalar white(255, 255, 255);
+  auto p = [](const Eigen::Vector2d& v) { return cv::Point(cvRound(v.x()), cvRound(v.y())); };
+  for (const auto& l : t.lines) {
+    if (!l.observable) continue;
+    std::vector<cv::Point> pts;
+    for (int i = 0; i <= 20; ++i) {
+      const Eigen::Vector2d g = l.a_m + (l.b_m - l.a_m) * (i / 20.0);
+      if (const auto px = proj.EgoToPixel({g.x(), g.y(), 0.0})) pts.push_back(p(*px));
+    }
+    cv::polylines(image, pts, false, white, 1, cv::LINE_AA);
+  }
+  if (t.centre_circle && t.centre_circle->observable && t.centre_circle->center_in_image)
+    cv::drawMarker(image, p(t.centre_circle->center_px), white, cv::MARKER_DIAMOND, 14, 1);
+  for (const auto& g : t.goal_posts)
+    if (g.observable) cv::circle(image, p(g.base_px), 7, white, 1, cv::LINE_AA);
+  for (const auto& r : t.robots)
+    if (r.observable)
+      for (const auto& f : r.feet_px) cv::drawMarker(image, p(f), white, cv::MARKER_TILTED_CROSS, 10, 1);
+  for (const auto& b : t.balls)
+    if (b.observable) cv::circle(image, p(b.center_px), std::max(2, cvRound(b.radius_px)), white, 1, cv::LINE_AA);
+}
+
+}  // namespace
 
 int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
   CliArgs args("overlay",
                {{"--out", "DIR", "folder for the annotated PNGs (created); required"},
                 {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
+                {"--camera", "FILE", "image folders: camera file for images of its size"},
+                {"--hfov-deg", "DEG", "image folders: field of view of the pinhole stand-in for other sizes (default 70)"},
+                {"--truth", "", "rendered recordings: also draw what is expected observable (white, thin)"},
                 {"--first", "N", "first frame index (default 0)"},
                 {"--count", "N", "number of frames (default: all)"}},
                "DIR");
   args.Parse(argv);
   if (args.help_requested()) { out << args.Usage(); return 0; }
-  if (args.positionals().size() != 1) throw UsageError("overlay: expected one recording folder (see --help)");
-  const std::filesystem::path out_dir = args.Required("--out");
+  if (args.positionals().size() != 1) throw UsageError("overlay: expected one recording or image folder (see --help)");
+  const std::filesystem::path in = args.positionals()[0], out_dir = args.Required("--out");
   const int first = args.Integer("--first", 0, 0, 100000000);
   const int count = args.Integer("--count", 100000000, 1, 100000000);
+  const double hfov = args.Number("--hfov-deg", 70.0, 1.0, 179.0) * M_PI / 180.0;
   const vision::PipelineConfig config = LoadPipelineConfigOrDefault(args);
-  auto source = vision::RecordingSource::Open(args.positionals()[0]);
-  if (!source) throw UsageError(source.error());
-  const vision::Camera camera((*source)->recording().camera);
-  const vision::Pipeline pipeline(camera, config);
+
+  std::unique_ptr<vision::FrameSource> source;
+  std::optional<vision::CameraModel> camera;
+  std::vector<vision::FrameTruth> truth;
+  if (args.Flag("--truth")) {
+    auto t = vision::ReadGroundTruth(in.string());
+    if (!t) throw UsageError("overlay: --truth: " + t.error());
+    truth = std::move(t).value();
+  }
+  if (vision::IsRecordingFolder(in)) {
+    auto rec = vision::RecordingSource::Open(in);
+    if (!rec) throw UsageError(rec.error());
+    camera = (*rec)->recording().camera;
+    source = std::move(rec).value();
+  } else {
+    auto images = vision::ImageFolderSource::Open(in);
+    if (!images) throw UsageError(images.error());
+    if (args.Value("--camera")) camera = LoadCameraOrDefault(args);
+    source = std::move(images).value();
+  }
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw UsageError("overlay: " + out_dir.string() + ": cannot create: " + ec.message());
+
+  std::map<std::pair<int, int>, std::unique_ptr<vision::Pipeline>> pipelines;  // one per image size
   vision::Frame frame;
   int written = 0;
   while (written < count) {
-    const vision::ReadResult r = (*source)->Read(frame);
+    const vision::ReadResult r = source->Read(frame);
     if (r.status == vision::ReadStatus::kEnd) break;
     if (r.status != vision::ReadStatus::kFrame || frame.index < first) continue;
-    const vision::Detections d = pipeline.Process(frame);
+    auto& pipeline = pipelines[{frame.bgr.cols, frame.bgr.rows}];
+    if (!pipeline) {
+      const vision::CameraModel model = camera && camera->image_size() == frame.bgr.size() ? *camera
+                                                                                          : vision::PinholeCamera(frame.bgr.size(), hfov);
+      pipeline = std::make_unique<vision::Pipeline>(vision::Camera(model), config);
+    }
+    const vision::Detections d = pipeline->Process(frame);
     cv::Mat image = frame.bgr.clone();
-    vision::DrawDetections(image, d, vision::Projection(camera, frame.ego_from_camera));
+    vision::OverlayOptions o;
+    o.horizon = frame.has_pose;
+    const vision::Projection projection(pipeline->camera(), frame.ego_from_camera);
+    if (frame.has_pose && frame.index >= 0 && static_cast<size_t>(frame.index) < truth.size())
+      DrawTruth(image, truth[static_cast<size_t>(frame.index)], projection);
+    vision::DrawDetections(image, d, projection, o);
     std::vector<uchar> png;
     cv::imencode(".png", image, png);
-    const auto path = out_dir / (vision::FrameStem(frame.index) + ".png");
+    const std::string stem = frame.has_pose ? vision::FrameStem(frame.index) : std::filesystem::path(frame.name).stem().string();
+    const auto path = out_dir / (stem + ".png");
     if (vision::Status s = vision::WriteFileAtomically(path, std::string(png.begin(), png.end())); !s) throw UsageError(s.error());
     ++written;
   }

@@ -1,8 +1,8 @@
 // ground_truth.jsonl lines: FrameTruth survives ToJson -> Dump -> Parse -> FrameTruthFromJson,
 // including objects without an image position (null pixels), and bad lines name the field.
-#include <gtest/gtest.h>
-
 #include "vision/synth/ground_truth.h"
+
+#include <gtest/gtest.h>
 
 namespace sv {
 namespace {

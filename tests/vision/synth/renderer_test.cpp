@@ -1,8 +1,8 @@
 // The renderer's geometry against the projection code: what Projection::EgoToPixel says about a
 // ball, a goal post, a field line and the carpet's edge is where the rendered image has them.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <opencv2/core.hpp>
 
 #include "tests/support/synth_view.h"
@@ -34,10 +34,12 @@ class RendererGeometryTest : public ::testing::Test {
     return p.value_or(Eigen::Vector2d(-100, -100));
   }
   static uint16_t Id(const Eigen::Vector2d& px) {
-    return view_->out.object_ids.at<uint16_t>(static_cast<int>(std::lround(px.y())), static_cast<int>(std::lround(px.x())));
+    return view_->out.object_ids.at<uint16_t>(static_cast<int>(std::lround(px.y())),
+                                              static_cast<int>(std::lround(px.x())));
   }
   static double Value(const Eigen::Vector2d& px) {  // HSV's V: the largest channel
-    const cv::Vec3b c = view_->out.bgr.at<cv::Vec3b>(static_cast<int>(std::lround(px.y())), static_cast<int>(std::lround(px.x())));
+    const cv::Vec3b c =
+        view_->out.bgr.at<cv::Vec3b>(static_cast<int>(std::lround(px.y())), static_cast<int>(std::lround(px.x())));
     return std::max({c[0], c[1], c[2]});
   }
   static test::SynthView* view_;
@@ -144,10 +146,12 @@ TEST(RendererTest, SameInputsGiveTheSameBytesAndTheNoiseSeedMatters) {
   vision::AddBall(scene, {1.0, 0.2});
   vision::AddRobot(scene, {1.8, -0.4, 2.0});
   vision::Rng rng(7);
-  vision::Illumination il = vision::DrawIllumination(vision::Lighting::kNatural, rng, {1, 0}, vision::FieldDimensions{});
+  vision::Illumination il =
+      vision::DrawIllumination(vision::Lighting::kNatural, rng, {-0.5, 0}, {1, 0}, vision::FieldDimensions{});
   il.noise_seed = 11;
-  const Eigen::Isometry3d cam = FieldPose{-0.5, 0.0, 0.1}.FieldFromEgo3d() *
-                                vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0.0, 0.05, 0.45, 0.2, 0.45});
+  const Eigen::Isometry3d cam =
+      FieldPose{-0.5, 0.0, 0.1}.FieldFromEgo3d() *
+      vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0.0, 0.05, 0.45, 0.2, 0.45});
   const vision::Renderer& r = test::SharedRenderer();
   const vision::RenderOutput a = r.Render(scene, cam, il), b = r.Render(scene, cam, il);
   EXPECT_EQ(cv::norm(a.bgr, b.bgr, cv::NORM_INF), 0.0);
@@ -163,12 +167,14 @@ TEST(RendererTest, TileCullingNeverDropsASurface) {
   Scene scene = vision::MakeFieldScene(vision::FieldDimensions{});
   for (int i = 0; i < 3; ++i) vision::AddBall(scene, {3.0 + 0.4 * i, -0.5 + 0.5 * i});
   vision::AddRobot(scene, {2.6, 0.8, 1.0});
-  vision::AddPerson(scene, {4.0, 4.2}, 0.0, 1.8, vision::AlbedoFromSrgb(200, 40, 40), vision::AlbedoFromSrgb(30, 30, 40));
+  vision::AddPerson(scene, {4.0, 4.2}, 0.0, 1.8, vision::AlbedoFromSrgb(200, 40, 40),
+                    vision::AlbedoFromSrgb(30, 30, 40));
   vision::RendererOptions fine;
   fine.tile_px = 4;
   const vision::Renderer fine_renderer(test::SharedRenderer().camera(), vision::FieldDimensions{}, fine);
-  const Eigen::Isometry3d cam = FieldPose{1.0, 0.0, 0.3}.FieldFromEgo3d() *
-                                vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0, 0, 0.45, 0.1, 0.3});
+  const Eigen::Isometry3d cam =
+      FieldPose{1.0, 0.0, 0.3}.FieldFromEgo3d() *
+      vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0, 0, 0.45, 0.1, 0.3});
   const vision::RenderOutput a = test::SharedRenderer().Render(scene, cam, test::CleanLighting());
   const vision::RenderOutput b = fine_renderer.Render(scene, cam, test::CleanLighting());
   EXPECT_EQ(cv::norm(a.object_ids, b.object_ids, cv::NORM_INF), 0.0);
@@ -190,7 +196,10 @@ TEST(RendererTest, ObjectsBehindAndBesideTheCameraAreHandled) {
   for (const double x : {0.6, 1.0, 1.5}) {
     const auto px = p.EgoToPixel({x, 0.9, 0.8});
     ASSERT_TRUE(px && p.camera().model().InImage(*px)) << x;
-    EXPECT_EQ(view.out.object_ids.at<uint16_t>(static_cast<int>(std::lround(px->y())), static_cast<int>(std::lround(px->x()))), beside) << x;
+    EXPECT_EQ(view.out.object_ids.at<uint16_t>(static_cast<int>(std::lround(px->y())),
+                                               static_cast<int>(std::lround(px->x()))),
+              beside)
+        << x;
     ++seen;
   }
   EXPECT_EQ(seen, 3);

@@ -1,16 +1,17 @@
 // Rendered recordings: the same seed gives the same files byte for byte, another seed other files;
 // the folder is complete and readable by the recording and ground-truth readers.
-#include <fstream>
-#include <sstream>
+#include "vision/synth/synth_recording.h"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "tests/support/test_paths.h"
 #include "vision/geometry/kinematics.h"
 #include "vision/io/recording.h"
-#include "vision/synth/synth_recording.h"
 
 namespace sv {
 namespace {
@@ -104,8 +105,14 @@ TEST(SynthRecordingTest, FolderIsCompleteAndReadable) {
     ASSERT_TRUE(f.kinematics.has_value());
     // The recorded transforms are the kinematic chain of the recorded state.
     const vision::KinematicState& k = *f.kinematics;
-    EXPECT_LT((f.ego_from_camera.matrix() - vision::EgoFromCamera(rec->robot.description, k, rec->robot.offset).matrix()).norm(), 1e-9);
-    EXPECT_LT((f.ego_from_torso.matrix() - vision::EgoFromTorso(k.torso_roll_rad, k.torso_pitch_rad, k.torso_height_m).matrix()).norm(), 1e-9);
+    EXPECT_LT(
+        (f.ego_from_camera.matrix() - vision::EgoFromCamera(rec->robot.description, k, rec->robot.offset).matrix())
+            .norm(),
+        1e-9);
+    EXPECT_LT((f.ego_from_torso.matrix() -
+               vision::EgoFromTorso(k.torso_roll_rad, k.torso_pitch_rad, k.torso_height_m).matrix())
+                  .norm(),
+              1e-9);
     EXPECT_LE(std::abs(k.head_yaw_rad), 1.2);
     EXPECT_GE(k.head_pitch_rad, 0.1);
     EXPECT_LE(k.head_pitch_rad, 1.0);

@@ -1,10 +1,10 @@
 // What each rendered frame shows: lighting blocks, fixed time step, a new random robot pose per
 // segment with smooth motion inside it, head and torso within their ranges, random access.
-#include <cmath>
+#include "vision/synth/synth_sequence.h"
 
 #include <gtest/gtest.h>
 
-#include "vision/synth/synth_sequence.h"
+#include <cmath>
 
 namespace sv {
 namespace {
@@ -20,7 +20,7 @@ vision::SynthSequenceOptions Options(int64_t frames, uint64_t seed = 1) {
 
 TEST(SynthSequenceTest, LightingComesInFourEqualConsecutiveBlocks) {
   const vision::SynthSequence seq(Options(10));
-  const std::vector<Lighting> expected = {Lighting::kNormal, Lighting::kNormal,  Lighting::kNormal, Lighting::kPoor,
+  const std::vector<Lighting> expected = {Lighting::kNormal, Lighting::kNormal,  Lighting::kNormal,  Lighting::kPoor,
                                           Lighting::kPoor,   Lighting::kNatural, Lighting::kNatural, Lighting::kNatural,
                                           Lighting::kDark,   Lighting::kDark};
   for (int64_t i = 0; i < 10; ++i) EXPECT_EQ(seq.LightingOf(i), expected[static_cast<size_t>(i)]) << i;
@@ -55,7 +55,8 @@ TEST(SynthSequenceTest, PosesAreSmoothWithinASegmentAndNewBetweenSegments) {
     EXPECT_LE(s.kinematics.head_pitch_rad, 1.0);
     EXPECT_LT(std::abs(s.kinematics.torso_roll_rad), 0.05);
     EXPECT_LT(std::abs(s.kinematics.torso_pitch_rad), 0.1);
-    EXPECT_LT((s.field_from_camera.matrix() - (s.robot_pose.FieldFromEgo3d() * s.ego_from_camera).matrix()).norm(), 1e-12);
+    EXPECT_LT((s.field_from_camera.matrix() - (s.robot_pose.FieldFromEgo3d() * s.ego_from_camera).matrix()).norm(),
+              1e-12);
     prev = s;
   }
   EXPECT_GE(jumps, 2);

@@ -1,9 +1,9 @@
 // The ground truth's "expected observable" flags follow the paper's Table I criteria: scenes built
 // on either side of each threshold (ball at 3.9 vs 4.1 m, a line run of 1.1 vs 0.9 m, a goal post
 // 35 vs 25 px from the image edge, ...), and invariants over a rendered sequence.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <opencv2/core.hpp>
 
 #include "tests/support/synth_view.h"
@@ -17,7 +17,8 @@ using vision::Scene;
 
 Scene Field() { return vision::MakeFieldScene(vision::FieldDimensions{}); }
 
-test::SynthView WithBall(const Eigen::Vector2d& ball_in_field, const FieldPose& pose, double yaw = 0.0, double pitch = 0.3) {
+test::SynthView WithBall(const Eigen::Vector2d& ball_in_field, const FieldPose& pose, double yaw = 0.0,
+                         double pitch = 0.3) {
   Scene s = Field();
   vision::AddBall(s, ball_in_field);
   return test::RenderView(std::move(s), pose, yaw, pitch);
@@ -81,8 +82,9 @@ TEST(TruthBuilderTest, BallCutByTheImageEdgeIsPartlyVisible) {
   // The head yaw that puts the ball's centre on the right image edge (projection only).
   double best_yaw = 0, best = 1e9;
   for (double yaw = 0.0; yaw <= 1.4; yaw += 0.002) {
-    const vision::Projection p(test::SharedRenderer().camera(),
-                               vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0, 0, 0.45, yaw, 0.5}));
+    const vision::Projection p(
+        test::SharedRenderer().camera(),
+        vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0, 0, 0.45, yaw, 0.5}));
     const auto px = p.EgoToPixel(ball_ego);
     if (px && std::abs(px->x() - 639.5) < best) {
       best = std::abs(px->x() - 639.5);
@@ -124,7 +126,8 @@ TEST(TruthBuilderTest, LineRunsAreCutAtFourAndAHalfMetres) {
   EXPECT_EQ(a.truth.field_lines.size(), vision::FieldLines(vision::FieldDimensions{}).size());
   for (const auto& l : a.truth.lines) {
     const auto& all = a.truth.field_lines;
-    EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const vision::TruthFieldLine& f) { return f.name == l.name; })) << l.name;
+    EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const vision::TruthFieldLine& f) { return f.name == l.name; }))
+        << l.name;
   }
 }
 
@@ -164,11 +167,18 @@ TEST(TruthBuilderTest, GoalPostNeedsThirtyPixelsFromTheEdges) {
   // Head yaws (looking right of it) that put the post 35 px and 25 px from the left image edge.
   double yaw_in = 0, yaw_out = 0, err_in = 1e9, err_out = 1e9;
   for (double yaw = -1.2; yaw <= 0.0; yaw += 0.001) {
-    const vision::Projection p(test::SharedRenderer().camera(),
-                               vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0, 0, 0.45, yaw, 0.4}));
+    const vision::Projection p(
+        test::SharedRenderer().camera(),
+        vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0, 0, 0.45, yaw, 0.4}));
     const double m = PostEdgeMargin(p, base, post.height_m);
-    if (std::abs(m - 35) < err_in) { err_in = std::abs(m - 35); yaw_in = yaw; }
-    if (std::abs(m - 25) < err_out) { err_out = std::abs(m - 25); yaw_out = yaw; }
+    if (std::abs(m - 35) < err_in) {
+      err_in = std::abs(m - 35);
+      yaw_in = yaw;
+    }
+    if (std::abs(m - 25) < err_out) {
+      err_out = std::abs(m - 25);
+      yaw_out = yaw;
+    }
   }
   ASSERT_LT(err_in, 1.0);
   ASSERT_LT(err_out, 1.0);
@@ -224,7 +234,8 @@ TEST(TruthBuilderTest, RobotFeetMustBeCompletelyVisible) {
   for (size_t k = 0; k < 2; ++k) {
     const Eigen::Vector3d toe = a.Ego(a.scene.robots[0].field_from_foot[k] * Eigen::Vector3d(0.07, 0.0, 0.02));
     const Eigen::Vector2d f = *a.projection().EgoToPixel(toe);
-    const cv::Vec3b colour = a.out.bgr.at<cv::Vec3b>(static_cast<int>(std::lround(f.y())), static_cast<int>(std::lround(f.x())));
+    const cv::Vec3b colour =
+        a.out.bgr.at<cv::Vec3b>(static_cast<int>(std::lround(f.y())), static_cast<int>(std::lround(f.x())));
     EXPECT_LT(std::max({colour[0], colour[1], colour[2]}), 45) << "foot " << k;
   }
 }
@@ -252,10 +263,11 @@ TEST(TruthBuilderTest, FlagsFollowTheCriteriaOverARenderedSequence) {
   for (int64_t i = 3; i < o.frames; i += 10) {
     const vision::SynthFrameSpec s = seq.Frame(i);
     const vision::RenderOutput out = test::SharedRenderer().Render(*s.scene, s.field_from_camera, s.illumination);
-    const vision::FrameTruth t =
-        vision::BuildFrameTruth(*s.scene, vision::Projection(test::SharedRenderer().camera(), s.ego_from_camera), s.robot_pose, out);
+    const vision::FrameTruth t = vision::BuildFrameTruth(
+        *s.scene, vision::Projection(test::SharedRenderer().camera(), s.ego_from_camera), s.robot_pose, out);
     ++frames;
-    const double area = static_cast<double>(cv::countNonZero(out.field_mask)) / static_cast<double>(out.field_mask.total());
+    const double area =
+        static_cast<double>(cv::countNonZero(out.field_mask)) / static_cast<double>(out.field_mask.total());
     EXPECT_DOUBLE_EQ(t.field_boundary.area_fraction, area);
     EXPECT_EQ(t.field_boundary.observable, area >= crit.field_min_area_fraction);
     ASSERT_EQ(t.balls.size(), s.scene->balls.size());

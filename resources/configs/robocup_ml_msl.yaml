@@ -1,0 +1,23 @@
+%YAML:1.0
+---
+# Pipeline config for the RoboCup MSL frames in ../shared/data/real/robocup-ml-msl (RoboCup 2023
+# Bordeaux, 608x800, a fisheye-like wide lens, no camera pose). Tuned once for the source: the colour
+# ranges, and the goal-post search for its small goals.
+green:
+   h_min: 45
+   h_max: 85
+   s_min: 80
+   s_max: 255
+   v_min: 50
+   v_max: 255
+white:
+   h_min: 0
+   h_max: 179
+   s_min: 0
+   s_max: 60
+   v_min: 110
+   v_max: 255
+# The goals are far and thin here (4-8 px wide, 30-40 px tall): search at full resolution.
+goal_posts:
+   scale: 1
+   no_pose_min_length_px: 20

@@ -1,0 +1,182 @@
+// The pipeline on real RoboCup frames from other teams (../shared/data/real): with the colour
+// ranges tuned once per source (resources/configs/), the field boundary and the goal posts are
+// found where the labels say. The frames have no camera pose, so the pipeline runs its image-space
+// rules (pipeline.h); the check is in image space too.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "tests/support/test_paths.h"
+#include "vision/io/file_sources.h"
+#include "vision/pipeline/pipeline.h"
+
+namespace sv::vision {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Box {
+  int cls;
+  cv::Rect2d rect;  // pixels
+};
+
+// YOLO labels: "class cx cy w h", normalised.
+std::vector<Box> ReadYolo(const fs::path& file, cv::Size size) {
+  std::vector<Box> out;
+  std::ifstream in(file);
+  int c;
+  double cx, cy, w, h;
+  while (in >> c >> cx >> cy >> w >> h)
+    out.push_back({c, cv::Rect2d((cx - w / 2) * size.width, (cy - h / 2) * size.height, w * size.width, h * size.height)});
+  return out;
+}
+
+struct PostScore {
+  int labelled = 0, found = 0, detections = 0, false_detections = 0;
+  void Add(const PostScore& o) {
+    labelled += o.labelled;
+    found += o.found;
+    detections += o.detections;
+    false_detections += o.false_detections;
+  }
+};
+
+// A labelled post is found when a detection's base lies in its box (widened by a post's width,
+// since boxes are drawn tight around thin posts); a detection in no box is false.
+PostScore ScorePosts(const std::vector<GoalPostDetection>& posts, const std::vector<Box>& boxes, int post_class) {
+  PostScore s;
+  std::vector<cv::Rect2d> truth;
+  for (const Box& b : boxes)
+    if (b.cls == post_class) truth.push_back(b.rect);
+  s.labelled = static_cast<int>(truth.size());
+  s.detections = static_cast<int>(posts.size());
+  std::vector<bool> found(truth.size(), false);
+  for (const GoalPostDetection& p : posts) {
+    bool in_any = false;
+    for (size_t i = 0; i < truth.size(); ++i) {
+      const cv::Rect2d& r = truth[i];
+      const double pad_x = std::max(6.0, r.width), pad_y = std::max(6.0, 0.15 * r.height);
+      const cv::Rect2d grown(r.x - pad_x, r.y - pad_y, r.width + 2 * pad_x, r.height + 2 * pad_y);
+      if (grown.contains(cv::Point2d(p.base_px.x(), p.base_px.y()))) {
+        in_any = true;
+        found[i] = true;
+      }
+    }
+    if (!in_any) ++s.false_detections;
+  }
+  for (bool f : found) s.found += f;
+  return s;
+}
+
+PipelineConfig LoadConfig(const std::string& name) {
+  auto c = ReadPipelineConfig(test::SourceDir() / "resources" / "configs" / name);
+  EXPECT_TRUE(c.ok()) << c.error();
+  return c.ok() ? c.value() : PipelineConfig{};
+}
+
+Detections RunWithoutPose(const PipelineConfig& config, const cv::Mat& bgr, const std::string& name) {
+  const Pipeline pipeline(Camera(PinholeCamera(bgr.size(), 70.0 * M_PI / 180.0)), config);
+  Frame f;
+  f.bgr = bgr;
+  f.name = name;
+  f.has_pose = false;
+  return pipeline.Process(f);
+}
+
+cv::Mat PolygonMask(const std::vector<Eigen::Vector2d>& polygon, cv::Size size) {
+  cv::Mat m = cv::Mat::zeros(size, CV_8U);
+  std::vector<cv::Point> pts;
+  for (const auto& p : polygon) pts.emplace_back(cvRound(p.x()), cvRound(p.y()));
+  if (pts.size() >= 3) cv::fillPoly(m, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(255));
+  return m;
+}
+
+TEST(RealImagesTest, BitBotsFieldBoundaryMatchesTheSegmentationLabels) {
+  SV_REQUIRE_SHARED_DATA();
+  const fs::path root = test::SharedDataDir() / "bitbots-yoeo" / "data" / "custom";
+  const PipelineConfig config = LoadConfig("bitbots_yoeo.yaml");
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(root / "images")) {
+    const cv::Mat bgr = cv::imread(e.path().string(), cv::IMREAD_COLOR);
+    cv::Mat seg = cv::imread((root / "yoeo_segmentations" / e.path().filename()).string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(bgr.empty());
+    ASSERT_FALSE(seg.empty());
+    const Detections d = RunWithoutPose(config, bgr, e.path().filename().string());
+    ASSERT_TRUE(d.field_boundary.found) << e.path();
+    // Field = the segmentation's field and line classes (1 and 2).
+    cv::Mat truth = seg > 0, inter, uni;
+    const cv::Mat ours = PolygonMask(d.field_boundary.polygon_px, bgr.size());
+    cv::bitwise_and(truth, ours, inter);
+    cv::bitwise_or(truth, ours, uni);
+    const double iou = static_cast<double>(cv::countNonZero(inter)) / cv::countNonZero(uni);
+    RecordProperty(e.path().stem().string() + "_field_iou", std::to_string(iou));
+    EXPECT_GE(iou, 0.85) << e.path();
+    ++frames;
+  }
+  EXPECT_EQ(frames, 2);
+}
+
+TEST(RealImagesTest, BitBotsGoalPostsWhereTheLabelsSay) {
+  SV_REQUIRE_SHARED_DATA();
+  const fs::path root = test::SharedDataDir() / "bitbots-yoeo" / "data" / "custom";
+  const PipelineConfig config = LoadConfig("bitbots_yoeo.yaml");
+  PostScore total;
+  for (const auto& e : fs::directory_iterator(root / "images")) {
+    const cv::Mat bgr = cv::imread(e.path().string(), cv::IMREAD_COLOR);
+    const auto boxes = ReadYolo(root / "labels" / (e.path().stem().string() + ".txt"), bgr.size());
+    total.Add(ScorePosts(RunWithoutPose(config, bgr, e.path().filename().string()).goal_posts, boxes, /*goal post=*/1));
+  }
+  RecordProperty("posts_labelled", total.labelled);
+  RecordProperty("posts_found", total.found);
+  RecordProperty("posts_false", total.false_detections);
+  EXPECT_EQ(total.labelled, 3);
+  EXPECT_GE(total.found, 1);
+  EXPECT_LE(total.false_detections, 1);
+}
+
+TEST(RealImagesTest, MslFieldBoundaryAndGoalPostsWhereTheLabelsSay) {
+  SV_REQUIRE_SHARED_DATA();
+  const fs::path root = test::SharedDataDir() / "robocup-ml-msl";
+  const PipelineConfig config = LoadConfig("robocup_ml_msl.yaml");
+  PostScore posts;
+  int objects = 0, objects_inside = 0, frames = 0;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.path().extension() != ".jpg") continue;
+    const cv::Mat bgr = cv::imread(e.path().string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(bgr.empty()) << e.path();
+    auto label = e.path();
+    const auto boxes = ReadYolo(label.replace_extension(".txt"), bgr.size());
+    const Detections d = RunWithoutPose(config, bgr, e.path().filename().string());
+    ++frames;
+    ASSERT_TRUE(d.field_boundary.found) << e.path();
+    // Balls and robots (classes 0, 1) stand on the field: the bottom centre of each box lies
+    // inside the boundary (within 10 px).
+    std::vector<cv::Point2f> poly;
+    for (const auto& p : d.field_boundary.polygon_px) poly.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    for (const Box& b : boxes) {
+      if (b.cls != 0 && b.cls != 1) continue;
+      const cv::Point2f foot(static_cast<float>(b.rect.x + b.rect.width / 2), static_cast<float>(std::min(b.rect.y + b.rect.height, bgr.rows - 1.0)));
+      ++objects;
+      objects_inside += cv::pointPolygonTest(poly, foot, true) >= -10.0;
+    }
+    posts.Add(ScorePosts(d.goal_posts, boxes, /*goal post=*/4));
+  }
+  RecordProperty("frames", frames);
+  RecordProperty("objects_inside_boundary", std::to_string(objects_inside) + "/" + std::to_string(objects));
+  RecordProperty("posts", std::to_string(posts.found) + "/" + std::to_string(posts.labelled) + " found, " +
+                              std::to_string(posts.false_detections) + " of " + std::to_string(posts.detections) + " false");
+  EXPECT_EQ(frames, 40);
+  ASSERT_GT(objects, 0);
+  EXPECT_GE(static_cast<double>(objects_inside) / objects, 0.95) << objects_inside << "/" << objects;
+  ASSERT_GT(posts.labelled, 0);
+  EXPECT_GE(static_cast<double>(posts.found) / posts.labelled, 0.6) << posts.found << "/" << posts.labelled;
+  EXPECT_LE(static_cast<double>(posts.false_detections) / std::max(1, posts.detections), 0.3)
+      << posts.false_detections << "/" << posts.detections;
+}
+
+}  // namespace
+}  // namespace sv::vision
