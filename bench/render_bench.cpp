@@ -38,7 +38,7 @@ void BM_RenderFrame(benchmark::State& state) {
   size_t i = 0;
   for (auto _ : state) {
     const SynthFrameSpec& s = f.frames[i++ % f.frames.size()];
-    RenderOutput out = f.renderer.Render(*s.scene, s.field_from_camera, s.illumination);
+    RenderOutput out = f.renderer.Render(*s.scene, s.field_from_camera, s.illumination, s.own_body);
     benchmark::DoNotOptimize(out.bgr.data);
   }
   state.SetLabel(ToString(LightingArg(state)));
@@ -52,7 +52,7 @@ void BM_RenderFrameTruthAndPng(benchmark::State& state) {
   std::vector<uchar> png, mask_png;
   for (auto _ : state) {
     const SynthFrameSpec& s = f.frames[i++ % f.frames.size()];
-    RenderOutput out = f.renderer.Render(*s.scene, s.field_from_camera, s.illumination);
+    RenderOutput out = f.renderer.Render(*s.scene, s.field_from_camera, s.illumination, s.own_body);
     const Projection projection(f.camera, s.ego_from_camera);
     FrameTruth truth = BuildFrameTruth(*s.scene, projection, s.robot_pose, out);
     cv::imencode(".png", out.bgr, png, {cv::IMWRITE_PNG_COMPRESSION, 1});
@@ -69,7 +69,7 @@ void BM_GroundTruth(benchmark::State& state) {
   Fixture f(Lighting::kNormal);
   std::vector<RenderOutput> renders;
   for (const SynthFrameSpec& s : f.frames)
-    renders.push_back(f.renderer.Render(*s.scene, s.field_from_camera, s.illumination));
+    renders.push_back(f.renderer.Render(*s.scene, s.field_from_camera, s.illumination, s.own_body));
   size_t i = 0;
   for (auto _ : state) {
     const size_t k = i++ % f.frames.size();

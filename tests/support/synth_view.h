@@ -1,7 +1,7 @@
 #pragma once
 // One rendered view for the renderer's and the ground truth's tests: the default camera on the
-// default robot standing upright at a field pose with given head angles, a scene, the render and
-// its ground truth. The renderer (tables, field raster) is built once per test binary.
+// default robot standing upright at a field pose with given head angles, a scene, the robot's own
+// legs (vision::MakeOwnBody, feet level), the render and its ground truth. The renderer (tables, field raster) is built once per test binary.
 #include <Eigen/Geometry>
 
 #include "vision/geometry/kinematics.h"
@@ -20,6 +20,7 @@ struct SynthView {
   vision::Scene scene;
   vision::FieldPose pose;  // the camera robot
   vision::KinematicState state;
+  vision::OwnBody own_body;  // the camera robot's legs at pose (rendered; not in scene)
   Eigen::Isometry3d ego_from_camera = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d field_from_camera = Eigen::Isometry3d::Identity();
   vision::RenderOutput out;

@@ -21,14 +21,23 @@ bool FieldLineOptions::Check(std::string* why) const {
   if (field_erode_px < 0 || field_erode_px > 50) return fail("field_erode_px: must be in [0, 50]");
   if (check_points < 2 || check_points > 50) return fail("check_points: must be in [2, 50]");
   if (!(normal_half_length_m > 0 && normal_half_length_m <= 0.5)) return fail("normal_half_length_m: must be in (0, 0.5]");
+  if (!(min_normal_px >= 1 && min_normal_px <= 50)) return fail("min_normal_px: must be in [1, 50]");
   if (white_contrast < 0 || white_contrast > 255) return fail("white_contrast: must be in [0, 255]");
   if (min_v_w < 0 || min_v_w > check_points) return fail("min_v_w: must be in [0, check_points]");
   if (min_v_g < 0 || min_v_g > 2 * check_points) return fail("min_v_g: must be in [0, 2*check_points]");
   if (min_v_e < 0 || min_v_e > 2 * check_points) return fail("min_v_e: must be in [0, 2*check_points]");
   if (!(max_distance_m > 0)) return fail("max_distance_m: must be > 0");
+  if (!(min_report_length_m > 0)) return fail("min_report_length_m: must be > 0");
   std::string w;
   if (!merge.Check(&w)) return fail("merge");
   return true;
+}
+
+std::vector<LineDetection> FieldLineResult::Reported(const FieldLineOptions& options) const {
+  std::vector<LineDetection> out;
+  for (const LineDetection& l : lines)
+    if (l.length_m() >= options.min_report_length_m) out.push_back(l);
+  return out;
 }
 
 namespace {
@@ -37,7 +46,7 @@ bool InImage(const cv::Mat& m, int u, int v) { return u >= 0 && v >= 0 && u < m.
 
 }  // namespace
 
-bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& edges, const FieldLineOptions& o,
+bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& value, const cv::Mat& edges, const FieldLineOptions& o,
                       const Eigen::Vector2d& a_px, const Eigen::Vector2d& b_px, LineCandidate& out) {
   const Projection& proj = ctx.projection;
   const auto ga = proj.PixelToGround(a_px, o.max_distance_m + 2.0);
@@ -50,26 +59,32 @@ bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& edges, const Field
   out.v_w = out.v_g = out.v_e = 0;
   const Segment2 g{*ga, *gb};
   if (g.Length() < 1e-6) return false;
+  // The normals run across the line in the image (perpendicular to the segment there) and are
+  // normal_half_length_m long across the line on the ground: a ground-plane perpendicular itself
+  // would, for an oblique far line, map almost along the line in the image.
   const Eigen::Vector2d u = g.Direction(), n(-u.y(), u.x());
-  const cv::Mat& value = ctx.planes[2];
+  const Eigen::Vector2d d_img = b_px - a_px;
+  if (d_img.norm() < 1e-9) return false;
+  const Eigen::Vector2d n_img = Eigen::Vector2d(-d_img.y(), d_img.x()).normalized();
   std::vector<int> vs;
   std::vector<cv::Point> pts;
   for (int i = 0; i < o.check_points; ++i) {
     // Points at the centres of check_points equal parts of the segment, in the image.
     const double t = (i + 0.5) / o.check_points;
-    const Eigen::Vector2d p_px = a_px + t * (b_px - a_px);
+    const Eigen::Vector2d p_px = a_px + t * d_img;
     const auto p_g = proj.PixelToGround(p_px, o.max_distance_m + 2.0);
-    if (!p_g) continue;
-    const auto e_minus = proj.EgoToPixel({p_g->x() - o.normal_half_length_m * n.x(), p_g->y() - o.normal_half_length_m * n.y(), 0.0});
-    const auto e_plus = proj.EgoToPixel({p_g->x() + o.normal_half_length_m * n.x(), p_g->y() + o.normal_half_length_m * n.y(), 0.0});
-    if (!e_minus || !e_plus) continue;
+    const auto q_g = proj.PixelToGround(p_px + n_img, o.max_distance_m + 3.0);
+    if (!p_g || !q_g) continue;
+    const double m_per_px = std::abs((*q_g - *p_g).dot(n));
+    if (m_per_px < 1e-6) continue;
+    const double half_px = std::clamp(o.normal_half_length_m / m_per_px, o.min_normal_px, 40.0);
+    const Eigen::Vector2d e_minus = p_px - half_px * n_img, d = 2.0 * half_px * n_img;
     // Pixels along the normal from its - end to its + end.
-    const Eigen::Vector2d d = *e_plus - *e_minus;
     const int steps = std::max(2, static_cast<int>(std::ceil(std::max(std::abs(d.x()), std::abs(d.y())))));
     pts.clear();
     vs.clear();
     for (int k = 0; k <= steps; ++k) {
-      const Eigen::Vector2d q = *e_minus + d * (static_cast<double>(k) / steps);
+      const Eigen::Vector2d q = e_minus + d * (static_cast<double>(k) / steps);
       const int qu = cvRound(q.x()), qv = cvRound(q.y());
       if (!InImage(value, qu, qv)) continue;
       pts.emplace_back(qu, qv);
@@ -100,12 +115,14 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
   const cv::Rect image(0, 0, ctx.field_mask.cols, ctx.field_mask.rows);
   const cv::Rect roi = ctx.field_polygon.empty() ? image : cv::boundingRect(ctx.field_polygon) & image;
   if (roi.area() == 0) return out;
-  cv::Mat v;  // the context's V plane is shared: blur into a new image, never in place
+  // The V the checks and Canny read: blurred inside the box (the context's V plane is shared:
+  // never blur it in place), the raw V elsewhere.
+  cv::Mat value = ctx.planes[2];
   if (o.blur_px > 1) {
-    cv::GaussianBlur(ctx.planes[2](roi), v, cv::Size(o.blur_px, o.blur_px), 0);
-  } else {
-    v = ctx.planes[2](roi);
+    value = ctx.planes[2].clone();
+    cv::GaussianBlur(ctx.planes[2](roi), value(roi), cv::Size(o.blur_px, o.blur_px), 0);
   }
+  const cv::Mat v = value(roi);
   cv::Mat edges = cv::Mat::zeros(ctx.field_mask.size(), CV_8U);
   cv::Canny(v, edges(roi), o.canny_low, o.canny_high, 3, true);
   cv::Mat inside = ctx.field_mask(roi);
@@ -122,7 +139,7 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
   std::vector<Segment2> ground;
   for (const cv::Vec4i& s : segments) {
     LineCandidate c;
-    if (!CheckLineSegment(ctx, edges, o, {s[0], s[1]}, {s[2], s[3]}, c)) continue;
+    if (!CheckLineSegment(ctx, value, edges, o, {s[0], s[1]}, {s[2], s[3]}, c)) continue;
     ground.push_back(c.ground);
     out.accepted.push_back(c);
   }

@@ -2,7 +2,8 @@
 // Field lines (paper, "Field Line Detection"): Canny on the V channel inside the field boundary,
 // probabilistic Hough segments of a minimum length, then for each segment ten equally spaced
 // points with two ground-plane normals of about 5 cm (so their pixel length follows the
-// distance), checked for white (V_W), green (V_G) and edge response (V_E) against thresholds;
+// distance), checked for white (V_W), green (V_G) and edge response (V_E) against thresholds (the
+// normals run across the line in the image, 5 cm across it on the ground: see CheckLineSegment);
 // accepted segments are projected to the ground and merged by Algorithms 2 and 3 (0.25 m, 15 deg);
 // each line gets the probability of eq. (1). The short merged lines feed the circle detector.
 #include <string>
@@ -26,12 +27,18 @@ struct FieldLineOptions {
   int field_erode_px = 5;            // the field boundary's own edge is not a line: erode the field mask; [0, 50]
   int check_points = 10;             // equally spaced points per segment (the paper's ten); [2, 50]
   double normal_half_length_m = 0.06;  // each normal's length on the ground ("about 5 cm"); (0, 0.5]
+  // ...but at least this long in the image: far away 5 cm shrink to a pixel or two and the normal's
+  // ends would sit on the line's own blurred edge. [1, 50]
+  double min_normal_px = 4.0;
   int white_contrast = 10;           // V of the brightest normal pixel over its ends for the white check; [0, 255]
   int min_v_w = 5;                   // thresholds on the counts (V_W of check_points, V_G and V_E of 2*check_points)
   int min_v_g = 11;
   int min_v_e = 10;
   double max_distance_m = 6.0;       // segments with an endpoint farther on the ground are dropped; > 0
   MergeOptions merge;                // Algorithm 3's thresholds (0.25 m, 15 deg)
+  // Merged lines this short get probability 0 from eq. (1) (L <= 1): they feed the circle detector
+  // but are not reported as field lines. > 0
+  double min_report_length_m = 1.0;
   bool Check(std::string* why = nullptr) const;
 };
 
@@ -43,7 +50,9 @@ struct LineCandidate {
 };
 
 struct FieldLineResult {
-  std::vector<LineDetection> lines;      // merged, with eq. (1)
+  std::vector<LineDetection> lines;      // merged, with eq. (1); all of them, short ones included
+  // The lines to report: those at least min_report_length_m long.
+  std::vector<LineDetection> Reported(const FieldLineOptions& options) const;
   std::vector<LineCandidate> accepted;   // segments that passed the checks
   int hough_segments = 0;                // before the checks
 };
@@ -53,7 +62,8 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
 
 // The three checks of one image segment (exposed for tests): fills v_w, v_g, v_e; false when the
 // segment cannot be put on the ground (above the horizon, beyond max_distance_m).
-bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& edges, const FieldLineOptions& options,
+// `value` is the V channel the checks read (the blurred one Canny saw), `edges` Canny's output.
+bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& value, const cv::Mat& edges, const FieldLineOptions& options,
                       const Eigen::Vector2d& a_px, const Eigen::Vector2d& b_px, LineCandidate& out);
 
 }  // namespace sv::vision

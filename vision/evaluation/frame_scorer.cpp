@@ -101,20 +101,25 @@ FeatureScore ScoreRobots(const FrameTruth& truth, const Detections& det, const E
 FeatureScore ScoreLines(const FrameTruth& truth, const Detections& det, const std::vector<FieldSegment>& marks,
                         const EvaluationOptions& o) {
   const double max_angle = o.line_max_angle_deg * kDegToRad;
-  // Success: credit each detection to the piece it covers the most (ties: the lower index).
+  // Success: credit each detection to the painted line whose piece it covers the most (ties: the
+  // lower index), and there to every piece it covers: a line the merge bridged across an occluder
+  // (the paper merges "to cover those line segments that might be partially occluded by another
+  // robot") finds both visible pieces of that one line, never pieces of another line.
   std::vector<std::vector<Interval>> credited(truth.lines.size());
   for (const auto& l : det.lines) {
     int best = -1;
     Interval best_interval;
+    std::vector<std::optional<Interval>> covered(truth.lines.size());
     for (size_t i = 0; i < truth.lines.size(); ++i) {
-      const auto cov =
-          CoveredInterval(truth.lines[i].a_m, truth.lines[i].b_m, l.a_m, l.b_m, o.line_max_distance_m, max_angle);
-      if (cov && (best < 0 || cov->length() > best_interval.length())) {
+      covered[i] = CoveredInterval(truth.lines[i].a_m, truth.lines[i].b_m, l.a_m, l.b_m, o.line_max_distance_m, max_angle);
+      if (covered[i] && (best < 0 || covered[i]->length() > best_interval.length())) {
         best = static_cast<int>(i);
-        best_interval = *cov;
+        best_interval = *covered[i];
       }
     }
-    if (best >= 0) credited[static_cast<size_t>(best)].push_back(best_interval);
+    if (best < 0) continue;
+    for (size_t i = 0; i < truth.lines.size(); ++i)
+      if (covered[i] && truth.lines[i].name == truth.lines[static_cast<size_t>(best)].name) credited[i].push_back(*covered[i]);
   }
   FeatureScore s;
   for (size_t i = 0; i < truth.lines.size(); ++i) {

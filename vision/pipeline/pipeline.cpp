@@ -88,7 +88,7 @@ Detections Pipeline::Process(const Frame& frame) const {
     }
     out.centre_circle = c;
   }
-  out.lines = std::move(lines.lines);
+  out.lines = lines.Reported(config_.field_lines);
   lap(out.times.circle_ms);
 
   // 5. Goal posts.

@@ -40,6 +40,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Int("field_erode_px", l.field_erode_px, 0, 50, "erosion of the field mask so its own edge is not a line, px");
     v.Int("check_points", l.check_points, 2, 50, "equally spaced check points per segment (the paper's ten)");
     v.Real("normal_half_length_m", l.normal_half_length_m, 0.001, 0.5, "length of each normal on the ground (about 5 cm), m");
+    v.Real("min_normal_px", l.min_normal_px, 1, 50, "...but at least this long in the image, px");
     v.Int("white_contrast", l.white_contrast, 0, 255, "white check: V of the brightest normal pixel over the normal's ends");
     v.Int("min_v_w", l.min_v_w, 0, 50, "V_W threshold (of check_points)");
     v.Int("min_v_g", l.min_v_g, 0, 100, "V_G threshold (of 2 * check_points)");
@@ -47,6 +48,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("max_distance_m", l.max_distance_m, 0.1, 50, "segments reaching farther on the ground are dropped, m");
     v.Real("merge_max_distance_m", l.merge.max_distance, 0.001, 10, "Algorithm 3: MinDistance threshold, m (paper: 0.25)");
     v.Real("merge_max_angle_deg", l.merge.max_angle_deg, 0.1, 90, "Algorithm 3: AngleDiff threshold, deg (paper: 15)");
+    v.Real("min_report_length_m", l.min_report_length_m, 0.001, 100, "shorter merged lines (eq. 1 gives them 0) only feed the circle, m");
   });
   v.Section("centre_circle", "Algorithm 1 over the short merged lines", [&] {
     CentreCircleOptions& cc = c.centre_circle;

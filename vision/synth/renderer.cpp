@@ -467,16 +467,23 @@ Renderer::Renderer(Camera camera, const FieldDimensions& field, const Options& o
   }
 }
 
-RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field_from_camera,
-                              const Illumination& il) const {
+RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field_from_camera, const Illumination& il,
+                              const OwnBody& own_body) const {
   std::string why;
   SV_REQUIRE(il.Check(&why), "illumination." + why);
   const UndistortionLut& lut = camera_.undistortion_lut();
   const int w = lut.width(), h = lut.height(), tile = options_.tile_px;
   const Eigen::Isometry3d camera_from_field = field_from_camera.inverse();
 
-  // Per-frame primitive data and tile lists.
-  const size_t np = scene.primitives.size();
+  // Per-frame primitive data and tile lists: the scene's primitives, then the own body's.
+  std::vector<const Primitive*> sources;
+  sources.reserve(scene.primitives.size() + own_body.primitives.size());
+  for (const Primitive& p : scene.primitives) sources.push_back(&p);
+  for (const Primitive& p : own_body.primitives) sources.push_back(&p);
+  std::vector<ContactShadow> contact_shadows = scene.contact_shadows;
+  contact_shadows.insert(contact_shadows.end(), own_body.contact_shadows.begin(), own_body.contact_shadows.end());
+  SV_REQUIRE(contact_shadows.size() < 65535, "too many contact shadows");
+  const size_t np = sources.size();
   SV_REQUIRE(np < 65535, "too many primitives");
   std::vector<FramePrim> prims(np);
   const size_t ntiles = tiles_.size();
@@ -533,7 +540,7 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
   std::vector<Group> groups;
   std::vector<Eigen::Vector4d> spheres(np);  // camera-frame centre, radius
   for (size_t i = 0; i < np; ++i) {
-    const Primitive& src = scene.primitives[i];
+    const Primitive& src = *sources[i];
     FramePrim& p = prims[i];
     p.shape = src.shape;
     p.pattern = src.material.pattern;
@@ -568,7 +575,7 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
       spheres[i] = Eigen::Vector4d(c.x(), c.y(), c.z(), std::sqrt(r2));
     }
     const Bounds b = bounds_of(FieldCorners(src));
-    if (i == 0 || src.group != scene.primitives[i - 1].group) {
+    if (i == 0 || src.group != sources[i - 1]->group) {
       groups.emplace_back();
       groups.back().first = static_cast<uint16_t>(i);
     }
@@ -596,8 +603,8 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
     gr.bs_c2_r2 = static_cast<float>(c.squaredNorm() - r2);
     bin(gr.bounds, static_cast<uint16_t>(g), tile_prims);
   }
-  for (size_t i = 0; i < scene.contact_shadows.size(); ++i) {
-    const ContactShadow& cs = scene.contact_shadows[i];
+  for (size_t i = 0; i < contact_shadows.size(); ++i) {
+    const ContactShadow& cs = contact_shadows[i];
     Primitive disc;
     disc.field_from_local.translation() = Eigen::Vector3d(cs.center.x(), cs.center.y(), 0.0);
     disc.half_size = Eigen::Vector3d(4 * cs.radius_m, 4 * cs.radius_m, 0.0);
@@ -643,7 +650,7 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
         if (!prims[i].casts_shadow) continue;
         bool ok = true;
         double px0 = 1e9, py0 = 1e9, px1 = -1e9, py1 = -1e9;
-        for (const Eigen::Vector3d& c : FieldCorners(scene.primitives[i])) {
+        for (const Eigen::Vector3d& c : FieldCorners(*sources[i])) {
           Eigen::Vector3d q;
           if (directional) {
             q = c - std::max(c.z(), 0.0) / L.z() * L;
@@ -889,7 +896,7 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
             }
             float ao = 1.0f;
             for (const uint16_t k : blobs) {
-              const ContactShadow& cs = scene.contact_shadows[k];
+              const ContactShadow& cs = contact_shadows[k];
               const float dx = P_bg[0] - static_cast<float>(cs.center.x()),
                           dy = P_bg[1] - static_cast<float>(cs.center.y());
               const float r2 = static_cast<float>(cs.radius_m * cs.radius_m), d2 = dx * dx + dy * dy;

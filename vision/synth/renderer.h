@@ -12,8 +12,12 @@
 //    tile: the bounding boxes of each object (Primitive::group) are projected onto the normalized
 //    plane once per frame and tested against each tile's normalized-plane bounds; per pixel, the
 //    object's and then each primitive's bounding sphere is tested before the exact intersection;
-//  - lighting (Illumination): ambient, a directional light and a spotlight with hard cast shadows on
-//    the ground, contact shadows, vignetting, the sRGB tone curve, lens softness, optional linear
+//  - the camera robot's own body (OwnBody, scene.h: black feet, shanks, thighs and hip at its ego
+//    frame), passed per frame: drawn and culled like the scene's objects, opaque in the id buffer
+//    under its reserved ids (IsOwnBodyId), casting shadows and with contact shadows under its feet;
+//    seen when the head pitches down. Without it (the default) only the scene is drawn;
+//  - lighting (Illumination): ambient, a directional light and a spotlight with hard cast shadows of
+//    every object (own body included) on the ground, contact shadows, vignetting, the sRGB tone curve, lens softness, optional linear
 //    motion blur, sensor noise.
 // Pixels outside the lens' image circle (invalid in the table) are black with id kIdNone.
 //
@@ -61,9 +65,10 @@ class Renderer {
   const FieldDimensions& field() const { return field_; }
 
   // Renders the scene for a camera at field_from_camera (camera frame: x right, y down, z along the
-  // optical axis; kinematics.h). scene.field must equal the renderer's field.
+  // optical axis; kinematics.h), with the camera robot's own body (MakeOwnBody at the robot's pose;
+  // empty: none) among the scene's objects. scene.field must equal the renderer's field.
   RenderOutput Render(const Scene& scene, const Eigen::Isometry3d& field_from_camera,
-                      const Illumination& illumination) const;
+                      const Illumination& illumination, const OwnBody& own_body = {}) const;
 
  private:
   struct TileBounds {

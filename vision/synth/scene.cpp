@@ -109,6 +109,40 @@ void AddGoal(Scene& s, double side) {
   GroupFrom(s, first);
 }
 
+// A box part of a robot: centre and half extents in the robot's ego frame, pitched about its y axis.
+Eigen::Isometry3d AddPart(std::vector<Primitive>& out, const Eigen::Isometry3d& field_from_robot,
+                          const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const Eigen::Vector3f& albedo,
+                          uint16_t id, double pitch = 0.0) {
+  Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+  local.translation() = centre;
+  local.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  out.push_back(Box(field_from_robot * local, half, albedo, id));
+  return field_from_robot * local;
+}
+
+// One leg of a robot (foot, shank, thigh; side +1 left, -1 right) with its foot's contact shadow;
+// returns field_from_foot. Shared by other robots and the camera robot's own body.
+Eigen::Isometry3d AddLeg(std::vector<Primitive>& out, std::vector<ContactShadow>& shadows,
+                         const Eigen::Isometry3d& field_from_robot, double side, const RobotLook& look,
+                         const Eigen::Vector3d& foot_half, uint16_t foot_id, uint16_t body_id) {
+  const Eigen::Vector3f black = AlbedoFromSrgb(16, 16, 18);
+  const double foot_y = 0.07;
+  const double fx = 0.02 + side * look.stride_m / 2;
+  const Eigen::Isometry3d field_from_foot =
+      AddPart(out, field_from_robot, {fx, side * foot_y, foot_half.z()}, foot_half, black, foot_id);
+  shadows.push_back({field_from_foot.translation().head<2>(), 0.09, 0.45});
+  AddPart(out, field_from_robot, {fx - 0.02, side * foot_y, 0.145}, {0.035, 0.035, 0.105}, look.limb_albedo,
+          body_id);  // shank
+  AddPart(out, field_from_robot, {0.5 * fx - 0.01, side * foot_y, 0.345}, {0.04, 0.045, 0.1}, look.body_albedo,
+          body_id);  // thigh
+  return field_from_foot;
+}
+
+void AddHip(std::vector<Primitive>& out, const Eigen::Isometry3d& field_from_robot, const RobotLook& look,
+            uint16_t body_id) {
+  AddPart(out, field_from_robot, {0.0, 0.0, 0.47}, {0.06, 0.11, 0.03}, look.limb_albedo, body_id);
+}
+
 }  // namespace
 
 Eigen::Vector3f AlbedoFromSrgb(int r, int g, int b) { return {SrgbToLinear(r), SrgbToLinear(g), SrgbToLinear(b)}; }
@@ -162,36 +196,39 @@ int AddRobot(Scene& scene, const FieldPose& pose, const RobotLook& look) {
   const size_t first = scene.primitives.size();
   const Eigen::Isometry3d field_from_robot = pose.FieldFromEgo3d();
   auto part = [&](const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const Eigen::Vector3f& albedo,
-                  uint16_t id, double pitch = 0.0) {
-    Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
-    local.translation() = centre;
-    local.linear() = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    scene.primitives.push_back(Box(field_from_robot * local, half, albedo, id));
-    return field_from_robot * local;
+                  double pitch = 0.0) {
+    AddPart(scene.primitives, field_from_robot, centre, half, albedo, r.body_id, pitch);
   };
-  const Eigen::Vector3f black = AlbedoFromSrgb(16, 16, 18);
-  const double foot_y = 0.07;
   for (int i = 0; i < 2; ++i) {
+    const size_t f = static_cast<size_t>(i);
     const double side = i == 0 ? 1.0 : -1.0;  // left, right
-    const double fx = 0.02 + side * look.stride_m / 2;
-    r.foot_ids[static_cast<size_t>(i)] = scene.NewId();
-    r.field_from_foot[static_cast<size_t>(i)] =
-        part({fx, side * foot_y, r.foot_half_size.z()}, r.foot_half_size, black, r.foot_ids[static_cast<size_t>(i)]);
-    const Eigen::Vector3d c = r.field_from_foot[static_cast<size_t>(i)].translation();
-    scene.contact_shadows.push_back({c.head<2>(), 0.09, 0.45});
-    part({fx - 0.02, side * foot_y, 0.145}, {0.035, 0.035, 0.105}, look.limb_albedo, r.body_id);     // shank
-    part({0.5 * fx - 0.01, side * foot_y, 0.345}, {0.04, 0.045, 0.1}, look.body_albedo, r.body_id);  // thigh
-    part({0.0, side * 0.155, 0.58}, {0.03, 0.03, 0.16}, look.body_albedo, r.body_id, side * look.arm_swing_rad);  // arm
-    part({0.0, side * 0.155, 0.70}, {0.033, 0.033, 0.04}, look.marker_albedo, r.body_id, side * look.arm_swing_rad);
+    r.foot_ids[f] = scene.NewId();
+    r.field_from_foot[f] = AddLeg(scene.primitives, scene.contact_shadows, field_from_robot, side, look,
+                                  r.foot_half_size, r.foot_ids[f], r.body_id);
+    part({0.0, side * 0.155, 0.58}, {0.03, 0.03, 0.16}, look.body_albedo, side * look.arm_swing_rad);  // arm
+    part({0.0, side * 0.155, 0.70}, {0.033, 0.033, 0.04}, look.marker_albedo, side * look.arm_swing_rad);
   }
-  part({0.0, 0.0, 0.47}, {0.06, 0.11, 0.03}, look.limb_albedo, r.body_id);     // hip
-  part({0.0, 0.0, 0.63}, {0.07, 0.12, 0.13}, look.body_albedo, r.body_id);     // torso
-  part({0.0, 0.0, 0.78}, {0.025, 0.025, 0.02}, look.limb_albedo, r.body_id);   // neck
-  part({0.0, 0.0, 0.86}, {0.055, 0.065, 0.06}, look.body_albedo, r.body_id);   // head
-  part({0.05, 0.0, 0.87}, {0.01, 0.025, 0.015}, look.limb_albedo, r.body_id);  // camera bezel
+  AddHip(scene.primitives, field_from_robot, look, r.body_id);
+  part({0.0, 0.0, 0.63}, {0.07, 0.12, 0.13}, look.body_albedo);     // torso
+  part({0.0, 0.0, 0.78}, {0.025, 0.025, 0.02}, look.limb_albedo);   // neck
+  part({0.0, 0.0, 0.86}, {0.055, 0.065, 0.06}, look.body_albedo);   // head
+  part({0.05, 0.0, 0.87}, {0.01, 0.025, 0.015}, look.limb_albedo);  // camera bezel
   GroupFrom(scene, first);
   scene.robots.push_back(r);
   return static_cast<int>(scene.robots.size()) - 1;
+}
+
+OwnBody MakeOwnBody(const FieldPose& pose, const RobotLook& look) {
+  SV_REQUIRE(std::abs(look.stride_m) <= 0.06, "own body: |stride_m| must be <= 0.06 (inside the body mask)");
+  OwnBody b;
+  const Eigen::Isometry3d field_from_robot = pose.FieldFromEgo3d();
+  const std::array<uint16_t, 2> foot_ids{kIdOwnFootLeft, kIdOwnFootRight};
+  for (size_t f = 0; f < 2; ++f)
+    b.field_from_foot[f] = AddLeg(b.primitives, b.contact_shadows, field_from_robot, f == 0 ? 1.0 : -1.0, look,
+                                  b.foot_half_size, foot_ids[f], kIdOwnLegs);
+  AddHip(b.primitives, field_from_robot, look, kIdOwnLegs);
+  for (Primitive& p : b.primitives) p.group = kIdOwnLegs;  // no scene object has this group (ids >= 16)
+  return b;
 }
 
 void AddPerson(Scene& scene, const Eigen::Vector2d& g, double yaw, double h, const Eigen::Vector3f& shirt,

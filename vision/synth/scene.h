@@ -14,11 +14,16 @@
 namespace sv::vision {
 
 // Reserved values of the object-id buffer (CV_16U); scene objects get ids from kFirstObjectId on.
-inline constexpr uint16_t kIdNone = 0;    // outside the lens' image circle
-inline constexpr uint16_t kIdCarpet = 1;  // the field carpet (grass and painted lines)
-inline constexpr uint16_t kIdFloor = 2;   // the hall floor beyond the carpet
-inline constexpr uint16_t kIdWall = 3;    // walls and ceiling
+inline constexpr uint16_t kIdNone = 0;           // outside the lens' image circle
+inline constexpr uint16_t kIdCarpet = 1;         // the field carpet (grass and painted lines)
+inline constexpr uint16_t kIdFloor = 2;          // the hall floor beyond the carpet
+inline constexpr uint16_t kIdWall = 3;           // walls and ceiling
+inline constexpr uint16_t kIdOwnFootLeft = 4;    // the camera robot's own body (OwnBody): left foot,
+inline constexpr uint16_t kIdOwnFootRight = 5;   //   right foot,
+inline constexpr uint16_t kIdOwnLegs = 6;        //   shanks, thighs and hip
 inline constexpr uint16_t kFirstObjectId = 16;
+// True for the ids of the camera robot's own body (kIdOwnFootLeft..kIdOwnLegs).
+inline constexpr bool IsOwnBodyId(uint16_t id) { return id >= kIdOwnFootLeft && id <= kIdOwnLegs; }
 
 enum class Shape : uint8_t {
   kBox,       // local axis-aligned box, half extents half_size
@@ -126,6 +131,29 @@ struct RobotLook {
 };
 // Adds a robot standing at pose (its ego frame); returns its index in scene.robots.
 int AddRobot(Scene& scene, const FieldPose& pose, const RobotLook& look = {});
+
+// The camera robot's own body as its camera sees it: the legs of AddRobot's robot (black feet,
+// shanks, thighs, hip; no torso, arms or head, which stay behind and above the camera), at the
+// robot's ego frame (origin on the floor under the torso, x forward, y left). Every part lies in
+// the ego box x in [-0.11, 0.15], |y| <= 0.12, z in [0, 0.50] m for |stride_m| <= 0.06, inside the
+// pipeline's default body mask (BodyMaskOptions: x [-0.14, 0.18], |y| <= 0.18, z [0, 0.55]) with
+// >= 3 cm to spare. The camera (~0.81 m up, 0.05 m forward at zero head pitch) sees it when the
+// head pitches down (feet from ~0.8 rad at zero yaw). Ids are the reserved kIdOwnFootLeft,
+// kIdOwnFootRight and kIdOwnLegs (IsOwnBodyId), so it is never one of Scene::robots; it is an
+// ordinary opaque occluder in the id buffer and casts shadows like any object. The renderer draws
+// it per frame (Renderer::Render's own_body), since it moves with the robot while the scene stays.
+struct OwnBody {
+  std::vector<Primitive> primitives;           // field frame; one culling group
+  std::vector<ContactShadow> contact_shadows;  // under the feet
+  std::array<Eigen::Isometry3d, 2> field_from_foot{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  Eigen::Vector3d foot_half_size{0.1, 0.05, 0.02};  // m (left, right foot boxes at field_from_foot)
+  bool empty() const { return primitives.empty(); }
+};
+
+// Builds the own body of the camera robot whose ego frame is at pose. look: body_albedo for the
+// thighs, limb_albedo for the shanks and hip, stride_m (the left foot that far ahead of the right,
+// walking; |stride_m| <= 0.06); the team marker and arm swing are unused.
+OwnBody MakeOwnBody(const FieldPose& pose, const RobotLook& look = {});
 
 // A person outside the field: shoes, legs, shirt, arms, head; height_m ~1.6..1.9.
 void AddPerson(Scene& scene, const Eigen::Vector2d& ground_in_field, double yaw_rad, double height_m,

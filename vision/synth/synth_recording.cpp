@@ -74,7 +74,7 @@ Result<SynthSummary> WriteSynthRecording(const SynthOptions& o, const SynthProgr
   const Renderer renderer(camera, o.field, o.renderer);
   for (int64_t i = 0; i < o.frames; ++i) {
     const SynthFrameSpec spec = sequence.Frame(i);
-    const RenderOutput image = renderer.Render(*spec.scene, spec.field_from_camera, spec.illumination);
+    const RenderOutput image = renderer.Render(*spec.scene, spec.field_from_camera, spec.illumination, spec.own_body);
     const Projection projection(camera, spec.ego_from_camera);
     FrameTruth truth = BuildFrameTruth(*spec.scene, projection, spec.robot_pose, image, o.truth);
     truth.index = i;

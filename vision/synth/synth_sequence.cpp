@@ -267,6 +267,9 @@ SynthFrameSpec SynthSequence::Frame(int64_t index) {
   s.ego_from_torso = EgoFromTorso(ks.torso_roll_rad, ks.torso_pitch_rad, ks.torso_height_m);
   s.ego_from_camera = EgoFromCamera(options_.robot, ks, options_.offset);
   s.field_from_camera = s.robot_pose.FieldFromEgo3d() * s.ego_from_camera;
+  RobotLook own;
+  own.stride_m = seg->walking ? 0.05 * std::sin(step) : 0.0;
+  s.own_body = MakeOwnBody(s.robot_pose, own);
 
   Rng light = seg->light_rng;
   s.illumination = DrawIllumination(s.lighting, light, {seg->start.x_m, seg->start.y_m}, seg->look_at, options_.field);

@@ -9,6 +9,9 @@
 //  - the scene (GenerateScene): 1-3 balls, 2-4 other robots, people and white clutter beyond the
 //    carpet; balls and robots are often placed where the robot is looking;
 //  - the lights of every condition (DrawIllumination).
+// Per frame, the camera robot's own legs (OwnBody, scene.h) stand at its pose; walking, the left
+// foot is ahead of the right by 0.05 sin(step phase) m (the same phase as the torso's sway), standing
+// both feet are level.
 // The lighting of frame i is lightings[floor(i * L / frames)] (L conditions in equal consecutive
 // blocks). Timestamps are i * frame_step_s. With motion_blur, every frame gets a linear blur of
 // 2.5..7 px in a random direction.
@@ -56,6 +59,7 @@ struct SynthFrameSpec {
   Eigen::Isometry3d ego_from_camera = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d field_from_camera = Eigen::Isometry3d::Identity();
   std::shared_ptr<const Scene> scene;  // shared by the frames of a segment
+  OwnBody own_body;                    // the camera robot's legs at robot_pose (Renderer::Render's own_body)
   Illumination illumination;
 };
 

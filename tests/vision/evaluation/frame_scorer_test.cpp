@@ -232,7 +232,7 @@ TEST_F(FrameScorerTest, LineCoverageIsTheUnionOfDetections) {
   EXPECT_EQ(Score(d, Feature::kFieldLines), Counts(2, 0, 0, 1, 2));
 }
 
-TEST_F(FrameScorerTest, LineDetectionIsCreditedToOnePieceOnly) {
+TEST_F(FrameScorerTest, ALineBridgingAnOccluderFindsBothPiecesOfThatLineOnly) {
   vision::FrameTruth t = truth_;
   // Two pieces of one line, split by an occluder.
   t.lines[0].a_m = {3, -1.5};
@@ -241,9 +241,13 @@ TEST_F(FrameScorerTest, LineDetectionIsCreditedToOnePieceOnly) {
   t.lines[2].a_m = {3, 0.2};
   t.lines[2].b_m = {3, 1.5};
   t.lines[2].observable = true;
-  // Bridges the gap: covers 1.2 m of piece 0 and 1.3 m of piece 2, so it is credited to piece 2.
+  // Bridges the gap: covers 1.2 m of piece 0 and 1.3 m of piece 2, both of the same painted line.
   vision::Detections d = WithLine({3, -1.5}, {3, 1.5});
   auto s = vision::ScoreFrame(t, d, mask_, marks_, options_).features[Feature::kFieldLines];
+  EXPECT_EQ(s, Counts(3, 2, 0, 1, 1));
+  // A piece of another line lying on the same stretch gets no credit from it.
+  t.lines[0].name = "some other line";
+  s = vision::ScoreFrame(t, d, mask_, marks_, options_).features[Feature::kFieldLines];
   EXPECT_EQ(s, Counts(3, 1, 0, 1, 1));
 }
 

@@ -1,0 +1,64 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <opencv2/core.hpp>
+
+#include "tests/support/synth_view.h"
+#include "vision/detectors/body_mask.h"
+#include <opencv2/imgcodecs.hpp>
+#include "vision/synth/synth_sequence.h"
+
+namespace sv {
+namespace {
+
+TEST(OwnBodyExplore, Numbers) {
+  for (double pitch : {0.0, 0.1, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9, 1.0}) {
+    for (double yaw : {-1.2, -0.6, 0.0, 0.6, 1.2}) {
+      const test::SynthView v =
+          test::RenderView(vision::MakeFieldScene(vision::FieldDimensions{}), vision::FieldPose{0.5, 0.5, 0.3}, yaw, pitch);
+      const cv::Mat mask = vision::BodyMask(v.projection(), vision::BodyMaskOptions{});
+      int feet = 0, legs = 0, covered = 0, masked = cv::countNonZero(mask);
+      for (int r = 0; r < 480; ++r)
+        for (int c = 0; c < 640; ++c) {
+          const uint16_t id = v.out.object_ids.at<uint16_t>(r, c);
+          if (!vision::IsOwnBodyId(id)) continue;
+          (id == vision::kIdOwnLegs ? legs : feet)++;
+          covered += mask.at<uint8_t>(r, c) != 0;
+        }
+      std::printf("pitch %.2f yaw %+.1f feet %6d legs %6d covered %.4f mask %d\n", pitch, yaw, feet, legs,
+                  feet + legs ? double(covered) / (feet + legs) : 1.0, masked);
+    }
+  }
+}
+
+TEST(OwnBodyExplore, Dump) {
+  int k = 0;
+  for (double pitch : {0.8, 1.0})
+    for (double yaw : {0.0, 0.6, 1.2}) {
+      vision::Illumination il = test::CleanLighting();
+      il.directional_shadows = true;
+      il.to_light = Eigen::Vector3f(-0.5f, 0.3f, 0.8f).normalized();
+      const test::SynthView v =
+          test::RenderView(vision::MakeFieldScene(vision::FieldDimensions{}), vision::FieldPose{0.0, 0.0, 0.0}, yaw, pitch, il);
+      cv::Mat img = v.out.bgr.clone();
+      const cv::Mat mask = vision::BodyMask(v.projection(), vision::BodyMaskOptions{});
+      cv::imwrite("/tmp/explore/view" + std::to_string(k) + ".png", img);
+      for (int r = 0; r < 480; ++r)
+        for (int c = 0; c < 640; ++c)
+          if (mask.at<uint8_t>(r, c)) img.at<cv::Vec3b>(r, c)[2] = 255;
+      cv::imwrite("/tmp/explore/mask" + std::to_string(k++) + ".png", img);
+    }
+  vision::SynthSequenceOptions o;
+  o.frames = 40;
+  o.seed = 1;
+  vision::SynthSequence seq(o);
+  for (int i = 0; i < 40; i += 3) {
+    const auto s = seq.Frame(i);
+    const auto out = test::SharedRenderer().Render(*s.scene, s.field_from_camera, s.illumination, s.own_body);
+    std::printf("frame %d pitch %.2f yaw %.2f\n", i, s.kinematics.head_pitch_rad, s.kinematics.head_yaw_rad);
+    cv::imwrite("/tmp/explore/seq" + std::to_string(i) + ".png", out.bgr);
+  }
+}
+
+}  // namespace
+}  // namespace sv
