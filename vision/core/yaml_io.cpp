@@ -100,7 +100,10 @@ void YamlReader::Get(const std::string& key, bool& value) {
     return;
   }
   if (n.isString()) {
-    const std::string s = static_cast<std::string>(n);
+    std::string s = static_cast<std::string>(n);
+    // OpenCV keeps an inline comment ("true   # ...") in plain scalars: drop it.
+    if (const size_t hash = s.find(" #"); hash != std::string::npos) s.resize(hash);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.pop_back();
     if (s == "true" || s == "True") { value = true; return; }
     if (s == "false" || s == "False") { value = false; return; }
   }

@@ -19,23 +19,48 @@ bool CircleFitOptions::Check(std::string* why) const {
 std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& o) {
   std::string why;
   SV_REQUIRE(o.Check(&why), why);
-  CircleFit fit;
-  std::vector<bool> contributed(segments.size(), false);
+  auto tolerance = [&](const Segment2& s) {
+    if (!o.chord_tolerance) return o.radius_tolerance_m;
+    const double half = std::min(0.5 * s.Length(), o.radius_m);
+    return o.radius_tolerance_m + (o.radius_m - std::sqrt(o.radius_m * o.radius_m - half * half));
+  };
+  std::vector<Eigen::Vector2d> points;
+  std::vector<std::pair<int, int>> pairs;
   // "For all X, Y in S, X != Y": the bisector intersection is symmetric, so each unordered pair once.
   for (size_t i = 0; i < segments.size(); ++i) {
     const Line2 xb = PerpendicularBisector(segments[i]);
+    const double tol_i = tolerance(segments[i]);
     for (size_t j = i + 1; j < segments.size(); ++j) {
       // Bisectors of (nearly) parallel chords meet far away or nowhere: no usable centre.
       const auto c = Intersect(xb, PerpendicularBisector(segments[j]), std::sin(5.0 * M_PI / 180.0));
       if (!c) continue;
-      if (std::abs(DistanceToSegment(*c, segments[i]) - o.radius_m) < o.radius_tolerance_m &&
-          std::abs(DistanceToSegment(*c, segments[j]) - o.radius_m) < o.radius_tolerance_m) {
-        fit.points.push_back(*c);
-        contributed[i] = contributed[j] = true;
+      if (std::abs(DistanceToSegment(*c, segments[i]) - o.radius_m) < tol_i &&
+          std::abs(DistanceToSegment(*c, segments[j]) - o.radius_m) < tolerance(segments[j])) {
+        points.push_back(*c);
+        pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
       }
     }
   }
-  if (static_cast<int>(fit.points.size()) < o.min_points) return std::nullopt;
+  // P: all points (Algorithm 1), or the largest cluster of them.
+  std::vector<size_t> keep(points.size());
+  for (size_t k = 0; k < points.size(); ++k) keep[k] = k;
+  if (o.cluster && !points.empty()) {
+    std::vector<size_t> best;
+    for (size_t k = 0; k < points.size(); ++k) {
+      std::vector<size_t> near;
+      for (size_t m = 0; m < points.size(); ++m)
+        if ((points[m] - points[k]).norm() < 0.5 * o.max_spread_m) near.push_back(m);
+      if (near.size() > best.size()) best = std::move(near);
+    }
+    keep = std::move(best);
+  }
+  if (static_cast<int>(keep.size()) < o.min_points) return std::nullopt;
+  CircleFit fit;
+  std::vector<bool> contributed(segments.size(), false);
+  for (size_t k : keep) {
+    fit.points.push_back(points[k]);
+    contributed[static_cast<size_t>(pairs[k].first)] = contributed[static_cast<size_t>(pairs[k].second)] = true;
+  }
   fit.spread_m = MaxPointDistance(fit.points);
   if (!(fit.spread_m < o.max_spread_m)) return std::nullopt;
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();

@@ -57,6 +57,8 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("radius_tolerance_m", cc.fit.radius_tolerance_m, 0.001, 5, "|DistanceToLine(C, X) - radius| below this, m");
     v.Int("min_points", cc.fit.min_points, 1, 10000, "|P| needed (paper: 5)");
     v.Real("max_spread_m", cc.fit.max_spread_m, 0.001, 10, "MaxPtDistance(P) below this, m (paper: 0.75)");
+    v.Bool("chord_tolerance", cc.fit.chord_tolerance, "widen the radius tolerance by each segment's chord sagitta (beyond the paper)");
+    v.Bool("cluster", cc.fit.cluster, "P is the largest cluster of centre estimates (beyond the paper)");
   });
   v.Section("goal_posts", "white-mask Hough segments, merged, then the paper's rejections and the hue check", [&] {
     GoalPostOptions& g = c.goal_posts;
@@ -131,6 +133,7 @@ class ReadVisitor {
     top().Absorb(child->Finish());
   }
   void Int(const std::string& key, int& v, int lo, int hi, const char*) { top().Get(key, v, lo, hi); }
+  void Bool(const std::string& key, bool& v, const char*) { top().Get(key, v); }
   void Real(const std::string& key, double& v, double lo, double hi, const char*) { top().Get(key, v, lo, hi); }
   void Vec3(const std::string& key, Eigen::Vector3d& v, const char*) {
     std::vector<double> d;
@@ -158,6 +161,9 @@ class WriteVisitor {
     indent_ = "   ";
     body();
     indent_.clear();
+  }
+  void Bool(const std::string& key, bool v, const char* comment) {
+    s_ << indent_ << key << ": " << (v ? 1 : 0) << "   # " << comment << " (1: on, 0: off)\n";
   }
   void Int(const std::string& key, int v, int lo, int hi, const char* comment) {
     s_ << indent_ << key << ": " << v << "   # " << comment << " [" << lo << ", " << hi << "]\n";

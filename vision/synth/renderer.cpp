@@ -73,6 +73,7 @@ struct FramePrim {
   float albedo[3], patch[3];
   float patch_cos = 1.0f;
   bool casts_shadow = true;
+  bool visible = true;  // tested against camera rays
   float fs_c[3];   // bounding sphere centre, field frame (shadow rays)
   float bs_c[3];   // bounding sphere centre, camera frame
   float bs_c2_r2;  // |bs_c|^2 - radius^2 (< 0: the camera is inside it)
@@ -546,6 +547,7 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
     p.pattern = src.material.pattern;
     p.id = src.id;
     p.casts_shadow = src.casts_shadow && src.shape != Shape::kNet;
+    p.visible = src.visible;
     const Eigen::Isometry3d local_from_field = src.field_from_local.inverse();
     const Eigen::Isometry3d local_from_camera = local_from_field * field_from_camera;
     StoreRotation(local_from_camera.linear(), p.lc);
@@ -580,7 +582,7 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
       groups.back().first = static_cast<uint16_t>(i);
     }
     ++groups.back().count;
-    groups.back().bounds.Add(b);
+    if (src.visible) groups.back().bounds.Add(b);  // a group of shadow casters only is in no tile
   }
   for (size_t g = 0; g < groups.size(); ++g) {
     Group& gr = groups[g];
@@ -821,7 +823,7 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
             if (misses(gr.bs_c, gr.bs_c2_r2, gr.bs_r2)) continue;
             for (int k = gr.first; k < gr.first + gr.count; ++k) {
               const FramePrim& p = prims[static_cast<size_t>(k)];
-              if (gr.count > 1 && misses(p.bs_c, p.bs_c2_r2, p.bs_r2)) continue;
+              if (!p.visible || (gr.count > 1 && misses(p.bs_c, p.bs_c2_r2, p.bs_r2))) continue;
               float d[3], t;
               int face;
               Rotate(p.lc, x, y, 1.0f, d);

@@ -14,8 +14,9 @@
 //    object's and then each primitive's bounding sphere is tested before the exact intersection;
 //  - the camera robot's own body (OwnBody, scene.h: black feet, shanks, thighs and hip at its ego
 //    frame), passed per frame: drawn and culled like the scene's objects, opaque in the id buffer
-//    under its reserved ids (IsOwnBodyId), casting shadows and with contact shadows under its feet;
-//    seen when the head pitches down. Without it (the default) only the scene is drawn;
+//    under its reserved ids (IsOwnBodyId), with contact shadows under its feet; it and its torso,
+//    arms and head (shadow casters only, Primitive::visible false) cast shadows. Seen when the head
+//    pitches down. Without it (the default) only the scene is drawn;
 //  - lighting (Illumination): ambient, a directional light and a spotlight with hard cast shadows of
 //    every object (own body included) on the ground, contact shadows, vignetting, the sRGB tone curve, lens softness, optional linear
 //    motion blur, sensor noise.

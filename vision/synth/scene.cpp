@@ -227,7 +227,20 @@ OwnBody MakeOwnBody(const FieldPose& pose, const RobotLook& look) {
     b.field_from_foot[f] = AddLeg(b.primitives, b.contact_shadows, field_from_robot, f == 0 ? 1.0 : -1.0, look,
                                   b.foot_half_size, foot_ids[f], kIdOwnLegs);
   AddHip(b.primitives, field_from_robot, look, kIdOwnLegs);
-  for (Primitive& p : b.primitives) p.group = kIdOwnLegs;  // no scene object has this group (ids >= 16)
+  const size_t legs = b.primitives.size();
+  // The upper half as AddRobot's (arms hanging, head level): shadows only.
+  for (const double side : {1.0, -1.0})
+    AddPart(b.primitives, field_from_robot, {0.0, side * 0.155, 0.58}, {0.03, 0.03, 0.16}, look.body_albedo,
+            kIdOwnLegs);
+  AddPart(b.primitives, field_from_robot, {0.0, 0.0, 0.63}, {0.07, 0.12, 0.13}, look.body_albedo, kIdOwnLegs);
+  AddPart(b.primitives, field_from_robot, {0.0, 0.0, 0.78}, {0.025, 0.025, 0.02}, look.limb_albedo, kIdOwnLegs);
+  AddPart(b.primitives, field_from_robot, {0.0, 0.0, 0.86}, {0.055, 0.065, 0.06}, look.body_albedo, kIdOwnLegs);
+  // Two culling groups (no scene object uses these values: scene groups are ids >= 16): the legs,
+  // and the shadow casters, which the renderer then never tests against camera rays.
+  for (size_t i = 0; i < b.primitives.size(); ++i) {
+    b.primitives[i].group = i < legs ? kIdOwnLegs : kIdOwnLegs + 1;
+    b.primitives[i].visible = i < legs;
+  }
   return b;
 }
 

@@ -56,6 +56,7 @@ struct Primitive {
   Material material;
   uint16_t id = kFirstObjectId;  // written to the id buffer where it is the nearest surface
   bool casts_shadow = true;
+  bool visible = true;  // false: seen by no camera ray, only casts shadows (the own body's upper half)
   // Consecutive primitives with equal group form one object for culling (one bounding sphere);
   // only speed depends on it. The builders below give each object its own group.
   uint16_t group = 0;
@@ -133,17 +134,19 @@ struct RobotLook {
 int AddRobot(Scene& scene, const FieldPose& pose, const RobotLook& look = {});
 
 // The camera robot's own body as its camera sees it: the legs of AddRobot's robot (black feet,
-// shanks, thighs, hip; no torso, arms or head, which stay behind and above the camera), at the
-// robot's ego frame (origin on the floor under the torso, x forward, y left). Every part lies in
-// the ego box x in [-0.11, 0.15], |y| <= 0.12, z in [0, 0.50] m for |stride_m| <= 0.06, inside the
-// pipeline's default body mask (BodyMaskOptions: x [-0.14, 0.18], |y| <= 0.18, z [0, 0.55]) with
-// >= 3 cm to spare. The camera (~0.81 m up, 0.05 m forward at zero head pitch) sees it when the
-// head pitches down (feet from ~0.8 rad at zero yaw). Ids are the reserved kIdOwnFootLeft,
-// kIdOwnFootRight and kIdOwnLegs (IsOwnBodyId), so it is never one of Scene::robots; it is an
-// ordinary opaque occluder in the id buffer and casts shadows like any object. The renderer draws
-// it per frame (Renderer::Render's own_body), since it moves with the robot while the scene stays.
+// shanks, thighs, hip) at the robot's ego frame (origin on the floor under the torso, x forward,
+// y left), plus its torso, arms and head upright as shadow casters only (Primitive::visible false:
+// they lie behind, around and above the camera, which would otherwise look out of its own head).
+// Every visible part lies in the ego box x in [-0.11, 0.15], |y| <= 0.12, z in [0, 0.50] m for
+// |stride_m| <= 0.06, inside the pipeline's default body mask (BodyMaskOptions: x [-0.14, 0.18],
+// |y| <= 0.18, z [0, 0.55]) with >= 3 cm to spare. The camera (~0.81 m up, 0.05 m forward at zero
+// head pitch) sees it when the head pitches down (from ~0.7 rad; the feet at zero yaw from ~0.75).
+// Ids are the reserved kIdOwnFootLeft, kIdOwnFootRight and kIdOwnLegs (IsOwnBodyId), so it is never
+// one of Scene::robots; it is an ordinary opaque occluder in the id buffer and casts shadows like
+// any object. The renderer draws it per frame (Renderer::Render's own_body): it moves with the
+// robot while the scene stays.
 struct OwnBody {
-  std::vector<Primitive> primitives;           // field frame; one culling group
+  std::vector<Primitive> primitives;           // field frame: the legs, then the shadow-only upper half
   std::vector<ContactShadow> contact_shadows;  // under the feet
   std::array<Eigen::Isometry3d, 2> field_from_foot{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
   Eigen::Vector3d foot_half_size{0.1, 0.05, 0.02};  // m (left, right foot boxes at field_from_foot)

@@ -27,31 +27,75 @@ TEST(CircleDetectionTest, FindsTheCentreFromAThirdOfTheCircle) {
   EXPECT_EQ(fit->segments.size(), 6u);
 }
 
+// Algorithm 1 exactly as the paper gives it.
+CircleFitOptions Paper() {
+  CircleFitOptions o;
+  o.chord_tolerance = false;
+  o.cluster = false;
+  return o;
+}
+
 TEST(CircleDetectionTest, NeedsFivePointsAndASmallSpread) {
   const Eigen::Vector2d c(1, 1);
+  const CircleFitOptions paper = Paper();
   // Three chords give three pairs: |P| = 3 < 5.
-  EXPECT_FALSE(DetectCircle(Chords(c, 0, 60, 20), CircleFitOptions{}).has_value());
+  EXPECT_FALSE(DetectCircle(Chords(c, 0, 60, 20), paper).has_value());
   // Four chords give six pairs.
-  EXPECT_TRUE(DetectCircle(Chords(c, 0, 80, 20), CircleFitOptions{}).has_value());
-  CircleFitOptions o;
+  EXPECT_TRUE(DetectCircle(Chords(c, 0, 80, 20), paper).has_value());
+  CircleFitOptions o = paper;
   o.min_points = 7;
   EXPECT_FALSE(DetectCircle(Chords(c, 0, 80, 20), o).has_value());
   // Two circles 1 m apart: the centres spread over more than 0.75 m.
   auto two = Chords(c, 0, 100, 20);
   const auto other = Chords(c + Eigen::Vector2d(1.0, 0), 0, 100, 20);
   two.insert(two.end(), other.begin(), other.end());
-  EXPECT_FALSE(DetectCircle(two, CircleFitOptions{}).has_value());
+  EXPECT_FALSE(DetectCircle(two, paper).has_value());
+  // Clustering keeps the larger of the two groups instead.
+  auto unequal = Chords(c, 0, 140, 20);
+  unequal.insert(unequal.end(), other.begin(), other.end() - 1);
+  const auto fit = DetectCircle(unequal, CircleFitOptions{});
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_LT((fit->center - c).norm(), 0.05);
+}
+
+TEST(CircleDetectionTest, AFewWrongPairsDoNotVetoAClusteredCircle) {
+  const Eigen::Vector2d c(2.0, 0.5);
+  auto segments = Chords(c, 100, 260, 20);
+  // Segments of a line crossing near the circle give centre estimates far from it.
+  segments.push_back({{2.0 - 0.75, -1.2}, {2.0 - 0.75, -0.9}});
+  segments.push_back({{1.0, 1.55}, {1.3, 1.6}});
+  const auto paper = DetectCircle(segments, Paper());
+  const auto ours = DetectCircle(segments, CircleFitOptions{});
+  ASSERT_TRUE(ours.has_value());
+  EXPECT_LT((ours->center - c).norm(), 0.05);
+  // Algorithm 1 as written either rejects it or agrees; it never does better.
+  if (paper) EXPECT_LT((paper->center - c).norm(), 0.05);
+}
+
+TEST(CircleDetectionTest, LongMergedChordsVoteWithTheChordTolerance) {
+  // Five 60-degree chords (0.75 m long): each lies sqrt(0.75^2 - 0.375^2) = 0.65 m from the centre,
+  // 0.10 m closer than the radius.
+  const auto chords = Chords({0, 0}, 0, 300, 60);
+  CircleFitOptions strict = Paper();
+  strict.radius_tolerance_m = 0.08;
+  EXPECT_FALSE(DetectCircle(chords, strict).has_value());
+  strict.chord_tolerance = true;
+  const auto fit = DetectCircle(chords, strict);
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_LT(fit->center.norm(), 0.02);
 }
 
 TEST(CircleDetectionTest, StraightLinesAndWrongRadiiAreNoCircle) {
-  std::vector<Segment2> straight;
-  for (int i = 0; i < 8; ++i) straight.push_back({{0.3 * i, 0}, {0.3 * i + 0.25, 0.0}});
-  EXPECT_FALSE(DetectCircle(straight, CircleFitOptions{}).has_value());
-  // A circle of radius 1.2 m is not the centre circle.
-  EXPECT_FALSE(DetectCircle(Chords({0, 0}, 0, 180, 20, 1.2), CircleFitOptions{}).has_value());
-  // The tolerance: a radius 0.1 m off is found with the default tolerance (0.12 m), 0.15 m is not.
-  EXPECT_TRUE(DetectCircle(Chords({0, 0}, 0, 180, 20, 0.85), CircleFitOptions{}).has_value());
-  EXPECT_FALSE(DetectCircle(Chords({0, 0}, 0, 180, 20, 0.9), CircleFitOptions{}).has_value());
+  for (const CircleFitOptions& o : {Paper(), CircleFitOptions{}}) {
+    std::vector<Segment2> straight;
+    for (int i = 0; i < 8; ++i) straight.push_back({{0.3 * i, 0}, {0.3 * i + 0.25, 0.0}});
+    EXPECT_FALSE(DetectCircle(straight, o).has_value());
+    // A circle of radius 1.2 m is not the centre circle.
+    EXPECT_FALSE(DetectCircle(Chords({0, 0}, 0, 180, 20, 1.2), o).has_value());
+  }
+  // The tolerance (Algorithm 1): a radius 0.1 m off is found with 0.12 m, 0.15 m off is not.
+  EXPECT_TRUE(DetectCircle(Chords({0, 0}, 0, 180, 20, 0.85), Paper()).has_value());
+  EXPECT_FALSE(DetectCircle(Chords({0, 0}, 0, 180, 20, 0.9), Paper()).has_value());
 }
 
 TEST(CircleDetectionTest, NoisyChordsStillGiveTheCentre) {

@@ -60,5 +60,46 @@ TEST(OwnBodyExplore, Dump) {
   }
 }
 
+TEST(OwnBodyExplore, Others) {
+  std::vector<vision::BodyMaskOptions> boxes(3);
+  boxes[1].min_m = {-0.12, -0.13, 0.0}; boxes[1].max_m = {0.16, 0.13, 0.51};
+  boxes[2].min_m = {-0.12, -0.13, 0.0}; boxes[2].max_m = {0.16, 0.13, 0.51}; boxes[2].dilate_px = 3;
+  for (size_t bi = 0; bi < boxes.size(); ++bi) {
+    // own coverage
+    double worst = 1.0;
+    for (double pitch : {0.7, 0.8, 0.9, 1.0})
+      for (double yaw : {-1.2, -0.6, 0.0, 0.6, 1.2}) {
+        const test::SynthView v = test::RenderView(vision::MakeFieldScene(vision::FieldDimensions{}), vision::FieldPose{0, 0, 0}, yaw, pitch);
+        const cv::Mat mask = vision::BodyMask(v.projection(), boxes[bi]);
+        int n = 0, in = 0;
+        for (int r = 0; r < 480; ++r)
+          for (int c = 0; c < 640; ++c)
+            if (vision::IsOwnBodyId(v.out.object_ids.at<uint16_t>(r, c))) { ++n; in += mask.at<uint8_t>(r, c) != 0; }
+        if (n) worst = std::min(worst, double(in) / n);
+      }
+    std::printf("box %zu worst own coverage %.4f\n", bi, worst);
+    for (double d : {0.5, 0.6, 0.7, 0.8}) {
+      int worst_in = 0;
+      for (double b : {0.0, 0.5, 1.0})
+        for (double ryaw : {0.0, M_PI / 2, M_PI, 0.8})
+          for (double pitch : {0.7, 0.85, 1.0}) {
+            vision::Scene sc = vision::MakeFieldScene(vision::FieldDimensions{});
+            vision::AddRobot(sc, {d * std::cos(b), d * std::sin(b), ryaw});
+            const test::SynthView v = test::RenderView(sc, vision::FieldPose{0, 0, 0}, b, pitch);
+            const cv::Mat mask = vision::BodyMask(v.projection(), boxes[bi]);
+            int in = 0;
+            for (int r = 0; r < 480; ++r)
+              for (int c = 0; c < 640; ++c) {
+                const uint16_t id = v.out.object_ids.at<uint16_t>(r, c);
+                if (id != v.scene.robots[0].foot_ids[0] && id != v.scene.robots[0].foot_ids[1]) continue;
+                in += mask.at<uint8_t>(r, c) != 0;
+              }
+            worst_in = std::max(worst_in, in);
+          }
+      std::printf("box %zu d %.2f worst foot px in mask %d\n", bi, d, worst_in);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sv
