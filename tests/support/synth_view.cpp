@@ -19,7 +19,7 @@ vision::Illumination CleanLighting() {
 }
 
 SynthView RenderView(vision::Scene scene, const vision::FieldPose& pose, double yaw, double pitch,
-                     const vision::Illumination& illumination) {
+                     const vision::Illumination& illumination, const vision::RobotLook& own_look) {
   SynthView v;
   v.scene = std::move(scene);
   v.pose = pose;
@@ -27,7 +27,7 @@ SynthView RenderView(vision::Scene scene, const vision::FieldPose& pose, double 
   v.state.head_pitch_rad = pitch;
   v.ego_from_camera = vision::EgoFromCamera(vision::RobotDescription{}, v.state);
   v.field_from_camera = pose.FieldFromEgo3d() * v.ego_from_camera;
-  v.own_body = vision::MakeOwnBody(pose);
+  v.own_body = vision::MakeOwnBody(pose, own_look);
   v.out = SharedRenderer().Render(v.scene, v.field_from_camera, illumination, v.own_body);
   v.truth = vision::BuildFrameTruth(v.scene, v.projection(), pose, v.out);
   return v;

@@ -20,7 +20,7 @@ struct SynthView {
   vision::Scene scene;
   vision::FieldPose pose;  // the camera robot
   vision::KinematicState state;
-  vision::OwnBody own_body;  // the camera robot's legs at pose (rendered; not in scene)
+  vision::OwnBody own_body;  // the camera robot's own legs at pose (rendered, not part of scene)
   Eigen::Isometry3d ego_from_camera = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d field_from_camera = Eigen::Isometry3d::Identity();
   vision::RenderOutput out;
@@ -34,8 +34,9 @@ struct SynthView {
 // Even, noise-free normal lighting (for pixel-exact checks).
 vision::Illumination CleanLighting();
 
-// Renders `scene` seen from a robot at `pose` with the head at (yaw, pitch), and its truth.
+// Renders `scene` seen from a robot at `pose` with the head at (yaw, pitch), its own legs
+// (MakeOwnBody(pose, own_look): own_look.stride_m puts the left foot ahead), and its truth.
 SynthView RenderView(vision::Scene scene, const vision::FieldPose& pose, double head_yaw_rad, double head_pitch_rad,
-                     const vision::Illumination& illumination = CleanLighting());
+                     const vision::Illumination& illumination = CleanLighting(), const vision::RobotLook& own_look = {});
 
 }  // namespace sv::test

@@ -13,6 +13,11 @@ bool GoalPostOptions::Check(std::string* why) const {
   auto fail = [&](const char* m) { if (why) *why = m; return false; };
   if (scale < 1 || scale > 4) return fail("scale: must be in [1, 4]");
   if (strip_px < 16 || strip_px > 4096) return fail("strip_px: must be in [16, 4096]");
+  if (!(value_canny_low > 0 && value_canny_low <= value_canny_high)) return fail("value_canny_low: must be in (0, value_canny_high]");
+  if (!(base_line_radius_m > 0)) return fail("base_line_radius_m: must be > 0");
+  if (!(post_diameter_m > 0)) return fail("post_diameter_m: must be > 0");
+  if (!(back_frame_min_m >= 0 && back_frame_min_m <= back_frame_max_m)) return fail("back_frame_min_m: must be in [0, back_frame_max_m]");
+  if (base_line_contrast < 0 || base_line_contrast > 255) return fail("base_line_contrast: must be in [0, 255]");
   if (!(hough_threshold >= 1)) return fail("hough_threshold: must be >= 1");
   if (!(hough_min_length_px > 0)) return fail("hough_min_length_px: must be > 0");
   if (!(hough_max_gap_px >= 0)) return fail("hough_max_gap_px: must be >= 0");
@@ -21,6 +26,7 @@ bool GoalPostOptions::Check(std::string* why) const {
   std::string w;
   if (!merge.Check(&w)) return fail("merge");
   if (!(min_length_ratio > 0 && min_length_ratio <= 1)) return fail("min_length_ratio: must be in (0, 1]");
+  if (!(min_height_ratio >= 0 && min_height_ratio <= 1)) return fail("min_height_ratio: must be in [0, 1]");
   if (!(max_length_ratio >= 1)) return fail("max_length_ratio: must be >= 1");
   if (!(goal_height_m > 0)) return fail("goal_height_m: must be > 0");
   if (!(goal_width_m > 0)) return fail("goal_width_m: must be > 0");
@@ -38,6 +44,7 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (!(no_pose_min_length_px > 0)) return fail("no_pose_min_length_px: must be > 0");
   if (!(duplicate_distance_px >= 0)) return fail("duplicate_distance_px: must be >= 0");
   if (base_search_gap_px < 0 || base_search_gap_px > 50) return fail("base_search_gap_px: must be in [0, 50]");
+  if (extend_max_saturation < 0 || extend_max_saturation > 255) return fail("extend_max_saturation: must be in [0, 255]");
   return true;
 }
 
@@ -61,9 +68,8 @@ double AngleToVertical(const Segment2& s, const Eigen::Vector3d& up_in_camera) {
   return AngleDiffDeg(s, Segment2{Eigen::Vector2d::Zero(), w});
 }
 
-bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, const GoalPostOptions& o) {
+bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, int r, const GoalPostOptions& o) {
   const cv::Mat& sat = ctx.planes[1];
-  const int r = o.hue_window_px;
   int coloured = 0, total = 0;
   int h_min = 255, h_max = -1;
   for (int dv = -r; dv <= r; ++dv)
@@ -84,22 +90,39 @@ bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, const GoalPostOpt
   return coloured > o.hue_coloured_fraction * total || (coloured >= 2 && h_max - h_min > 20);
 }
 
-// Walks from a candidate's lower end further down its line while the white mask continues (gaps
-// up to max_gap px, +-1 px sideways): Hough often finds only the upper part of a post standing in
-// front of something bright, and the base is what the rejections and the ego position need.
-Eigen::Vector2d ExtendDown(const cv::Mat& white, const Eigen::Vector2d& bottom, const Eigen::Vector2d& top, int max_gap) {
+// Walks from a candidate's lower end further down its line while the post continues: white in the
+// mask, or unsaturated and at least as bright as 70 % of the candidate itself (a post's foot in
+// shadow drops out of the white range first; grass is saturated), across gaps up to max_gap px, +-1 px sideways. Hough often finds only
+// the upper part of a post, and the base is what the rejections and the ego position need.
+Eigen::Vector2d ExtendDown(const cv::Mat& white, const cv::Mat& value, const cv::Mat& saturation, const Eigen::Vector2d& bottom,
+                           const Eigen::Vector2d& top, int max_gap, int max_saturation) {
   const Eigen::Vector2d d = bottom - top;
   const double n = d.norm();
   if (n < 1e-9) return bottom;
   const Eigen::Vector2d step = d / n;
+  auto inside = [&](const Eigen::Vector2d& q) {
+    return q.x() >= 1 && q.y() >= 0 && q.x() < white.cols - 1 && q.y() < white.rows;
+  };
+  std::vector<int> along;
+  for (double t = 0; t <= n; t += 2.0) {
+    const Eigen::Vector2d q = top + t * step;
+    if (inside(q)) along.push_back(value.at<uint8_t>(cvRound(q.y()), cvRound(q.x())));
+  }
+  if (along.empty()) return bottom;
+  std::nth_element(along.begin(), along.begin() + static_cast<long>(along.size() / 2), along.end());
+  const int bright = static_cast<int>(0.7 * along[along.size() / 2]);
   Eigen::Vector2d last = bottom;
   int gap = 0;
   for (int k = 1; k < 400 && gap <= max_gap; ++k) {
     const Eigen::Vector2d q = bottom + k * step;
+    if (!inside(q)) break;
     const int u = cvRound(q.x()), v = cvRound(q.y());
-    if (u < 1 || v < 0 || u >= white.cols - 1 || v >= white.rows) break;
-    const uint8_t* row = white.ptr<uint8_t>(v);
-    if (row[u - 1] | row[u] | row[u + 1]) {
+    const uint8_t* w = white.ptr<uint8_t>(v);
+    const uint8_t* val = value.ptr<uint8_t>(v);
+    const uint8_t* sat = saturation.ptr<uint8_t>(v);
+    bool post = w[u - 1] | w[u] | w[u + 1];
+    for (int du = -1; du <= 1 && !post; ++du) post = val[u + du] >= bright && sat[u + du] <= max_saturation;
+    if (post) {
       last = q;
       gap = 0;
     } else {
@@ -107,6 +130,54 @@ Eigen::Vector2d ExtendDown(const cv::Mat& white, const Eigen::Vector2d& bottom, 
     }
   }
   return last;
+}
+
+// Does a painted line cross the ground ring around a post's base? Two or more ring points clearly
+// brighter than the ring's median (the line crosses the ring twice, beside the post).
+bool LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px,
+                const Eigen::Vector2d& top_px, double width_px, const GoalPostOptions& o) {
+  const Segment2 axis{base_px, top_px};
+  std::vector<int> values;
+  for (int k = 0; k < 32; ++k) {
+    const double a = 2 * M_PI * k / 32;
+    const auto px = ctx.projection.EgoToPixel(
+        {base_m.x() + o.base_line_radius_m * std::cos(a), base_m.y() + o.base_line_radius_m * std::sin(a), 0.0});
+    if (!px || !ctx.projection.camera().model().InImage(*px)) continue;
+    if (DistanceToSegment(*px, axis) < width_px) continue;  // the post (or a leg) itself
+    const cv::Point p(cvRound(px->x()), cvRound(px->y()));
+    if (ctx.green_mask.at<uint8_t>(p) == 0 && ctx.white_mask.at<uint8_t>(p) == 0) continue;  // not field (a foot, a shadow)
+    values.push_back(ctx.planes[2].at<uint8_t>(p));
+  }
+  if (values.size() < 8) return false;
+  std::vector<int> sorted = values;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  const int median = sorted[sorted.size() / 2];
+  return std::count_if(values.begin(), values.end(), [&](int v) { return v >= median + o.base_line_contrast; }) >= 2;
+}
+
+// Is a crossbar endpoint near where the top of a post standing at base3 would be?
+bool CrossbarNear(const std::vector<Eigen::Vector2d>& crossbar_ends_px, const Projection& proj, const Eigen::Vector3d& base3,
+                  const Eigen::Vector2d& base_px, const GoalPostOptions& o) {
+  const auto top_px = proj.EgoToPixel(base3 + Eigen::Vector3d(0, 0, o.goal_height_m));
+  if (!top_px) return false;
+  const double radius = o.crossbar_search_ratio * (*top_px - base_px).norm();
+  return std::any_of(crossbar_ends_px.begin(), crossbar_ends_px.end(),
+                     [&](const Eigen::Vector2d& e) { return (e - *top_px).norm() < radius; });
+}
+
+// A candidate often lies on one edge of its post: move a check point `shift` px into the post,
+// towards the side with more white (within r px), so the hue check looks at the post and not at
+// what is behind it.
+cv::Point IntoThePost(const cv::Mat& white, cv::Point p, int shift, int r) {
+  if (p.y < 0 || p.y >= white.rows) return p;
+  const uint8_t* row = white.ptr<uint8_t>(p.y);
+  int left = 0, right = 0;
+  for (int d = 1; d <= 2 * r; ++d) {
+    if (p.x - d >= 0) left += row[p.x - d] != 0;
+    if (p.x + d < white.cols) right += row[p.x + d] != 0;
+  }
+  if (left == right) return p;
+  return {p.x + (right > left ? shift : -shift), p.y};
 }
 
 }  // namespace
@@ -135,6 +206,20 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     }
     cv::Mat edges;
     cv::Canny(white, edges, 50, 150, 3);
+    if (o.value_edges) {
+      // A white post in front of a white wall leaves no edge in the white mask, but a step in
+      // brightness: add the V channel's edges that lie on or next to white pixels.
+      cv::Mat value, value_edges, near_white;
+      if (k > 1) {
+        cv::resize(ctx.planes[2](roi), value, white.size(), 0, 0, cv::INTER_AREA);
+      } else {
+        value = ctx.planes[2](roi);
+      }
+      cv::Canny(value, value_edges, o.value_canny_low, o.value_canny_high, 3, true);
+      cv::dilate(white, near_white, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+      cv::bitwise_and(value_edges, near_white, value_edges);
+      edges |= value_edges;
+    }
     // Hough per vertical strip: in one global accumulator every edge pixel of a column votes for
     // that column's vertical, and a short thin post loses its pixels to walks started elsewhere.
     const int strip = std::max(16, o.strip_px / k), overlap = std::max(4, 12 / k);
@@ -194,7 +279,8 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     const auto top_px = cam.NormalizedToPixel(top_n);
     if (!base_px || !top_px) continue;
     if (o.base_search_gap_px > 0) {
-      base_px = ExtendDown(ctx.white_mask, *base_px, *top_px, o.base_search_gap_px);
+      base_px = ExtendDown(ctx.white_mask, ctx.planes[2], ctx.planes[1], *base_px, *top_px, o.base_search_gap_px,
+                           o.extend_max_saturation);
       if (const auto n = cam.PixelToNormalized(*base_px)) bottom_n = *n;
     }
     auto reject = [&](const char* why) { out.rejected.push_back({*base_px, *top_px, why}); };
@@ -240,18 +326,30 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       }
       // Top above the horizon, unless the image edge cut the post short.
       const bool top_at_edge = !cam.model().InImage(*top_px, 4.0);
+      // How high the top is: the top ray's closest approach to the vertical through the base.
+      if (!top_at_edge) {
+        const Eigen::Vector3d c = proj.camera_position_in_ego(), d = *proj.NormalizedToRay(top_n), w = c - base3;
+        const double b = d.z(), den = d.squaredNorm() - b * b;
+        const double height = den > 1e-12 ? (d.squaredNorm() * w.z() - b * d.dot(w)) / den : 0.0;
+        // A post seen only in part (its top lost against a white wall or in the dark) still has
+        // its crossbar: one found near the expected top rescues it.
+        if (height < o.min_height_ratio * o.goal_height_m && !CrossbarNear(crossbar_ends_px, proj, base3, *base_px, o)) {
+          reject("top too low for a post (a robot?)");
+          continue;
+        }
+      }
       if (!top_at_edge && proj.NormalizedToRay(top_n)->z() <= 0.0) {
         reject("top below the horizon");
         continue;
       }
+      const double width_px = cam.model().fx() * o.post_diameter_m / std::max(0.3, distance);
+      if (o.require_line_at_base && !LineAtBase(ctx, base_m, *base_px, *top_px, width_px, o)) {
+        reject("no field line at the base (a net frame?)");
+        continue;
+      }
       // Beyond crossbar_distance_m a crossbar must be near the post's top.
       if (distance > o.crossbar_distance_m) {
-        const auto top_expected_px = cam.NormalizedToPixel(*top_expected_n);
-        if (!top_expected_px) continue;
-        const double radius = o.crossbar_search_ratio * (*top_expected_px - *base_px).norm();
-        const bool crossbar = std::any_of(crossbar_ends_px.begin(), crossbar_ends_px.end(),
-                                          [&](const Eigen::Vector2d& e) { return (e - *top_expected_px).norm() < radius; });
-        if (!crossbar) {
+        if (!CrossbarNear(crossbar_ends_px, proj, base3, *base_px, o)) {
           reject("no crossbar near the top");
           continue;
         }
@@ -269,11 +367,19 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       }
     }
     // Hue homogeneity: white robots have coloured parts, posts do not.
+    // The window stays inside the post: its half-size and the shift into the post follow the
+    // post's expected width in the image (without a pose: the configured window).
+    int window = o.hue_window_px, shift = o.hue_window_px;
+    if (posed) {
+      const double width_px = cam.model().fx() * o.post_diameter_m / std::max(0.3, base_m.norm());
+      window = std::clamp(static_cast<int>(0.3 * width_px), 1, o.hue_window_px);
+      shift = std::clamp(static_cast<int>(std::lround(0.5 * width_px)), 1, 3 * o.hue_window_px);
+    }
     int changes = 0;
     for (int k = 0; k < o.hue_points; ++k) {
       const Eigen::Vector2d q = bottom_n + (top_n - bottom_n) * ((k + 0.5) / o.hue_points);
       const auto q_px = cam.NormalizedToPixel(q);
-      if (q_px && cam.model().InImage(*q_px) && HueChangesAt(ctx, cv::Point(cvRound(q_px->x()), cvRound(q_px->y())), o)) ++changes;
+      if (q_px && cam.model().InImage(*q_px) && HueChangesAt(ctx, IntoThePost(ctx.white_mask, cv::Point(cvRound(q_px->x()), cvRound(q_px->y())), shift, window + shift), window, o)) ++changes;
     }
     if (changes > o.max_hue_changes) {
       reject("hue not homogeneous (a white robot?)");
@@ -296,6 +402,20 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     if (duplicate) continue;
     kept_m.push_back(p.d.base_m);
     out.posts.push_back(p.d);
+  }
+  // The back frame: of two posts goal_depth apart, drop the farther.
+  if (posed) {
+    std::vector<GoalPostDetection> front;
+    for (const GoalPostDetection& p : out.posts) {
+      const bool behind = std::any_of(out.posts.begin(), out.posts.end(), [&](const GoalPostDetection& q) {
+        const double gap = (q.base_m - p.base_m).norm();
+        return gap >= o.back_frame_min_m && gap <= o.back_frame_max_m && q.base_m.norm() < p.base_m.norm();
+      });
+      if (!behind) front.push_back(p);
+    }
+    out.posts = std::move(front);
+    kept_m.clear();
+    for (const GoalPostDetection& p : out.posts) kept_m.push_back(p.base_m);
   }
   // Eq. (3) needs the posts' ground distance for n = 2; without a pose that case takes n = 1's 3/4.
   const double probability = posed || kept_m.size() != 2 ? GoalPostProbability(kept_m, o.goal_width_m) : 0.75;

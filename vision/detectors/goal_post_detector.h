@@ -21,6 +21,17 @@ namespace sv::vision {
 struct GoalPostOptions {
   int scale = 2;                        // the white mask is searched at 1/scale resolution (speed); [1, 4]
   int strip_px = 128;                   // Hough runs per vertical strip this wide (full-resolution px); [16, 4096]
+  // Beyond the paper: also use the V channel's edges on or next to white pixels (a white post in
+  // front of a white wall has no edge in the white mask, only a step in brightness).
+  bool value_edges = true;
+  double value_canny_low = 25, value_canny_high = 75;  // Canny on V (at 1/scale); 0 < low <= high
+  // Beyond the paper: a goal post stands on the goal line, so the ground around its base crosses a
+  // painted line; the net's back frame, 0.6 m behind, stands on plain grass. Checked on a ring of
+  // base_line_radius_m around the base (with a pose only): some ring points must be brighter than
+  // the ring's median by base_line_contrast.
+  bool require_line_at_base = true;
+  double base_line_radius_m = 0.12;     // > 0
+  int base_line_contrast = 12;          // V levels; [0, 255]
   double hough_threshold = 12;          // votes (at 1/scale); >= 1
   double hough_min_length_px = 14;      // full-resolution px; > 0
   double hough_max_gap_px = 4;          // full-resolution px; >= 0
@@ -29,20 +40,29 @@ struct GoalPostOptions {
   MergeOptions merge{0.03, 6.0};        // Algorithm 3 in the normalized image plane (unitless, deg)
   double min_length_ratio = 0.35;       // of the post's expected visible length (from its base distance); (0, 1]
   double max_length_ratio = 1.35;       // of its full expected length; >= 1
+  // The top must reach this fraction of goal_height_m (measured on the vertical through the base),
+  // unless the image edge cuts it: a 90 cm robot's white leg column is not a 1.2 m post. [0, 1]
+  double min_height_ratio = 0.85;
   double goal_height_m = 1.2;           // crossbar height; > 0
   double goal_width_m = 2.6;            // eq. (3)'s D; > 0
   double max_distance_m = 6.0;          // bases farther are rejected; > 0
   double crossbar_distance_m = 2.0;     // beyond this a crossbar must be near the candidate; >= 0
   double crossbar_search_ratio = 0.35;  // crossbar endpoint within this fraction of the post's pixel length of its top
   int base_field_margin_px = 8;         // the base may be this far outside the field mask; [0, 50]
-  int base_search_gap_px = 3;           // extend a candidate down the white mask across gaps up to this (0: off); [0, 50]
+  int base_search_gap_px = 3;           // extend a candidate down the post across gaps up to this (0: off); [0, 50]
+  int extend_max_saturation = 80;       // ...through white pixels, or unsaturated ones this bright at most S; [0, 255]
   int hue_points = 10;                  // points of the hue-homogeneity check; [1, 50]
-  int hue_window_px = 3;                // half-size of the window around each; [1, 10]
+  int hue_window_px = 3;                // half-size of the window around each (at most; it follows the post's width); [1, 10]
+  double post_diameter_m = 0.1;         // for the expected width of a post in the image; > 0
   int hue_saturation_min = 60;          // pixels this saturated count as coloured; [0, 255]
   int hue_value_min = 60;               // ... if at least this bright (dark pixels' hue is noise); [0, 255]
   double hue_coloured_fraction = 0.3;   // a window with more coloured pixels than this is a "change"; (0, 1]
   int max_hue_changes = 3;              // candidates with more changing points are rejected; >= 0
   double duplicate_distance_m = 0.3;    // posts whose bases are closer are one post (the longer kept); >= 0
+  // Beyond the paper: the net's back frame stands goal_depth (0.6 m) behind each post. Of two posts
+  // this far apart on the ground, the one farther from the robot is the frame (the robot is on the
+  // field, in front of the goal). [0, back_frame_max_m], and back_frame_max_m >= that
+  double back_frame_min_m = 0.4, back_frame_max_m = 0.85;
   // Frames without a pose (foreign images): vertical means the image's, the length test is a
   // minimum pixel length, the top must lie above the field boundary, no crossbar rule, and bases
   // closer than duplicate_distance_px are one post.

@@ -3,7 +3,8 @@
 // pose and the renderer's object-id buffer, with the paper's Table I "expected observable" flags.
 // Visibility always means: the point projects into the image (Projection::EgoToPixel,
 // CameraModel::InImage), the lens covers that pixel, and the id buffer at the nearest pixel shows
-// the object itself (so nothing stands in front of it).
+// the object itself (so nothing stands in front of it: the camera robot's own legs, OwnBody, hide
+// what lies behind them like any object, and are never reported themselves).
 //
 //  field boundary  area_fraction = share of the image whose rays meet the carpet (objects standing
 //                  on it ignored: the renderer's field mask); observable if >= field_min_area_fraction.
@@ -19,10 +20,11 @@
 //                  ground is visible; margin_ok: every point of the axis (base to top) that is in the
 //                  image is >= 30 px from every image edge (and some point is); observable if also
 //                  <= 5 m away.
-//  robots          feet_visible: both feet's box corners project into the image, and points halfway
-//                  between each corner and the foot centre (and the centre) are visible: each shows
-//                  the foot or its own robot (the leg standing on it, the other foot), and at least
-//                  a third show the foot itself (seen from above the shank hides up to half of it).
+//  robots          the other robots (Scene::robots). feet_visible: both feet's box corners project
+//                  into the image, and points halfway between each corner and the foot centre (and
+//                  the centre) are visible: each shows the foot or its own robot (the leg standing on
+//                  it, the other foot), and at least a third show the foot itself (seen from above
+//                  the shank hides up to half of it).
 // Lighting: a line or circle sample counts only on lit carpet (RenderOutput::field_mask), and balls,
 // posts and robot feet are observable only where the ground around them is lit: in the dark
 // condition what the spot leaves black is not "visible" (Table I's criteria all presume sight).

@@ -181,6 +181,42 @@ TEST(RendererTest, TileCullingNeverDropsASurface) {
   EXPECT_EQ(cv::norm(a.bgr, b.bgr, cv::NORM_INF), 0.0);
 }
 
+TEST(RendererTest, OwnBodyIsCulledExactlyAndRenderedDeterministically) {
+  // The own legs stand right under the camera and usually straddle its plane (drawn in every
+  // tile); coarse and fine tiles must still agree, with its shadows, and repeat byte for byte.
+  Scene scene = vision::MakeFieldScene(vision::FieldDimensions{});
+  vision::AddBall(scene, {1.4, 0.1});
+  vision::RendererOptions fine;
+  fine.tile_px = 4;
+  const vision::Renderer fine_renderer(test::SharedRenderer().camera(), vision::FieldDimensions{}, fine);
+  vision::Rng rng(5);
+  vision::Illumination il =
+      vision::DrawIllumination(vision::Lighting::kNatural, rng, {1.0, 0}, {2, 0}, vision::FieldDimensions{});
+  const FieldPose pose{1.0, 0.0, 0.2};
+  vision::RobotLook walking;
+  walking.stride_m = 0.04;
+  const vision::OwnBody own = vision::MakeOwnBody(pose, walking);
+  for (const double pitch : {0.3, 1.0}) {
+    const Eigen::Isometry3d cam =
+        pose.FieldFromEgo3d() *
+        vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0.02, 0.05, 0.44, 0.5, pitch});
+    const vision::RenderOutput a = test::SharedRenderer().Render(scene, cam, il, own);
+    const vision::RenderOutput b = fine_renderer.Render(scene, cam, il, own);
+    const vision::RenderOutput c = test::SharedRenderer().Render(scene, cam, il, own);
+    EXPECT_EQ(cv::norm(a.object_ids, b.object_ids, cv::NORM_INF), 0.0) << pitch;
+    EXPECT_EQ(cv::norm(a.bgr, b.bgr, cv::NORM_INF), 0.0) << pitch;
+    EXPECT_EQ(cv::norm(a.bgr, c.bgr, cv::NORM_INF), 0.0) << pitch;
+    EXPECT_EQ(cv::norm(a.object_ids, c.object_ids, cv::NORM_INF), 0.0) << pitch;
+    int own_px = 0;
+    for (int v = 0; v < 480; ++v)
+      for (int u = 0; u < 640; ++u) own_px += vision::IsOwnBodyId(a.object_ids.at<uint16_t>(v, u));
+    if (pitch > 0.9)
+      EXPECT_GT(own_px, 1000);
+    else
+      EXPECT_EQ(own_px, 0);
+  }
+}
+
 TEST(RendererTest, ObjectsBehindAndBesideTheCameraAreHandled) {
   // A long box beside the robot straddles the camera's plane (no finite projection of its
   // bounding box: drawn in every tile); a box behind the camera is culled.

@@ -77,6 +77,27 @@ TEST(SynthSequenceTest, FramesDoNotDependOnTheOrderTheyAreAskedFor) {
   }
 }
 
+TEST(SynthSequenceTest, OwnBodyStandsAtTheRobotAndStepsWhenWalking) {
+  vision::SynthSequence seq(Options(40, 3));
+  double widest = 0.0;
+  for (int64_t i = 0; i < 40; ++i) {
+    const vision::SynthFrameSpec s = seq.Frame(i);
+    ASSERT_FALSE(s.own_body.empty()) << i;
+    const Eigen::Isometry3d ego_from_field = s.robot_pose.FieldFromEgo3d().inverse();
+    const Eigen::Vector3d left = ego_from_field * s.own_body.field_from_foot[0].translation();
+    const Eigen::Vector3d right = ego_from_field * s.own_body.field_from_foot[1].translation();
+    EXPECT_NEAR(left.y(), 0.07, 1e-9) << i;
+    EXPECT_NEAR(right.y(), -0.07, 1e-9) << i;
+    EXPECT_NEAR(0.5 * (left.x() + right.x()), 0.02, 1e-9) << i;
+    const double stride = left.x() - right.x();
+    EXPECT_LE(std::abs(stride), 0.05 + 1e-9) << i;
+    widest = std::max(widest, std::abs(stride));
+    for (const vision::Primitive& p : s.own_body.primitives) EXPECT_TRUE(vision::IsOwnBodyId(p.id));
+    for (const vision::SceneRobot& r : s.scene->robots) EXPECT_FALSE(vision::IsOwnBodyId(r.body_id));
+  }
+  EXPECT_GT(widest, 0.02) << "the feet alternate while walking";
+}
+
 TEST(SynthSequenceTest, ScenesHaveTheIssuesObjects) {
   vision::SynthSequence seq(Options(200, 4));
   int multi_ball = 0;
