@@ -1,7 +1,8 @@
 #pragma once
 // One rendered view for the renderer's and the ground truth's tests: the default camera on the
 // default robot standing upright at a field pose with given head angles, a scene, the robot's own
-// legs (vision::MakeOwnBody, feet level), the render and its ground truth. The renderer (tables, field raster) is built once per test binary.
+// legs (vision::MakeOwnBody), the render and its ground truth. The renderer (tables, field raster)
+// is built once per test binary.
 #include <Eigen/Geometry>
 
 #include "vision/geometry/kinematics.h"
@@ -37,6 +38,7 @@ vision::Illumination CleanLighting();
 // Renders `scene` seen from a robot at `pose` with the head at (yaw, pitch), its own legs
 // (MakeOwnBody(pose, own_look): own_look.stride_m puts the left foot ahead), and its truth.
 SynthView RenderView(vision::Scene scene, const vision::FieldPose& pose, double head_yaw_rad, double head_pitch_rad,
-                     const vision::Illumination& illumination = CleanLighting(), const vision::RobotLook& own_look = {});
+                     const vision::Illumination& illumination = CleanLighting(),
+                     const vision::RobotLook& own_look = {});
 
 }  // namespace sv::test

@@ -60,6 +60,7 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       if (lab[u] == i) { sum += u; ++count; }
     if (count == 0) continue;
     const cv::Rect box = local + roi.tl();
+    auto reject = [&](const char* why) { out.rejected.push_back({box, why}); };
     // A foot stands on the grass: below its lowest row there is field green (a ball's or a body's
     // dark pattern, or a dark torso above the legs, has something else under it).
     {
@@ -74,7 +75,28 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
             green_below += g[u + roi.x] != 0;
           }
       }
-      if (below > 0 && green_below < o.min_green_below * below) continue;
+      if (below > 0 && green_below < o.min_green_below * below) {
+        reject("no grass under it");
+        continue;
+      }
+    }
+    // A foot has grass (or the other foot) to its left and right; a ball's dark patch has the
+    // ball, white or shaded grey, there.
+    {
+      int ground_side = 0, side = 0;
+      for (int v = box.y; v < box.y + box.height; ++v) {
+        const uint8_t* g = ctx.green_mask.ptr<uint8_t>(v);
+        const uint8_t* b = ctx.black_mask.ptr<uint8_t>(v);
+        for (const int u : {box.x - 3, box.x + box.width + 2}) {
+          if (u < 0 || u >= ctx.green_mask.cols) continue;
+          ++side;
+          ground_side += (g[u] | b[u]) != 0;
+        }
+      }
+      if (side > 0 && ground_side < 0.3 * side) {
+        reject("no grass beside it (a ball's patch)");
+        continue;
+      }
     }
     // Darker than the lit field around it?
     const int grow = std::max(8, std::max(box.width, box.height) / 2);
@@ -102,19 +124,58 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
         }
       }
     }
-    if (around_n < o.surround_min_px || inside_n == 0) continue;
-    if (inside_v / inside_n > o.darkness_ratio * (around_v / around_n)) continue;
-    if (white_n > o.max_white_surround * ring_n) continue;
+    if (around_n < o.surround_min_px || inside_n == 0) {
+      reject("no lit field around it");
+      continue;
+    }
+    if (inside_v / inside_n > o.darkness_ratio * (around_v / around_n)) {
+      reject("not dark enough against the field around (a shadow?)");
+      continue;
+    }
+    if (white_n > o.max_white_surround * ring_n) {
+      reject("inside something white (a ball's or a body's pattern)");
+      continue;
+    }
     const Eigen::Vector2d px(sum / count + roi.x, row + roi.y);
     const auto g = ctx.projection.PixelToGround(px, o.max_distance_m + 1.0);
-    if (!g) continue;
+    if (!g) {
+      reject("not on the ground");
+      continue;
+    }
     const double d = g->norm();
-    if (d < o.min_distance_m || d > o.max_distance_m) continue;
+    if (d < o.min_distance_m || d > o.max_distance_m) {
+      reject("outside the distance interval");
+      continue;
+    }
     // As wide on the ground as a robot's feet at most.
     const auto left = ctx.projection.PixelToGround({box.x, row + roi.y}, o.max_distance_m + 5.0);
     const auto right = ctx.projection.PixelToGround({box.x + box.width - 1, row + roi.y}, o.max_distance_m + 5.0);
-    if (!left || !right || (*left - *right).norm() > o.max_width_m) continue;
+    if (!left || !right || (*left - *right).norm() > o.max_width_m) {
+      reject("wider than a robot's feet");
+      continue;
+    }
     feet.push_back({px, *g, box, area});
+  }
+  // A dark torso seen against the far field projects to the ground behind its own robot: a
+  // component with another one just below it (sharing its columns, starting within half its height
+  // under it) that is nearer on the ground is not the robot's lowest point.
+  {
+    std::vector<Foot> lowest;
+    for (size_t i = 0; i < feet.size(); ++i) {
+      const cv::Rect& a = feet[i].box;
+      const bool stacked = std::any_of(feet.begin(), feet.end(), [&](const Foot& b) {
+        const int overlap = std::min(a.x + a.width, b.box.x + b.box.width) - std::max(a.x, b.box.x);
+        const int gap = b.box.y - (a.y + a.height);
+        return &b != &feet[i] && overlap > 0.3 * std::min(a.width, b.box.width) && b.box.y + b.box.height > a.y + a.height &&
+               gap <= std::max(6, a.height / 2) && b.ground.norm() < feet[i].ground.norm();
+      });
+      if (stacked) {
+        out.rejected.push_back({a, "above another dark part of the same robot"});
+      } else {
+        lowest.push_back(feet[i]);
+      }
+    }
+    feet = std::move(lowest);
   }
   // One robot, two feet: greedy clustering on the ground.
   std::vector<bool> used(feet.size(), false);

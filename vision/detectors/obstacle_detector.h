@@ -14,9 +14,9 @@
 namespace sv::vision {
 
 struct ObstacleOptions {
-  int min_area_px = 40;              // full-resolution px; >= 1
+  int min_area_px = 25;              // full-resolution px; >= 1
   double min_distance_m = 0.2;       // the paper's "predefined distance interval"; >= 0
-  double max_distance_m = 3.5;       // > min_distance_m
+  double max_distance_m = 5.5;       // > min_distance_m (the paper detects robots to 2 m; far feet are small but black)
   double cluster_distance_m = 0.3;   // feet closer than this are one robot; >= 0
   int open_px = 3;                   // opening kernel against speckle in the black mask; 0 = off; [0, 15]
   // Beyond the paper: black is relative. A component counts only when it is darker than this
@@ -34,6 +34,12 @@ struct ObstacleOptions {
 struct ObstacleResult {
   std::vector<ObstacleDetection> obstacles;
   cv::Mat body_mask;  // the mask used (for overlays)
+  // Why each black component large enough to count was rejected (for tuning panels and tests).
+  struct Rejection {
+    cv::Rect box_px;
+    std::string reason;
+  };
+  std::vector<Rejection> rejected;
 };
 
 // Reads ctx.black_mask, ctx.field_mask, ctx.projection.

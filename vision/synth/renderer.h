@@ -18,8 +18,8 @@
 //    arms and head (shadow casters only, Primitive::visible false) cast shadows. Seen when the head
 //    pitches down. Without it (the default) only the scene is drawn;
 //  - lighting (Illumination): ambient, a directional light and a spotlight with hard cast shadows of
-//    every object (own body included) on the ground, contact shadows, vignetting, the sRGB tone curve, lens softness, optional linear
-//    motion blur, sensor noise.
+//    every object (own body included) on the ground, contact shadows, vignetting, the sRGB tone
+//    curve, lens softness, optional linear motion blur, sensor noise.
 // Pixels outside the lens' image circle (invalid in the table) are black with id kIdNone.
 //
 // Cost: a 640x480 frame takes a median 22-26 ms on one core of a 2.1 GHz EPYC (bench/render_bench.cpp,
@@ -68,8 +68,8 @@ class Renderer {
   // Renders the scene for a camera at field_from_camera (camera frame: x right, y down, z along the
   // optical axis; kinematics.h), with the camera robot's own body (MakeOwnBody at the robot's pose;
   // empty: none) among the scene's objects. scene.field must equal the renderer's field.
-  RenderOutput Render(const Scene& scene, const Eigen::Isometry3d& field_from_camera,
-                      const Illumination& illumination, const OwnBody& own_body = {}) const;
+  RenderOutput Render(const Scene& scene, const Eigen::Isometry3d& field_from_camera, const Illumination& illumination,
+                      const OwnBody& own_body = {}) const;
 
  private:
   struct TileBounds {

@@ -14,13 +14,13 @@
 namespace sv::vision {
 
 // Reserved values of the object-id buffer (CV_16U); scene objects get ids from kFirstObjectId on.
-inline constexpr uint16_t kIdNone = 0;           // outside the lens' image circle
-inline constexpr uint16_t kIdCarpet = 1;         // the field carpet (grass and painted lines)
-inline constexpr uint16_t kIdFloor = 2;          // the hall floor beyond the carpet
-inline constexpr uint16_t kIdWall = 3;           // walls and ceiling
-inline constexpr uint16_t kIdOwnFootLeft = 4;    // the camera robot's own body (OwnBody): left foot,
-inline constexpr uint16_t kIdOwnFootRight = 5;   //   right foot,
-inline constexpr uint16_t kIdOwnLegs = 6;        //   shanks, thighs and hip
+inline constexpr uint16_t kIdNone = 0;          // outside the lens' image circle
+inline constexpr uint16_t kIdCarpet = 1;        // the field carpet (grass and painted lines)
+inline constexpr uint16_t kIdFloor = 2;         // the hall floor beyond the carpet
+inline constexpr uint16_t kIdWall = 3;          // walls and ceiling
+inline constexpr uint16_t kIdOwnFootLeft = 4;   // the camera robot's own body (OwnBody): left foot,
+inline constexpr uint16_t kIdOwnFootRight = 5;  //   right foot,
+inline constexpr uint16_t kIdOwnLegs = 6;       //   shanks, thighs and hip
 inline constexpr uint16_t kFirstObjectId = 16;
 // True for the ids of the camera robot's own body (kIdOwnFootLeft..kIdOwnLegs).
 inline constexpr bool IsOwnBodyId(uint16_t id) { return id >= kIdOwnFootLeft && id <= kIdOwnLegs; }

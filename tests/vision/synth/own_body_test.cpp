@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "tests/support/synth_view.h"
 #include "vision/core/error.h"
@@ -52,7 +52,8 @@ int CountId(const cv::Mat& ids, uint16_t id) {
   return n;
 }
 int OwnBodyPixels(const cv::Mat& ids) {
-  return CountId(ids, vision::kIdOwnFootLeft) + CountId(ids, vision::kIdOwnFootRight) + CountId(ids, vision::kIdOwnLegs);
+  return CountId(ids, vision::kIdOwnFootLeft) + CountId(ids, vision::kIdOwnFootRight) +
+         CountId(ids, vision::kIdOwnLegs);
 }
 
 // Ego-frame bounds of the own body's visible parts (box corners).
@@ -63,7 +64,8 @@ void VisibleBounds(const vision::OwnBody& body, const FieldPose& pose, Eigen::Ve
   for (const vision::Primitive& p : body.primitives) {
     if (!p.visible) continue;
     for (int k = 0; k < 8; ++k) {
-      const Eigen::Vector3d c((k & 1) ? p.half_size.x() : -p.half_size.x(), (k & 2) ? p.half_size.y() : -p.half_size.y(),
+      const Eigen::Vector3d c((k & 1) ? p.half_size.x() : -p.half_size.x(),
+                              (k & 2) ? p.half_size.y() : -p.half_size.y(),
                               (k & 4) ? p.half_size.z() : -p.half_size.z());
       const Eigen::Vector3d e = ego_from_field * (p.field_from_local * c);
       lo = lo.cwiseMin(e);
@@ -103,7 +105,8 @@ TEST(SynthOwnBodyTest, VisiblePartsLieInsideTheDefaultBodyMaskBoxWithAMargin) {
     EXPECT_LT(right.y(), 0.0);
   }
   EXPECT_THROW(vision::MakeOwnBody(pose, Stride(0.07)), vision::ContractError);
-  for (const uint16_t id : {vision::kIdNone, vision::kIdCarpet, vision::kIdFloor, vision::kIdWall, vision::kFirstObjectId})
+  for (const uint16_t id :
+       {vision::kIdNone, vision::kIdCarpet, vision::kIdFloor, vision::kIdWall, vision::kFirstObjectId})
     EXPECT_FALSE(vision::IsOwnBodyId(id)) << id;
 }
 
@@ -119,9 +122,9 @@ TEST(SynthOwnBodyTest, FeetAppearWithTheHeadDownAndNotWithTheHeadLevel) {
       const Eigen::Vector3d toe_top = v.Ego(v.own_body.field_from_foot[f] * Eigen::Vector3d(0.08, 0.0, 0.02));
       const auto px = v.projection().EgoToPixel(toe_top);
       ASSERT_TRUE(px && v.projection().camera().model().InImage(*px)) << pitch << " foot " << f;
-      EXPECT_EQ(v.out.object_ids.at<uint16_t>(static_cast<int>(std::lround(px->y())),
-                                              static_cast<int>(std::lround(px->x()))),
-                f == 0 ? vision::kIdOwnFootLeft : vision::kIdOwnFootRight)
+      EXPECT_EQ(
+          v.out.object_ids.at<uint16_t>(static_cast<int>(std::lround(px->y())), static_cast<int>(std::lround(px->x()))),
+          f == 0 ? vision::kIdOwnFootLeft : vision::kIdOwnFootRight)
           << pitch << " foot " << f;
     }
     // The feet are black, like other robots' feet.
@@ -153,13 +156,14 @@ TEST(SynthOwnBodyTest, DefaultBodyMaskCoversTheOwnBody) {
     for (const double yaw : {-1.2, -0.6, 0.0, 0.3, 1.2})
       for (const double stride : {-0.05, 0.05}) {
         const test::SynthView v = test::RenderView(Field(), pose, yaw, pitch, test::CleanLighting(), Stride(stride));
-        const Coverage c = OwnBodyCoverage(v.out.object_ids, vision::BodyMask(v.projection(), vision::BodyMaskOptions{}));
+        const Coverage c =
+            OwnBodyCoverage(v.out.object_ids, vision::BodyMask(v.projection(), vision::BodyMaskOptions{}));
         if (c.pixels == 0) continue;
         ++views;
         total.pixels += c.pixels;
         total.covered += c.covered;
-        EXPECT_GE(c.Fraction(), 0.99) << "pitch " << pitch << " yaw " << yaw << " stride " << stride << ": "
-                                      << c.pixels << " px";
+        EXPECT_GE(c.Fraction(), 0.99) << "pitch " << pitch << " yaw " << yaw << " stride " << stride << ": " << c.pixels
+                                      << " px";
       }
   EXPECT_GE(views, 36) << "the own body is in most of these views";
   EXPECT_GE(total.Fraction(), 0.99);
@@ -197,7 +201,8 @@ TEST(SynthOwnBodyTest, IsNoOtherRobotButHidesTheFieldBehindIt) {
   const test::SynthView with = test::RenderView(scene, pose, 0.0, 1.0);
   ASSERT_GT(OwnBodyPixels(with.out.object_ids), 2000);
   EXPECT_EQ(with.truth.robots.size(), 1u) << "only the other robot";
-  const vision::RenderOutput without = test::SharedRenderer().Render(with.scene, with.field_from_camera, test::CleanLighting());
+  const vision::RenderOutput without =
+      test::SharedRenderer().Render(with.scene, with.field_from_camera, test::CleanLighting());
   const vision::FrameTruth bare = vision::BuildFrameTruth(with.scene, with.projection(), pose, without);
   EXPECT_EQ(OwnBodyPixels(without.object_ids), 0);
   // The field mask ignores what stands on the carpet, the own body too.
@@ -232,7 +237,8 @@ TEST(SynthOwnBodyTest, CastsShadowsOfTheWholeRobot) {
     int n = 0;
     for (int r = 0; r < 480; ++r)
       for (int c = 0; c < 640; ++c) {
-        if (a.object_ids.at<uint16_t>(r, c) != vision::kIdCarpet || none.object_ids.at<uint16_t>(r, c) != vision::kIdCarpet)
+        if (a.object_ids.at<uint16_t>(r, c) != vision::kIdCarpet ||
+            none.object_ids.at<uint16_t>(r, c) != vision::kIdCarpet)
           continue;
         const cv::Vec3b p = a.bgr.at<cv::Vec3b>(r, c), q = none.bgr.at<cv::Vec3b>(r, c);
         n += q[1] - p[1] > 20;
