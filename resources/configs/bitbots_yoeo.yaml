@@ -19,4 +19,6 @@ white:
    v_max: 255
 # The frames have a strong yellow cast: white posts reach S 150, so "coloured" starts higher.
 goal_posts:
+   # Without a camera pose there is no metric height test to weed out the extra vertical edges.
+   value_edges: 0
    hue_saturation_min: 170

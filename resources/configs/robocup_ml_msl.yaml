@@ -19,5 +19,7 @@ white:
    v_max: 255
 # The goals are far and thin here (4-8 px wide, 30-40 px tall): search at full resolution.
 goal_posts:
+   # Without a camera pose there is no metric height test to weed out the extra vertical edges.
+   value_edges: 0
    scale: 1
    no_pose_min_length_px: 20

@@ -365,6 +365,16 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
         reject("top inside the field");
         continue;
       }
+      // No distance to judge the length by: the goal's crossbar must be there instead.
+      if (o.no_pose_require_crossbar) {
+        const double radius = o.crossbar_search_ratio * (*top_px - *base_px).norm();
+        const bool crossbar = std::any_of(crossbar_ends_px.begin(), crossbar_ends_px.end(),
+                                          [&](const Eigen::Vector2d& e) { return (e - *top_px).norm() < radius; });
+        if (!crossbar) {
+          reject("no crossbar near the top");
+          continue;
+        }
+      }
     }
     // Hue homogeneity: white robots have coloured parts, posts do not.
     // The window stays inside the post: its half-size and the shift into the post follow the

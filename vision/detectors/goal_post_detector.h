@@ -64,9 +64,10 @@ struct GoalPostOptions {
   // field, in front of the goal). [0, back_frame_max_m], and back_frame_max_m >= that
   double back_frame_min_m = 0.4, back_frame_max_m = 0.85;
   // Frames without a pose (foreign images): vertical means the image's, the length test is a
-  // minimum pixel length, the top must lie above the field boundary, no crossbar rule, and bases
-  // closer than duplicate_distance_px are one post.
+  // minimum pixel length, the top must lie above the field boundary, a crossbar must be near the
+  // top at every distance, and bases closer than duplicate_distance_px are one post.
   double no_pose_min_length_px = 30;    // > 0
+  bool no_pose_require_crossbar = true; // a crossbar endpoint near the top (within crossbar_search_ratio of the length)
   double duplicate_distance_px = 20;    // >= 0
   bool Check(std::string* why = nullptr) const;
 };
