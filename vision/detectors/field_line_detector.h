@@ -17,8 +17,8 @@ namespace sv::vision {
 
 struct FieldLineOptions {
   int blur_px = 3;                   // Gaussian kernel on V before Canny (odd, 0 or 1 = none); [0, 9]
-  double canny_low = 20;             // Canny hysteresis thresholds on V; 0 < low <= high
-  double canny_high = 60;
+  double canny_low = 25;             // Canny hysteresis thresholds on V; 0 < low <= high
+  double canny_high = 75;
   double hough_rho_px = 1.0;         // HoughLinesP resolution; > 0
   double hough_theta_deg = 1.0;      // > 0
   int hough_threshold = 18;          // accumulator votes; >= 1

@@ -464,6 +464,7 @@ Renderer::Renderer(Camera camera, const FieldDimensions& field, const Options& o
       b.y0 = std::min(b.y0, xy[2 * u + 1]);
       b.y1 = std::max(b.y1, xy[2 * u + 1]);
       b.any = true;
+      ray_reach_ = std::max(ray_reach_, std::hypot(xy[2 * u], xy[2 * u + 1]));
     }
   }
 }
@@ -489,8 +490,13 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
   std::vector<FramePrim> prims(np);
   const size_t ntiles = tiles_.size();
   std::vector<std::vector<uint16_t>> tile_prims(ntiles), tile_blobs(ntiles);  // group / shadow indices
-  // Normalized-plane bounds of a set of field points; `everywhere` when one is not in front of the
-  // camera (the set straddles the camera plane: no finite projection), `none` when all are behind.
+  // Normalized-plane bounds of a box (its 8 field corners, FieldCorners' order): exactly those of
+  // its part in front of the plane z = kNear (camera frame), whose corners are the box's corners
+  // there and the points where its edges cross that plane. What lies between the camera plane and
+  // z = kNear is out of view unless the box comes within near_reach of the camera centre (then it
+  // is `everywhere`); `none` when nothing of it is in front.
+  constexpr double kNear = 1e-3;
+  const double near_reach = kNear * std::sqrt(1.0 + static_cast<double>(ray_reach_) * ray_reach_) * 1.01 + 1e-6;
   struct Bounds {
     float x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
     bool everywhere = false, none = true;
@@ -505,21 +511,45 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
   };
   auto bounds_of = [&](const std::array<Eigen::Vector3d, 8>& field_corners) {
     Bounds b;
-    int behind = 0;
-    for (const Eigen::Vector3d& fc : field_corners) {
-      const Eigen::Vector3d c = camera_from_field * fc;
-      if (c.z() <= 1e-4) {
-        ++behind;
-        continue;
-      }
-      const float x = static_cast<float>(c.x() / c.z()), y = static_cast<float>(c.y() / c.z());
+    std::array<Eigen::Vector3d, 8> c;
+    int front = 0;
+    for (size_t k = 0; k < 8; ++k) {
+      c[k] = camera_from_field * field_corners[k];
+      front += c[k].z() >= kNear;
+    }
+    // Distance from the camera centre (the origin) to the box: clamp it into the box's own axes.
+    Eigen::Vector3d nearest = c[0];
+    for (const size_t axis : {1u, 2u, 4u}) {
+      const Eigen::Vector3d e = c[axis] - c[0];
+      const double e2 = e.squaredNorm();
+      if (e2 > 1e-18) nearest += e * std::clamp(-c[0].dot(e) / e2, 0.0, 1.0);
+    }
+    if (nearest.norm() <= near_reach) {
+      b.everywhere = true;
+      b.none = false;
+      return b;
+    }
+    if (front == 0) return b;
+    b.none = false;
+    auto add = [&](const Eigen::Vector3d& p) {
+      const float x = static_cast<float>(p.x() / p.z()), y = static_cast<float>(p.y() / p.z());
       b.x0 = std::min(b.x0, x);
       b.x1 = std::max(b.x1, x);
       b.y0 = std::min(b.y0, y);
       b.y1 = std::max(b.y1, y);
+    };
+    for (size_t k = 0; k < 8; ++k) {
+      if (c[k].z() >= kNear) add(c[k]);
+      if (front == 8) continue;
+      for (const size_t bit : {1u, 2u, 4u}) {
+        const size_t j = k | bit;
+        if (j == k || (c[k].z() >= kNear) == (c[j].z() >= kNear)) continue;
+        const double t = (kNear - c[k].z()) / (c[j].z() - c[k].z());
+        Eigen::Vector3d q = c[k] + t * (c[j] - c[k]);
+        q.z() = kNear;
+        add(q);
+      }
     }
-    b.none = behind == 8;
-    b.everywhere = behind > 0 && behind < 8;
     return b;
   };
   auto bin = [&](const Bounds& b, uint16_t index, std::vector<std::vector<uint16_t>>& lists) {
@@ -527,7 +557,8 @@ RenderOutput Renderer::Render(const Scene& scene, const Eigen::Isometry3d& field
     for (size_t k = 0; k < ntiles; ++k) {
       const TileBounds& t = tiles_[k];
       if (!t.any) continue;
-      if (b.everywhere || (b.x0 <= t.x1 && b.x1 >= t.x0 && b.y0 <= t.y1 && b.y1 >= t.y0)) lists[k].push_back(index);
+      if (!options_.tile_culling || b.everywhere || (b.x0 <= t.x1 && b.x1 >= t.x0 && b.y0 <= t.y1 && b.y1 >= t.y0))
+        lists[k].push_back(index);
     }
   };
   // Consecutive primitives with the same Primitive::group are culled together: one bounding sphere

@@ -51,6 +51,8 @@ struct RenderOutput {
 struct RendererOptions {
   int tile_px = 16;                  // culling tile side, px; [4, 128]
   double lens_blur_sigma_px = 0.55;  // softness of lens and demosaicing (Gaussian sigma), px; [0, 3]
+  bool tile_culling = true;          // false: every object is tested in every tile (slow; the reference
+                                     // the culling must reproduce exactly)
   FieldRaster::Options field_raster;
   bool Check(std::string* why = nullptr) const;
 };
@@ -82,6 +84,7 @@ class Renderer {
   FieldRaster raster_;
   int tiles_x_ = 0, tiles_y_ = 0;
   std::vector<TileBounds> tiles_;
+  float ray_reach_ = 0.0f;  // the largest |(x, y)| of a valid pixel ray on the normalized plane
 };
 
 }  // namespace sv::vision

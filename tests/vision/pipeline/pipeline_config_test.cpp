@@ -20,7 +20,7 @@ TEST(PipelineConfigTest, WrittenDefaultsReadBackExactly) {
   EXPECT_EQ(back->goal_posts.goal_width_m, 2.4);
   EXPECT_EQ(back->obstacles.body.max_m, c.obstacles.body.max_m);
   // Every key carries a comment with its meaning.
-  EXPECT_NE(text.find("canny_low: 20.0   # Canny hysteresis low threshold on V"), std::string::npos) << text;
+  EXPECT_NE(text.find("canny_low: 25.0   # Canny hysteresis low threshold on V"), std::string::npos) << text;
 }
 
 TEST(PipelineConfigTest, AFileSetsOnlyTheKeysItNames) {

@@ -7,6 +7,7 @@
 
 #include "tests/support/synth_view.h"
 #include "vision/synth/rng.h"
+#include "vision/synth/synth_sequence.h"
 
 namespace sv {
 namespace {
@@ -182,13 +183,13 @@ TEST(RendererTest, TileCullingNeverDropsASurface) {
 }
 
 TEST(RendererTest, OwnBodyIsCulledExactlyAndRenderedDeterministically) {
-  // The own legs stand right under the camera and usually straddle its plane (drawn in every
-  // tile); coarse and fine tiles must still agree, with its shadows, and repeat byte for byte.
+  // The own legs stand right under the camera, across its plane; the culled render must equal the
+  // unculled reference, shadows included, and repeat byte for byte.
   Scene scene = vision::MakeFieldScene(vision::FieldDimensions{});
   vision::AddBall(scene, {1.4, 0.1});
-  vision::RendererOptions fine;
-  fine.tile_px = 4;
-  const vision::Renderer fine_renderer(test::SharedRenderer().camera(), vision::FieldDimensions{}, fine);
+  vision::RendererOptions unculled;
+  unculled.tile_culling = false;
+  const vision::Renderer reference(test::SharedRenderer().camera(), vision::FieldDimensions{}, unculled);
   vision::Rng rng(5);
   vision::Illumination il =
       vision::DrawIllumination(vision::Lighting::kNatural, rng, {1.0, 0}, {2, 0}, vision::FieldDimensions{});
@@ -196,12 +197,12 @@ TEST(RendererTest, OwnBodyIsCulledExactlyAndRenderedDeterministically) {
   vision::RobotLook walking;
   walking.stride_m = 0.04;
   const vision::OwnBody own = vision::MakeOwnBody(pose, walking);
-  for (const double pitch : {0.3, 1.0}) {
+  for (const double pitch : {0.3, 0.75, 1.0}) {
     const Eigen::Isometry3d cam =
         pose.FieldFromEgo3d() *
         vision::EgoFromCamera(vision::RobotDescription{}, vision::KinematicState{0.02, 0.05, 0.44, 0.5, pitch});
     const vision::RenderOutput a = test::SharedRenderer().Render(scene, cam, il, own);
-    const vision::RenderOutput b = fine_renderer.Render(scene, cam, il, own);
+    const vision::RenderOutput b = reference.Render(scene, cam, il, own);
     const vision::RenderOutput c = test::SharedRenderer().Render(scene, cam, il, own);
     EXPECT_EQ(cv::norm(a.object_ids, b.object_ids, cv::NORM_INF), 0.0) << pitch;
     EXPECT_EQ(cv::norm(a.bgr, b.bgr, cv::NORM_INF), 0.0) << pitch;
@@ -212,8 +213,28 @@ TEST(RendererTest, OwnBodyIsCulledExactlyAndRenderedDeterministically) {
       for (int u = 0; u < 640; ++u) own_px += vision::IsOwnBodyId(a.object_ids.at<uint16_t>(v, u));
     if (pitch > 0.9)
       EXPECT_GT(own_px, 1000);
-    else
+    else if (pitch < 0.5)
       EXPECT_EQ(own_px, 0);
+  }
+}
+
+TEST(RendererTest, CulledFramesEqualTheUnculledReferenceOverASequence) {
+  // Rendered sequence frames (every kind of object, the own body, all lighting conditions): tile
+  // culling and the bounding spheres only save time, never change a byte.
+  vision::SynthSequenceOptions o;
+  o.frames = 400;
+  o.seed = 12;
+  vision::SynthSequence seq(o);
+  vision::RendererOptions unculled;
+  unculled.tile_culling = false;
+  const vision::Renderer reference(test::SharedRenderer().camera(), vision::FieldDimensions{}, unculled);
+  for (const int64_t i : {5, 57, 123, 181, 236, 290, 347, 399}) {
+    const vision::SynthFrameSpec s = seq.Frame(i);
+    const vision::RenderOutput a =
+        test::SharedRenderer().Render(*s.scene, s.field_from_camera, s.illumination, s.own_body);
+    const vision::RenderOutput b = reference.Render(*s.scene, s.field_from_camera, s.illumination, s.own_body);
+    EXPECT_EQ(cv::norm(a.object_ids, b.object_ids, cv::NORM_INF), 0.0) << i;
+    EXPECT_EQ(cv::norm(a.bgr, b.bgr, cv::NORM_INF), 0.0) << i;
   }
 }
 
