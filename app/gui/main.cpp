@@ -1,6 +1,7 @@
 // soccer-vision: the Qt GUI.
-//   soccer-vision [INPUT] [--camera FILE] [--screenshot FILE.png]
-// INPUT is a folder of images, a video file, or a camera ("camera:0", "/dev/video0").
+//   soccer-vision [INPUT] [--camera FILE] [--config FILE] [--screenshot FILE.png]
+// INPUT is a recording folder, a folder of images, a video file, or a camera ("camera:0",
+// "/dev/video0"); without one the built-in demo recording is shown (rendered once into the cache).
 // --screenshot saves the window once the first frame is shown, then quits (exit 2 if no frame came).
 #include <QApplication>
 #include <QCommandLineParser>
@@ -13,6 +14,7 @@
 
 #include "app/gui/main_window.h"
 #include "vision/camera/camera_file.h"
+#include "vision/pipeline/pipeline_config.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -25,8 +27,9 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   parser.addPositionalArgument("input", QObject::tr("folder of images, video file, or camera:N"));
   const QCommandLineOption camera_opt("camera", QObject::tr("camera file (OpenCV or ROS YAML)"), "file");
+  const QCommandLineOption config_opt("config", QObject::tr("pipeline config (YAML)"), "file");
   const QCommandLineOption shot_opt("screenshot", QObject::tr("save a screenshot of the window and quit"), "png");
-  parser.addOptions({camera_opt, shot_opt});
+  parser.addOptions({camera_opt, config_opt, shot_opt});
   parser.process(app);
 
   sv::vision::CameraModel model = sv::vision::DefaultWideAngleCamera();
@@ -39,7 +42,17 @@ int main(int argc, char** argv) {
     }
     model = file->camera;
   }
-  sv::app::MainWindow window{sv::vision::Camera(model)};
+  sv::vision::PipelineConfig config;
+  if (parser.isSet(config_opt)) {
+    auto c = sv::vision::ReadPipelineConfig(parser.value(config_opt).toStdString());
+    if (!c) {
+      std::cerr << "soccer-vision: " << c.error() << "\n";
+      if (!parser.isSet(shot_opt)) QMessageBox::critical(nullptr, QObject::tr("Bad pipeline config"), QString::fromStdString(c.error()));
+      return 2;
+    }
+    config = c.value();
+  }
+  sv::app::MainWindow window{sv::vision::Camera(model), config};
   window.show();
   const bool headless_shot = parser.isSet(shot_opt);
   if (!parser.positionalArguments().isEmpty()) {
@@ -47,6 +60,8 @@ int main(int argc, char** argv) {
       std::cerr << "soccer-vision: cannot open " << parser.positionalArguments().first().toStdString() << "\n";
       return 2;
     }
+  } else {
+    window.OpenDefaultRecording(!headless_shot);
   }
   if (headless_shot) {
     const QString path = parser.value(shot_opt);
@@ -58,17 +73,13 @@ int main(int argc, char** argv) {
       }
       QApplication::exit(0);
     };
-    if (parser.positionalArguments().isEmpty()) {
-      QTimer::singleShot(300, &window, save);
-    } else {
-      QObject::connect(&window, &sv::app::MainWindow::FrameShown, &window, [save](int n) {
-        if (n == 3) QTimer::singleShot(100, save);
-      });
-      QTimer::singleShot(20000, &window, [] {
-        std::cerr << "soccer-vision: no frame arrived within 20 s\n";
-        QApplication::exit(2);
-      });
-    }
+    QObject::connect(&window, &sv::app::MainWindow::FrameShown, &window, [save](int n) {
+      if (n == 3) QTimer::singleShot(100, save);
+    });
+    QTimer::singleShot(60000, &window, [] {
+      std::cerr << "soccer-vision: no frame arrived within 60 s\n";
+      QApplication::exit(2);
+    });
   }
   return QApplication::exec();
 }

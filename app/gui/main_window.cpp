@@ -8,7 +8,17 @@
 #include <QStatusBar>
 #include <opencv2/imgproc.hpp>
 
+#include <QDir>
+#include <QPointer>
+#include <QStandardPaths>
+#include <filesystem>
+#include <thread>
+
 #include "vision/geometry/projection.h"
+#include "vision/io/recording.h"
+#include "vision/pipeline/overlay.h"
+#include "vision/pipeline/pipeline.h"
+#include "vision/synth/synth_recording.h"
 #include "vision/io/file_sources.h"
 #include "vision/io/reconnecting_source.h"
 #include "vision/io/v4l2_camera_source.h"
@@ -17,22 +27,22 @@
 namespace sv::app {
 namespace {
 
-// Draws what the geometry knows about the frame: the horizon through the lens model.
-cv::Mat Annotate(const vision::Camera& camera, const vision::Frame& frame) {
+// Runs the pipeline on a frame and draws its detections (and the horizon) onto a copy. Runs on
+// the worker thread; a frame of another size than the camera's is shown as it is.
+cv::Mat Annotate(const vision::Pipeline& pipeline, const vision::Frame& frame) {
   cv::Mat out = frame.bgr.clone();
-  if (frame.bgr.cols != camera.width() || frame.bgr.rows != camera.height()) return out;
-  const vision::Projection proj(camera, frame.ego_from_camera);
-  for (const auto& poly : proj.Horizon(4.0)) {
-    std::vector<cv::Point> pts;
-    for (const auto& p : poly) pts.emplace_back(cvRound(p.x()), cvRound(p.y()));
-    cv::polylines(out, pts, false, cv::Scalar(0, 200, 255), 1, cv::LINE_AA);
-  }
+  if (frame.bgr.type() != CV_8UC3 || frame.bgr.size() != pipeline.camera().model().image_size()) return out;
+  const vision::Detections d = pipeline.Process(frame);
+  vision::OverlayOptions o;
+  o.horizon = frame.has_pose;
+  vision::DrawDetections(out, d, vision::Projection(pipeline.camera(), frame.ego_from_camera), o);
   return out;
 }
 
 }  // namespace
 
-MainWindow::MainWindow(vision::Camera camera, QWidget* parent) : QMainWindow(parent), camera_(std::move(camera)) {
+MainWindow::MainWindow(vision::Camera camera, vision::PipelineConfig config, QWidget* parent)
+    : QMainWindow(parent), camera_(std::move(camera)), config_(std::move(config)) {
   setWindowTitle(tr("Soccer Vision"));
   view_ = new widgets::ImageView(this);
   setCentralWidget(view_);
@@ -61,6 +71,7 @@ void MainWindow::BuildMenus() {
     const QString dev = QInputDialog::getText(this, tr("Open a camera"), tr("Device (index or /dev path):"), QLineEdit::Normal, "0", &ok);
     if (ok && !dev.isEmpty()) OpenInput("camera:" + dev);
   });
+  file->addAction(tr("Open the &demo recording"), this, [this] { OpenDefaultRecording(); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }
@@ -70,6 +81,7 @@ bool MainWindow::OpenInput(const QString& input, bool interactive) {
   worker_.reset();
   std::unique_ptr<vision::FrameSource> source;
   std::string error;
+  std::optional<vision::CameraModel> model;  // the input's own camera, when it has one
   const std::string in = input.toStdString();
   if (input.startsWith("camera:") || input.startsWith("/dev/video")) {
     vision::V4l2CameraOptions o;
@@ -81,6 +93,14 @@ bool MainWindow::OpenInput(const QString& input, bool interactive) {
           return std::unique_ptr<vision::FrameSource>(std::move(cam).value());
         },
         "camera " + vision::V4l2DevicePath(o.device));
+  } else if (vision::IsRecordingFolder(in)) {
+    auto s = vision::RecordingSource::Open(in, /*loop=*/true);
+    if (s) {
+      model = (*s)->recording().camera;
+      source = std::move(s).value();
+    } else {
+      error = s.error();
+    }
   } else if (QFileInfo(input).isDir()) {
     vision::FileSourceOptions o;
     o.loop = true;
@@ -98,14 +118,57 @@ bool MainWindow::OpenInput(const QString& input, bool interactive) {
     return false;
   }
   status_->setText(QString::fromStdString(source->Describe()));
-  const vision::Camera camera = camera_;
+  auto pipeline = std::make_shared<const vision::Pipeline>(model ? vision::Camera(*model) : camera_, config_);
   worker_ = std::make_unique<widgets::FrameWorker>(std::move(source),
-                                                   [camera](const vision::Frame& f) { return Annotate(camera, f); });
+                                                   [pipeline](const vision::Frame& f) { return Annotate(*pipeline, f); });
   connect(worker_.get(), &widgets::FrameWorker::ResultReady, this, &MainWindow::ShowLatest, Qt::QueuedConnection);
   connect(worker_.get(), &widgets::FrameWorker::StatusChanged, status_, &QLabel::setText, Qt::QueuedConnection);
   connect(worker_.get(), &widgets::FrameWorker::Finished, status_, &QLabel::setText, Qt::QueuedConnection);
   worker_->Start();
   return true;
+}
+
+void MainWindow::OpenDefaultRecording(bool interactive) {
+  const QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
+  const std::filesystem::path dir = std::filesystem::path(cache.toStdString()) / "default-recording-v1";
+  if (vision::IsRecordingFolder(dir)) {
+    OpenInput(QString::fromStdString(dir.string()), interactive);
+    return;
+  }
+  status_->setText(tr("Rendering the demo recording (once; it is kept in %1)...").arg(cache));
+  QDir().mkpath(cache);
+  // Rendered into a temporary folder first and renamed, so an interrupted render is never mistaken
+  // for a finished recording.
+  // The window may close before the render ends: the thread only touches it through a guarded
+  // pointer, on the GUI thread.
+  QPointer<MainWindow> self(this);
+  std::thread([self, dir, interactive] {
+    const std::filesystem::path tmp = dir.string() + ".partial";
+    std::error_code ec;
+    std::filesystem::remove_all(tmp, ec);
+    vision::SynthOptions o;
+    o.out = tmp;
+    o.frames = 40;
+    o.seed = 1;
+    auto r = vision::WriteSynthRecording(o);
+    QString error;
+    if (!r) {
+      error = QString::fromStdString(r.error());
+    } else {
+      std::filesystem::rename(tmp, dir, ec);
+      if (ec) error = QString::fromStdString(dir.string() + ": " + ec.message());
+    }
+    if (!self) return;
+    QMetaObject::invokeMethod(self, [self, dir, interactive, error] {
+      if (!self) return;
+      if (!error.isEmpty()) {
+        self->status_->setText(error);
+        if (interactive) QMessageBox::warning(self, tr("Cannot render the demo recording"), error);
+        return;
+      }
+      self->OpenInput(QString::fromStdString(dir.string()), interactive);
+    }, Qt::QueuedConnection);
+  }).detach();
 }
 
 void MainWindow::ShowLatest() {

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "vision/camera/camera.h"
+#include "vision/pipeline/pipeline_config.h"
 #include "widgets/image_view.h"
 #include "widgets/live/frame_worker.h"
 
@@ -17,12 +18,17 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  explicit MainWindow(vision::Camera camera, QWidget* parent = nullptr);
+  // `camera`: for inputs that do not carry their own (recordings do); `config`: the pipeline's.
+  MainWindow(vision::Camera camera, vision::PipelineConfig config, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Opens an input ("camera:N", "/dev/videoN", a folder of images or a video file); a bad input
-  // is reported in the status bar and a message box (when interactive), never a crash.
+  // Opens an input ("camera:N", "/dev/videoN", a recording folder, a folder of images or a video
+  // file); a bad input is reported in the status bar and a message box (when interactive), never
+  // a crash.
   bool OpenInput(const QString& input, bool interactive = true);
+  // The built-in default input: a rendered recording in the user's cache folder, rendered on a
+  // background thread the first time (the window stays responsive meanwhile).
+  void OpenDefaultRecording(bool interactive = true);
   int frames_shown() const { return frames_shown_; }
 
  signals:
@@ -33,6 +39,7 @@ class MainWindow : public QMainWindow {
   void BuildMenus();
 
   vision::Camera camera_;
+  vision::PipelineConfig config_;
   widgets::ImageView* view_ = nullptr;
   QLabel* status_ = nullptr;
   std::unique_ptr<widgets::FrameWorker> worker_;

@@ -9,9 +9,11 @@
 //    footprint so distant lines fade instead of flickering), the hall floor beyond it, walls and
 //    ceiling: analytic (a plane hit per pixel);
 //  - the scene's primitives (boxes, cylinders, spheres, see-through net panels), culled per image
-//    tile: the bounding boxes of each object (Primitive::group) are projected onto the normalized
-//    plane once per frame and tested against each tile's normalized-plane bounds; per pixel, the
-//    object's and then each primitive's bounding sphere is tested before the exact intersection;
+//    tile: the bounding boxes of each object (Primitive::group), clipped to their part in front of
+//    the camera, are projected onto the normalized plane once per frame and tested against each
+//    tile's normalized-plane bounds; per pixel, the object's and then each primitive's bounding
+//    sphere is tested before the exact intersection. Culling changes no byte of the output
+//    (RendererOptions::tile_culling = false is the reference);
 //  - the camera robot's own body (OwnBody, scene.h: black feet, shanks, thighs and hip at its ego
 //    frame), passed per frame: drawn and culled like the scene's objects, opaque in the id buffer
 //    under its reserved ids (IsOwnBodyId), with contact shadows under its feet; it and its torso,

@@ -211,10 +211,11 @@ TEST(RendererTest, OwnBodyIsCulledExactlyAndRenderedDeterministically) {
     int own_px = 0;
     for (int v = 0; v < 480; ++v)
       for (int u = 0; u < 640; ++u) own_px += vision::IsOwnBodyId(a.object_ids.at<uint16_t>(v, u));
-    if (pitch > 0.9)
+    if (pitch > 0.9) {
       EXPECT_GT(own_px, 1000);
-    else if (pitch < 0.5)
+    } else if (pitch < 0.5) {
       EXPECT_EQ(own_px, 0);
+    }
   }
 }
 
