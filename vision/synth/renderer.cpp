@@ -73,11 +73,11 @@ struct FramePrim {
   float albedo[3], patch[3];
   float patch_cos = 1.0f;
   bool casts_shadow = true;
-  bool visible = true;  // tested against camera rays
-  float fs_c[3];   // bounding sphere centre, field frame (shadow rays)
-  float bs_c[3];   // bounding sphere centre, camera frame
-  float bs_c2_r2;  // |bs_c|^2 - radius^2 (< 0: the camera is inside it)
-  float bs_r2;     // radius^2
+  bool visible = true;  // tested against camera rays (Primitive::visible)
+  float fs_c[3];        // bounding sphere centre, field frame (shadow rays)
+  float bs_c[3];        // bounding sphere centre, camera frame
+  float bs_c2_r2;       // |bs_c|^2 - radius^2 (< 0: the camera is inside it)
+  float bs_r2;          // radius^2
 };
 
 void StoreRotation(const Eigen::Matrix3d& r, float out[9]) {

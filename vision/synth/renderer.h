@@ -24,8 +24,8 @@
 //    curve, lens softness, optional linear motion blur, sensor noise.
 // Pixels outside the lens' image circle (invalid in the table) are black with id kIdNone.
 //
-// Cost: a 640x480 frame takes a median 22-26 ms on one core of a 2.1 GHz EPYC (bench/render_bench.cpp,
-// by lighting condition); building a Renderer (field raster, tile bounds) ~70 ms. Deterministic: the
+// Cost: a 640x480 frame takes a median 20-25 ms on one core of a 2.1 GHz EPYC (bench/render_bench.cpp,
+// by lighting condition, own body included); building a Renderer (field raster, tile bounds) ~70 ms. Deterministic: the
 // same inputs give the same bytes (one thread, noise from Illumination::noise_seed).
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>

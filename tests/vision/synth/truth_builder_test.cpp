@@ -262,7 +262,8 @@ TEST(TruthBuilderTest, FlagsFollowTheCriteriaOverARenderedSequence) {
   int balls_observable = 0, lines_observable = 0, frames = 0;
   for (int64_t i = 3; i < o.frames; i += 10) {
     const vision::SynthFrameSpec s = seq.Frame(i);
-    const vision::RenderOutput out = test::SharedRenderer().Render(*s.scene, s.field_from_camera, s.illumination, s.own_body);
+    const vision::RenderOutput out =
+        test::SharedRenderer().Render(*s.scene, s.field_from_camera, s.illumination, s.own_body);
     const vision::FrameTruth t = vision::BuildFrameTruth(
         *s.scene, vision::Projection(test::SharedRenderer().camera(), s.ego_from_camera), s.robot_pose, out);
     ++frames;
