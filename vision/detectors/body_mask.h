@@ -12,8 +12,8 @@
 namespace sv::vision {
 
 struct BodyMaskOptions {
-  Eigen::Vector3d min_m{-0.14, -0.18, 0.0};  // box corner, ego frame, m (feet, legs and hips)
-  Eigen::Vector3d max_m{0.18, 0.18, 0.55};   // the opposite corner; each coordinate > min_m's
+  Eigen::Vector3d min_m{-0.12, -0.13, 0.0};  // box corner, ego frame, m (feet, legs and hips)
+  Eigen::Vector3d max_m{0.16, 0.13, 0.51};   // the opposite corner; each coordinate > min_m's
   int dilate_px = 6;                          // grow the mask by this much (kinematic error); [0, 50]
   bool Check(std::string* why = nullptr) const;
 };
