@@ -23,3 +23,4 @@ goal_posts:
    value_edges: 0
    scale: 1
    no_pose_min_length_px: 20
+   crossbar_search_ratio: 0.35

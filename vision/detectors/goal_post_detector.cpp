@@ -70,7 +70,8 @@ double AngleToVertical(const Segment2& s, const Eigen::Vector3d& up_in_camera) {
 
 bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, int r, const GoalPostOptions& o) {
   const cv::Mat& sat = ctx.planes[1];
-  int coloured = 0, total = 0;
+  int coloured = 0, total = 0, lit = 0;
+  double sat_sum = 0;
   int h_min = 255, h_max = -1;
   for (int dv = -r; dv <= r; ++dv)
     for (int du = -r; du <= r; ++du) {
@@ -78,16 +79,23 @@ bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, int r, const Goal
       if (u < 0 || v < 0 || u >= sat.cols || v >= sat.rows) continue;
       ++total;
       // Colour needs light: in dark pixels S and H are noise.
-      if (sat.at<uint8_t>(v, u) < o.hue_saturation_min || ctx.planes[2].at<uint8_t>(v, u) < o.hue_value_min) continue;
+      if (ctx.planes[2].at<uint8_t>(v, u) < o.hue_value_min) continue;
+      ++lit;
+      const int s_uv = sat.at<uint8_t>(v, u);
+      sat_sum += s_uv;
+      // Sensor noise saturates single pixels of a grey post in dim light: a hue counts only on
+      // clearly coloured pixels, and the window's mean saturation decides the rest.
+      if (s_uv < 2 * o.hue_saturation_min) continue;
       ++coloured;
       const int h = ctx.planes[0].at<uint8_t>(v, u);
       h_min = std::min(h_min, h);
       h_max = std::max(h_max, h);
     }
-  if (total == 0) return false;
+  if (total == 0 || lit == 0) return false;
   // A white post is unsaturated throughout; coloured parts (a robot's joints, markers, cables)
-  // show up as saturated pixels, of one hue or several.
-  return coloured > o.hue_coloured_fraction * total || (coloured >= 2 && h_max - h_min > 20);
+  // raise the mean saturation, or show strongly coloured pixels of one hue or several.
+  return sat_sum / lit >= o.hue_saturation_min || coloured > o.hue_coloured_fraction * total ||
+         (coloured >= 2 && h_max - h_min > 20);
 }
 
 // Walks from a candidate's lower end further down its line while the post continues: white in the
@@ -137,11 +145,13 @@ Eigen::Vector2d ExtendDown(const cv::Mat& white, const cv::Mat& value, const cv:
 bool LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px,
                 const Eigen::Vector2d& top_px, double width_px, const GoalPostOptions& o) {
   const Segment2 axis{base_px, top_px};
+  // Far away the ring shrinks to a few pixels: keep it at least 6 px across the ground's image.
+  const double m_per_px = o.post_diameter_m / std::max(width_px, 1e-6);
+  const double radius = std::max(o.base_line_radius_m, 6.0 * m_per_px);
   std::vector<int> values;
   for (int k = 0; k < 32; ++k) {
     const double a = 2 * M_PI * k / 32;
-    const auto px = ctx.projection.EgoToPixel(
-        {base_m.x() + o.base_line_radius_m * std::cos(a), base_m.y() + o.base_line_radius_m * std::sin(a), 0.0});
+    const auto px = ctx.projection.EgoToPixel({base_m.x() + radius * std::cos(a), base_m.y() + radius * std::sin(a), 0.0});
     if (!px || !ctx.projection.camera().model().InImage(*px)) continue;
     if (DistanceToSegment(*px, axis) < width_px) continue;  // the post (or a leg) itself
     const cv::Point p(cvRound(px->x()), cvRound(px->y()));
@@ -184,11 +194,12 @@ cv::Point IntoThePost(const cv::Mat& white, cv::Point p, int shift, int r) {
 
 GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o) {
   GoalPostResult out;
+  const cv::Mat& white_mask = ctx.white_relative_mask.empty() ? ctx.white_mask : ctx.white_relative_mask;
   const Projection& proj = ctx.projection;
   const Camera& cam = proj.camera();
   // Posts stand on the field with their tops above it: search the columns of the field's bounding
   // box, from the image top down to its bottom, at 1/scale resolution.
-  const cv::Rect image(0, 0, ctx.white_mask.cols, ctx.white_mask.rows);
+  const cv::Rect image(0, 0, white_mask.cols, white_mask.rows);
   cv::Rect roi = image;
   if (!ctx.field_polygon.empty()) {
     const cv::Rect f = cv::boundingRect(ctx.field_polygon);
@@ -199,10 +210,10 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     const int k = o.scale;
     cv::Mat white;
     if (k > 1) {
-      cv::resize(ctx.white_mask(roi), white, cv::Size(std::max(1, roi.width / k), std::max(1, roi.height / k)), 0, 0, cv::INTER_AREA);
+      cv::resize(white_mask(roi), white, cv::Size(std::max(1, roi.width / k), std::max(1, roi.height / k)), 0, 0, cv::INTER_AREA);
       cv::threshold(white, white, 127, 255, cv::THRESH_BINARY);
     } else {
-      white = ctx.white_mask(roi);
+      white = white_mask(roi);
     }
     cv::Mat edges;
     cv::Canny(white, edges, 50, 150, 3);
@@ -279,7 +290,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     const auto top_px = cam.NormalizedToPixel(top_n);
     if (!base_px || !top_px) continue;
     if (o.base_search_gap_px > 0) {
-      base_px = ExtendDown(ctx.white_mask, ctx.planes[2], ctx.planes[1], *base_px, *top_px, o.base_search_gap_px,
+      base_px = ExtendDown(white_mask, ctx.planes[2], ctx.planes[1], *base_px, *top_px, o.base_search_gap_px,
                            o.extend_max_saturation);
       if (const auto n = cam.PixelToNormalized(*base_px)) bottom_n = *n;
     }
@@ -389,7 +400,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     for (int k = 0; k < o.hue_points; ++k) {
       const Eigen::Vector2d q = bottom_n + (top_n - bottom_n) * ((k + 0.5) / o.hue_points);
       const auto q_px = cam.NormalizedToPixel(q);
-      if (q_px && cam.model().InImage(*q_px) && HueChangesAt(ctx, IntoThePost(ctx.white_mask, cv::Point(cvRound(q_px->x()), cvRound(q_px->y())), shift, window + shift), window, o)) ++changes;
+      if (q_px && cam.model().InImage(*q_px) && HueChangesAt(ctx, IntoThePost(white_mask, cv::Point(cvRound(q_px->x()), cvRound(q_px->y())), shift, window + shift), window, o)) ++changes;
     }
     if (changes > o.max_hue_changes) {
       reject("hue not homogeneous (a white robot?)");

@@ -46,8 +46,9 @@ struct GoalPostOptions {
   double goal_height_m = 1.2;           // crossbar height; > 0
   double goal_width_m = 2.6;            // eq. (3)'s D; > 0
   double max_distance_m = 6.0;          // bases farther are rejected; > 0
-  double crossbar_distance_m = 2.0;     // beyond this a crossbar must be near the candidate; >= 0
-  double crossbar_search_ratio = 0.35;  // crossbar endpoint within this fraction of the post's pixel length of its top
+  double crossbar_distance_m = 0.0;     // beyond this a crossbar must be near the candidate (paper: 2 m; here at every
+                                        // distance: the synthetic halls hold enough white verticals to need it); >= 0
+  double crossbar_search_ratio = 0.12;  // crossbar endpoint within this fraction of the post's pixel length of its top
   int base_field_margin_px = 8;         // the base may be this far outside the field mask; [0, 50]
   int base_search_gap_px = 3;           // extend a candidate down the post across gaps up to this (0: off); [0, 50]
   int extend_max_saturation = 80;       // ...through white pixels, or unsaturated ones this bright at most S; [0, 255]
@@ -83,7 +84,7 @@ struct GoalPostResult {
   std::vector<Rejection> rejected;
 };
 
-// Reads ctx.white_mask, ctx.planes (H, S), ctx.field_mask, ctx.projection.
+// Reads ctx.white_relative_mask (ctx.white_mask when it is empty), ctx.planes, ctx.field_mask, ctx.projection.
 GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& options);
 
 }  // namespace sv::vision

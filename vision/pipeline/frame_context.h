@@ -21,6 +21,9 @@ struct FrameContext {
   std::array<cv::Mat, 3> planes;  // H, S, V (CV_8U each)
   cv::Mat green_mask;             // CV_8U 0/255: the user's green range
   cv::Mat white_mask;             // CV_8U 0/255: the user's white range
+  // CV_8U 0/255: white with v_min following the field's brightness (RelativeWhiteOptions), set
+  // after the field boundary for the goal posts; empty when off (then white_mask serves).
+  cv::Mat white_relative_mask;
   cv::Mat black_mask;             // CV_8U 0/255: the user's black range
   cv::Mat below_horizon;          // CV_8U 0/255: rays pointing below the horizontal
 

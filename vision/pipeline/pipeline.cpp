@@ -14,6 +14,28 @@ using Clock = std::chrono::steady_clock;
 
 double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
+// Lowers white's v_min to RelativeWhiteOptions::factor times the field's median V (see there).
+void AdaptWhiteToTheField(FrameContext& ctx, const PipelineConfig& config) {
+  cv::Mat grass;
+  cv::bitwise_and(ctx.green_mask, ctx.field_mask, grass);
+  const int channels[] = {0};
+  const int bins[] = {256};
+  const float range[] = {0, 256};
+  const float* ranges[] = {range};
+  cv::Mat hist;
+  cv::calcHist(&ctx.planes[2], 1, channels, grass, hist, 1, bins, ranges);
+  const double total = cv::sum(hist)[0];
+  if (total < 100) return;
+  double seen = 0;
+  int median = 0;
+  for (; median < 255 && seen + hist.at<float>(median) < total / 2; ++median) seen += hist.at<float>(median);
+  const int v_min = std::clamp(static_cast<int>(config.relative_white.factor * median), config.relative_white.v_floor, config.white.v_min);
+  if (v_min >= config.white.v_min) return;
+  HsvRange white = config.white;
+  white.v_min = v_min;
+  InRange(ctx.hsv, white, ctx.white_relative_mask);
+}
+
 }  // namespace
 
 Pipeline::Pipeline(Camera camera, PipelineConfig config) : camera_(std::move(camera)), config_(std::move(config)) {
@@ -54,6 +76,7 @@ Detections Pipeline::Process(const Frame& frame) const {
   out.field_boundary = field.detection;
   ctx.field_mask = std::move(field.field_mask);
   ctx.field_polygon = std::move(field.polygon);
+  if (config_.relative_white.enabled && !ctx.field_mask.empty()) AdaptWhiteToTheField(ctx, config_);
   lap(out.times.field_boundary_ms);
 
   // 2. Ball: candidates and the HOG/AdaBoost cascade come with the ball issue; nothing yet.

@@ -16,6 +16,11 @@ void VisitConfig(PipelineConfig& c, V& v) {
   v.Range("green", c.green, "field green (OpenCV 8-bit HSV: H 0..179, S and V 0..255; h_min > h_max wraps)");
   v.Range("white", c.white, "white: lines, goal posts, the ball");
   v.Range("black", c.black, "black: the feet of robots (obstacles)");
+  v.Section("relative_white", "beyond the paper: white's v_min follows the field's brightness in dim light", [&] {
+    v.Bool("enabled", c.relative_white.enabled, "lower white.v_min to factor times the field's median V when that is lower");
+    v.Real("factor", c.relative_white.factor, 1, 5, "of the median V of the green pixels inside the field boundary");
+    v.Int("v_floor", c.relative_white.v_floor, 0, 255, "lowest v_min this may give");
+  });
   v.Section("field_boundary", "green regions below the horizon, hull in the undistorted plane", [&] {
     FieldBoundaryOptions& f = c.field_boundary;
     v.Int("scale", f.scale, 1, 4, "components are found at 1/scale resolution");
@@ -203,6 +208,16 @@ class WriteVisitor {
 
 }  // namespace
 
+bool RelativeWhiteOptions::Check(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(factor >= 1 && factor <= 5)) return fail("factor: must be in [1, 5]");
+  if (v_floor < 0 || v_floor > 255) return fail("v_floor: must be in [0, 255]");
+  return true;
+}
+
 bool CentreCircleOptions::Check(std::string* why) const {
   if (!(max_segment_length_m > 0)) {
     if (why) *why = "max_segment_length_m: must be > 0";
@@ -220,6 +235,7 @@ bool PipelineConfig::Check(std::string* why) const {
   if (!green.Check(&w)) return fail("green");
   if (!white.Check(&w)) return fail("white");
   if (!black.Check(&w)) return fail("black");
+  if (!relative_white.Check(&w)) return fail("relative_white");
   if (!field_boundary.Check(&w)) return fail("field_boundary");
   if (!field_lines.Check(&w)) return fail("field_lines");
   if (!centre_circle.Check(&w)) return fail("centre_circle");

@@ -23,11 +23,22 @@ struct CentreCircleOptions {
   bool Check(std::string* why = nullptr) const;
 };
 
+// Beyond the paper: white relative to the field. With fixed camera settings a dim hall makes white
+// posts grey; the white range's v_min is lowered, for this frame, to factor times the field's
+// median V (never below v_floor, never above white.v_min).
+struct RelativeWhiteOptions {
+  bool enabled = true;
+  double factor = 1.3;  // of the median V of the green pixels inside the field boundary; [1, 5]
+  int v_floor = 60;     // lowest v_min this may give; [0, 255]
+  bool Check(std::string* why = nullptr) const;
+};
+
 struct PipelineConfig {
   // The user's colour classes (tuned once per venue; the same for every lighting at that venue).
   HsvRange green{30, 90, 60, 255, 25, 255};
   HsvRange white{0, 179, 0, 70, 150, 255};
   HsvRange black{0, 179, 0, 255, 0, 45};
+  RelativeWhiteOptions relative_white;
   FieldBoundaryOptions field_boundary;
   FieldLineOptions field_lines;
   CentreCircleOptions centre_circle;
