@@ -51,10 +51,12 @@ cv::Mat BodyMask(const Projection& proj, const BodyMaskOptions& o) {
       poly.emplace_back(cvRound(px.x()), cvRound(px.y()));
     }
   }
+  // Most head poses do not see the own body: skip the fill when its image misses the frame.
+  const cv::Rect image(0, 0, mask.cols, mask.rows);
+  if ((cv::boundingRect(poly) & image).area() == 0) return mask;
   cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(255));
   if (o.dilate_px > 0) {
     // Dilate only around the polygon: most of the image is far from it.
-    const cv::Rect image(0, 0, mask.cols, mask.rows);
     const cv::Rect box = (cv::boundingRect(poly) + cv::Size(2 * o.dilate_px, 2 * o.dilate_px) - cv::Point(o.dilate_px, o.dilate_px)) & image;
     if (box.area() > 0) {
       cv::Mat roi = mask(box);

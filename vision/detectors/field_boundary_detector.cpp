@@ -52,9 +52,17 @@ FieldBoundaryResult DetectFieldBoundary(const FrameContext& ctx, const FieldBoun
   FieldBoundaryResult out;
   const int s = o.scale;
   const cv::Size full = ctx.green_mask.size();
+  // The green mask at 1/scale (nearest pixel), and below the horizon there: the context's full
+  // mask when it has one, else computed at this scale (cheaper by scale^2).
   cv::Mat green;
-  cv::bitwise_and(ctx.green_mask, ctx.below_horizon, green);
-  if (s > 1) cv::resize(green, green, cv::Size(full.width / s, full.height / s), 0, 0, cv::INTER_NEAREST);
+  cv::resize(ctx.green_mask, green, cv::Size((full.width + s - 1) / s, (full.height + s - 1) / s), 0, 0, cv::INTER_NEAREST);
+  cv::Mat below;
+  if (!ctx.below_horizon.empty()) {
+    cv::resize(ctx.below_horizon, below, green.size(), 0, 0, cv::INTER_NEAREST);
+  } else {
+    below = ctx.projection.BelowHorizonMask(s);
+  }
+  cv::bitwise_and(green, below, green);
   if (o.open_px > 0)
     cv::morphologyEx(green, green, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {o.open_px, o.open_px}));
   if (o.close_px > 0)

@@ -203,7 +203,18 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
   cv::Rect roi = image;
   if (!ctx.field_polygon.empty()) {
     const cv::Rect f = cv::boundingRect(ctx.field_polygon);
-    roi = cv::Rect(f.x - 8, 0, f.width + 16, f.y + f.height + 8) & image;
+    int bottom = f.y + f.height + 8;
+    // With a pose, nothing lower than the ground 0.4 m around the robot can be a post's base.
+    if (ctx.frame.has_pose) {
+      int lowest = -1;
+      for (int k = 0; k < 24; ++k) {
+        const double a = 2 * M_PI * k / 24;
+        const auto px = ctx.projection.EgoToPixel({0.4 * std::cos(a), 0.4 * std::sin(a), 0.0});
+        if (px && px->x() >= 0 && px->x() < image.width) lowest = std::max(lowest, static_cast<int>(px->y()));
+      }
+      if (lowest >= 0) bottom = std::min(bottom, lowest + 8);
+    }
+    roi = cv::Rect(f.x - 8, 0, f.width + 16, bottom) & image;
   }
   std::vector<cv::Vec4i> segments;
   if (roi.area() > 0) {

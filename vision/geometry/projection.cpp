@@ -95,17 +95,19 @@ bool Projection::IsAboveHorizon(const Eigen::Vector2d& pixel) const {
   return up_in_camera_.dot(Eigen::Vector3d(n->x(), n->y(), 1.0)) >= 0.0;
 }
 
-cv::Mat Projection::BelowHorizonMask() const {
+cv::Mat Projection::BelowHorizonMask(int step) const {
+  SV_REQUIRE(step >= 1, "step must be >= 1");
   const UndistortionLut& lut = camera_.undistortion_lut();
-  cv::Mat mask(lut.height(), lut.width(), CV_8U);
+  cv::Mat mask((lut.height() + step - 1) / step, (lut.width() + step - 1) / step, CV_8U);
   const float ux = static_cast<float>(up_in_camera_.x()), uy = static_cast<float>(up_in_camera_.y()),
               uz = static_cast<float>(up_in_camera_.z());
-  for (int v = 0; v < lut.height(); ++v) {
+  for (int r = 0; r < mask.rows; ++r) {
+    const int v = r * step;
     const float* xy = lut.RowData(v);
     const uint8_t* valid = lut.RowValid(v);
-    uint8_t* out = mask.ptr<uint8_t>(v);
-    for (int u = 0; u < lut.width(); ++u)
-      out[u] = valid[u] && (ux * xy[2 * u] + uy * xy[2 * u + 1] + uz) < 0.0f ? 255 : 0;
+    uint8_t* out = mask.ptr<uint8_t>(r);
+    for (int c = 0, u = 0; c < mask.cols; ++c, u += step)
+      out[c] = valid[u] && (ux * xy[2 * u] + uy * xy[2 * u + 1] + uz) < 0.0f ? 255 : 0;
   }
   return mask;
 }

@@ -43,8 +43,9 @@ class Projection {
   std::vector<std::vector<Eigen::Vector2d>> Horizon(double step_px = 4.0) const;
   // True when the ray through the pixel points above the horizontal (or the pixel is not invertible).
   bool IsAboveHorizon(const Eigen::Vector2d& pixel) const;
-  // 255 where the ray through the pixel points below the horizontal, 0 elsewhere (CV_8U).
-  cv::Mat BelowHorizonMask() const;
+  // 255 where the ray through the pixel points below the horizontal, 0 elsewhere (CV_8U). With
+  // step > 1, a mask of ceil(w/step) x ceil(h/step) sampling every step-th pixel.
+  cv::Mat BelowHorizonMask(int step = 1) const;
 
  private:
   Camera camera_;

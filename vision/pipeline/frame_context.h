@@ -25,7 +25,8 @@ struct FrameContext {
   // after the field boundary for the goal posts; empty when off (then white_mask serves).
   cv::Mat white_relative_mask;
   cv::Mat black_mask;             // CV_8U 0/255: the user's black range
-  cv::Mat below_horizon;          // CV_8U 0/255: rays pointing below the horizontal
+  cv::Mat below_horizon;          // CV_8U 0/255: rays pointing below the horizontal; may be empty
+                                  // (the field boundary then computes it at its own scale)
 
   // Set by the field boundary stage:
   cv::Mat field_mask;                    // CV_8U 0/255 inside the field boundary polygon

@@ -62,7 +62,9 @@ Detections Pipeline::Process(const Frame& frame) const {
   InRange(ctx.hsv, config_.white, ctx.white_mask);
   InRange(ctx.hsv, config_.black, ctx.black_mask);
   out.pose_known = frame.has_pose;
-  ctx.below_horizon = frame.has_pose ? projection.BelowHorizonMask() : cv::Mat(frame.bgr.size(), CV_8U, cv::Scalar(255));
+  // Without a pose there is no horizon: everything counts as below it. With one, the field
+  // boundary (its only reader) computes it at its working scale.
+  if (!frame.has_pose) ctx.below_horizon = cv::Mat(frame.bgr.size(), CV_8U, cv::Scalar(255));
   auto t = Clock::now();
   out.times.hsv_ms = Ms(t0, t);
   auto lap = [&t](double& slot) {
