@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detectors/connected_components.h"
 #include "vision/detectors/polygon_clip.h"
 
 namespace sv::vision {
@@ -68,8 +69,8 @@ FieldBoundaryResult DetectFieldBoundary(const FrameContext& ctx, const FieldBoun
   if (o.close_px > 0)
     cv::morphologyEx(green, green, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {o.close_px, o.close_px}));
 
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(green, labels, stats, centroids, 8, CV_32S);
+  cv::Mat labels, stats;
+  const int n = ConnectedComponentsWithBoxes(green, labels, stats);
   struct Region {
     int label;
     double score;

@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detectors/connected_components.h"
+
 namespace sv::vision {
 
 bool ObstacleOptions::Check(std::string* why) const {
@@ -38,8 +40,8 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
   cv::bitwise_and(ctx.black_mask(roi), ctx.field_mask(roi), black);
   black.setTo(0, out.body_mask(roi));
   if (o.open_px > 0) cv::morphologyEx(black, black, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {o.open_px, o.open_px}));
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(black, labels, stats, centroids, 8, CV_32S);
+  cv::Mat labels, stats;
+  const int n = ConnectedComponentsWithBoxes(black, labels, stats);
   struct Foot {
     Eigen::Vector2d px, ground;
     cv::Rect box;

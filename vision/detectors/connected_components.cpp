@@ -1,0 +1,52 @@
+#include "vision/detectors/connected_components.h"
+
+#include <algorithm>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+namespace sv::vision {
+
+int ConnectedComponentsWithBoxes(const cv::Mat& mask, cv::Mat& labels, cv::Mat& stats, int connectivity) {
+  const int n = cv::connectedComponents(mask, labels, connectivity, CV_32S);
+  struct Box {
+    int x0, y0, x1, y1, area;
+  };
+  std::vector<Box> boxes(static_cast<size_t>(n), Box{mask.cols, mask.rows, -1, -1, 0});
+  int foreground = 0;
+  for (int v = 0; v < labels.rows; ++v) {
+    const int* row = labels.ptr<int>(v);
+    for (int u = 0; u < labels.cols; ++u) {
+      const int l = row[u];
+      if (l == 0) continue;
+      Box& b = boxes[static_cast<size_t>(l)];
+      b.x0 = std::min(b.x0, u);
+      b.x1 = std::max(b.x1, u);
+      b.y0 = std::min(b.y0, v);
+      b.y1 = v;  // rows are scanned top to bottom
+      ++b.area;
+      ++foreground;
+    }
+  }
+  stats.create(n, 5, CV_32S);
+  for (int i = 0; i < n; ++i) {
+    int* s = stats.ptr<int>(i);
+    const Box& b = boxes[static_cast<size_t>(i)];
+    if (i == 0) {
+      s[cv::CC_STAT_LEFT] = 0;
+      s[cv::CC_STAT_TOP] = 0;
+      s[cv::CC_STAT_WIDTH] = mask.cols;
+      s[cv::CC_STAT_HEIGHT] = mask.rows;
+      s[cv::CC_STAT_AREA] = mask.cols * mask.rows - foreground;
+      continue;
+    }
+    s[cv::CC_STAT_LEFT] = b.x0;
+    s[cv::CC_STAT_TOP] = b.y0;
+    s[cv::CC_STAT_WIDTH] = b.x1 - b.x0 + 1;
+    s[cv::CC_STAT_HEIGHT] = b.y1 - b.y0 + 1;
+    s[cv::CC_STAT_AREA] = b.area;
+  }
+  return n;
+}
+
+}  // namespace sv::vision
