@@ -7,6 +7,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vision/core/frame_heap.h"
 #include "vision/io/recording.h"
 #include "vision/pipeline/frame_context.h"
 #include "vision/pipeline/pipeline.h"
@@ -25,6 +26,7 @@ struct Data {
 const Data& Frames() {
   static const Data data = [] {
     cv::setNumThreads(1);
+    KeepFrameBuffersInHeap();  // as the CLI and the GUI do
     Data d;
     const auto dir = std::filesystem::temp_directory_path() / ("sv-pipeline-bench-" + std::to_string(std::random_device{}()));
     SynthOptions o;

@@ -1,14 +1,13 @@
 // soccer-vision-cli: the headless front end over sv_vision and sv_calibration.
 // Exit codes: 0 success; 2 bad command line or bad input (one line on stderr saying which input
 // and what is wrong); 1 an internal error.
-#include <malloc.h>
-
 #include <exception>
 #include <iostream>
 
 #include "app/cli/cli_args.h"
 #include "app/cli/commands.h"
 #include "vision/core/error.h"
+#include "vision/core/frame_heap.h"
 
 namespace {
 
@@ -26,10 +25,7 @@ void PrintHelp(std::ostream& out) {
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
-  // The pipeline's per-frame images (masks, labels, edges) are a few hundred kB each: keep such
-  // blocks in the heap for reuse instead of mapping and unmapping them (page faults) every frame.
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  sv::vision::KeepFrameBuffersInHeap();
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help") {
     PrintHelp(std::cout);
     return argc < 2 ? 2 : 0;

@@ -14,9 +14,11 @@
 
 #include "app/gui/main_window.h"
 #include "vision/camera/camera_file.h"
+#include "vision/core/frame_heap.h"
 #include "vision/pipeline/pipeline_config.h"
 
 int main(int argc, char** argv) {
+  sv::vision::KeepFrameBuffersInHeap();
   QApplication app(argc, argv);
   QApplication::setApplicationName("soccer-vision");
   QTranslator translator;
