@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 
-#include "vision/core/atomic_file.h"
+#include "vision/core/json_reader.h"
 #include "vision/io/recording.h"
 #include "vision/synth/ground_truth.h"
 
@@ -40,22 +39,14 @@ const FeatureScores* EvaluationResult::Lighting(const std::string& name) const {
 }
 
 Result<std::vector<DetectionsLine>> ReadDetectionsJsonl(const std::filesystem::path& file) {
-  auto text = ReadWholeFile(file);
-  if (!text) return Error{text.error()};
   std::vector<DetectionsLine> out;
-  std::istringstream lines(text.value());
-  std::string line;
-  int n = 0;
-  while (std::getline(lines, line)) {
-    ++n;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = file.string() + ":" + std::to_string(n) + ": ";
-    auto j = Json::Parse(line);
-    if (!j) return Error{where + j.error()};
-    auto d = DetectionsFromJson(j.value());
-    if (!d) return Error{where + d.error()};
-    out.push_back({n, std::move(d).value()});
-  }
+  const Status read = ReadJsonLines(file, [&](const Json& j, int line) -> Status {
+    auto d = DetectionsFromJson(j);
+    if (!d) return Error{d.error()};
+    out.push_back({line, std::move(d).value()});
+    return Ok();
+  });
+  if (!read) return Error{read.error()};
   return out;
 }
 

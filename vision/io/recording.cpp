@@ -1,12 +1,12 @@
 #include "vision/io/recording.h"
 
 #include <cstdio>
-#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "vision/camera/camera_file.h"
 #include "vision/core/atomic_file.h"
+#include "vision/core/json_reader.h"
 
 namespace sv::vision {
 namespace {
@@ -165,21 +165,13 @@ Result<Recording> ReadRecording(const std::filesystem::path& folder) {
     for (const Json& x : l->as_array())
       if (x.is_string()) rec.header.lightings.push_back(x.as_string());
 
-  auto meta = ReadWholeFile(folder / "metadata.jsonl");
-  if (!meta) return Error{meta.error()};
-  std::istringstream lines(meta.value());
-  std::string line;
-  int line_no = 0;
-  while (std::getline(lines, line)) {
-    ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = (folder / "metadata.jsonl").string() + ":" + std::to_string(line_no) + ": ";
-    auto j = Json::Parse(line);
-    if (!j) return Error{where + j.error()};
-    auto f = RecordedFrameFromJson(j.value());
-    if (!f) return Error{where + f.error()};
+  const Status meta = ReadJsonLines(folder / "metadata.jsonl", [&](const Json& j, int) -> Status {
+    auto f = RecordedFrameFromJson(j);
+    if (!f) return Error{f.error()};
     rec.frames.push_back(std::move(f).value());
-  }
+    return Ok();
+  });
+  if (!meta) return Error{meta.error()};
   if (rec.frames.empty()) return Error{(folder / "metadata.jsonl").string() + ": no frames"};
   rec.has_ground_truth = std::filesystem::is_regular_file(folder / "ground_truth.jsonl", ec);
   return rec;

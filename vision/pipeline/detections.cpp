@@ -2,14 +2,6 @@
 
 namespace sv::vision {
 
-Json ToJson(const Eigen::Vector2d& v) { return Json(Json::Array{v.x(), v.y()}); }
-
-Result<Eigen::Vector2d> Vector2FromJson(const Json* j, const std::string& where) {
-  if (!j || !j->is_array() || j->as_array().size() != 2 || !j->as_array()[0].is_number() || !j->as_array()[1].is_number())
-    return Error{where + ": expected [x, y]"};
-  return Eigen::Vector2d(j->as_array()[0].as_number(), j->as_array()[1].as_number());
-}
-
 namespace {
 
 Json Polygon(const std::vector<Eigen::Vector2d>& pts) {
@@ -17,41 +9,6 @@ Json Polygon(const std::vector<Eigen::Vector2d>& pts) {
   for (const auto& p : pts) a.Push(ToJson(p));
   return a;
 }
-
-// Reading helpers that stop at the first problem and remember where it was.
-class Reader {
- public:
-  bool failed() const { return !error_.empty(); }
-  const std::string& error() const { return error_; }
-
-  const Json* Field(const Json& obj, const std::string& key, const std::string& where) {
-    const Json* j = obj.Find(key);
-    if (!j) Fail(where + key + ": missing");
-    return j;
-  }
-  double Number(const Json& obj, const std::string& key, const std::string& where) {
-    const Json* j = Field(obj, key, where);
-    if (!j) return 0;
-    if (!j->is_number()) { Fail(where + key + ": expected a number"); return 0; }
-    return j->as_number();
-  }
-  Eigen::Vector2d Vec(const Json& obj, const std::string& key, const std::string& where) {
-    if (failed()) return {0, 0};
-    auto v = Vector2FromJson(obj.Find(key), where + key);
-    if (!v) { Fail(v.error()); return {0, 0}; }
-    return v.value();
-  }
-  const Json::Array* List(const Json& obj, const std::string& key, const std::string& where) {
-    const Json* j = Field(obj, key, where);
-    if (!j) return nullptr;
-    if (!j->is_array()) { Fail(where + key + ": expected a list"); return nullptr; }
-    return &j->as_array();
-  }
-  void Fail(const std::string& e) { if (error_.empty()) error_ = e; }
-
- private:
-  std::string error_;
-};
 
 }  // namespace
 
@@ -135,7 +92,7 @@ Json ToJson(const Detections& d) {
 
 Result<Detections> DetectionsFromJson(const Json& j) {
   if (!j.is_object()) return Error{"expected a JSON object per frame"};
-  Reader r;
+  JsonReader r;
   Detections d;
   d.frame_index = static_cast<int64_t>(r.Number(j, "frame", ""));
   if (const Json* s = j.Find("stamp_s"); s && s->is_number()) d.stamp_s = s->as_number();
@@ -155,17 +112,7 @@ Result<Detections> DetectionsFromJson(const Json& j) {
     }
     if (fb->Find("probability")) d.field_boundary.probability = r.Number(*fb, "probability", "field_boundary.");
   }
-  auto each = [&](const char* key, auto&& read) {
-    if (r.failed()) return;
-    const auto* list = r.List(j, key, "");
-    if (!list) return;
-    for (size_t i = 0; i < list->size() && !r.failed(); ++i) {
-      const std::string where = std::string(key) + "[" + std::to_string(i) + "].";
-      if (!(*list)[i].is_object()) { r.Fail(where + ": expected an object"); return; }
-      read((*list)[i], where);
-    }
-  };
-  each("balls", [&](const Json& o, const std::string& w) {
+  r.Each(j, "balls", [&](const Json& o, const std::string& w) {
     BallDetection b;
     b.center_px = r.Vec(o, "center_px", w);
     b.radius_px = r.Number(o, "radius_px", w);
@@ -173,7 +120,7 @@ Result<Detections> DetectionsFromJson(const Json& j) {
     b.probability = r.Number(o, "probability", w);
     d.balls.push_back(b);
   });
-  each("lines", [&](const Json& o, const std::string& w) {
+  r.Each(j, "lines", [&](const Json& o, const std::string& w) {
     LineDetection l;
     l.a_px = r.Vec(o, "a_px", w);
     l.b_px = r.Vec(o, "b_px", w);
@@ -200,7 +147,7 @@ Result<Detections> DetectionsFromJson(const Json& j) {
       d.centre_circle = cd;
     }
   }
-  each("goal_posts", [&](const Json& o, const std::string& w) {
+  r.Each(j, "goal_posts", [&](const Json& o, const std::string& w) {
     GoalPostDetection g;
     g.base_px = r.Vec(o, "base_px", w);
     if (o.Find("top_px")) g.top_px = r.Vec(o, "top_px", w);
@@ -208,7 +155,7 @@ Result<Detections> DetectionsFromJson(const Json& j) {
     g.probability = r.Number(o, "probability", w);
     d.goal_posts.push_back(g);
   });
-  each("obstacles", [&](const Json& o, const std::string& w) {
+  r.Each(j, "obstacles", [&](const Json& o, const std::string& w) {
     ObstacleDetection ob;
     ob.foot_px = r.Vec(o, "foot_px", w);
     ob.ego_m = r.Vec(o, "ego_m", w);

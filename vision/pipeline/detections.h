@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "vision/core/json.h"
+#include "vision/core/json_reader.h"
 
 namespace sv::vision {
 
@@ -82,8 +82,5 @@ Json ToJson(const Detections& d);
 // Strict: a missing or mistyped field is an error naming it ("lines[2].a_m: expected [x, y]").
 Result<Detections> DetectionsFromJson(const Json& j);
 
-// Small JSON helpers shared by the file formats of the project.
-Json ToJson(const Eigen::Vector2d& v);
-Result<Eigen::Vector2d> Vector2FromJson(const Json* j, const std::string& where);
 
 }  // namespace sv::vision

@@ -7,19 +7,17 @@
 
 namespace sv::vision {
 
-Result<RecordingRun> RunPipelineOnRecording(const std::filesystem::path& folder, const PipelineConfig& config,
-                                            const RunProgress& progress) {
-  std::string why;
-  if (!config.Check(&why)) return Error{"pipeline config: " + why};
-  auto source = RecordingSource::Open(folder);
-  if (!source) return Error{source.error()};
-  const Pipeline pipeline(Camera((*source)->recording().camera), config);
-  const int64_t total = static_cast<int64_t>((*source)->recording().frames.size());
+namespace {
+
+// Reads `source` to its end: the good frames go through `process` (which may refuse one with an
+// error that ends the run), unreadable ones are listed as skipped, and the caller may cancel.
+template <typename Source, typename Process>
+Result<RecordingRun> RunOverSource(Source& source, int64_t total, Process&& process, const RunProgress& progress) {
   RecordingRun run;
   Frame frame;
   int64_t done = 0;
   while (true) {
-    const ReadResult r = (*source)->Read(frame);
+    const ReadResult r = source.Read(frame);
     if (r.status == ReadStatus::kEnd) break;
     ++done;
     if (r.status == ReadStatus::kBadFrame) {
@@ -27,14 +25,31 @@ Result<RecordingRun> RunPipelineOnRecording(const std::filesystem::path& folder,
     } else if (r.status != ReadStatus::kFrame) {
       return Error{r.message};
     } else {
-      if (frame.bgr.size() != pipeline.camera().model().image_size())
-        return Error{(folder / frame.name).string() + ": " + std::to_string(frame.bgr.cols) + "x" + std::to_string(frame.bgr.rows) +
-                     " does not match the recording's camera.yaml"};
-      run.detections.push_back(pipeline.Process(frame));
+      Result<Detections> d = process(frame);
+      if (!d) return Error{d.error()};
+      run.detections.push_back(std::move(d).value());
     }
     if (progress && !progress(done, total)) return Error{"cancelled"};
   }
   return run;
+}
+
+}  // namespace
+
+Result<RecordingRun> RunPipelineOnRecording(const std::filesystem::path& folder, const PipelineConfig& config,
+                                            const RunProgress& progress) {
+  std::string why;
+  if (!config.Check(&why)) return Error{"pipeline config: " + why};
+  auto source = RecordingSource::Open(folder);
+  if (!source) return Error{source.error()};
+  const Pipeline pipeline(Camera((*source)->recording().camera), config);
+  const auto total = static_cast<int64_t>((*source)->recording().frames.size());
+  return RunOverSource(**source, total, [&](const Frame& frame) -> Result<Detections> {
+    if (frame.bgr.size() != pipeline.camera().model().image_size())
+      return Error{(folder / frame.name).string() + ": " + std::to_string(frame.bgr.cols) + "x" + std::to_string(frame.bgr.rows) +
+                   " does not match the recording's camera.yaml"};
+    return pipeline.Process(frame);
+  }, progress);
 }
 
 Result<RecordingRun> RunPipelineOnImages(const std::filesystem::path& folder, const PipelineConfig& config,
@@ -45,30 +60,16 @@ Result<RecordingRun> RunPipelineOnImages(const std::filesystem::path& folder, co
   auto source = ImageFolderSource::Open(folder);
   if (!source) return Error{source.error()};
   std::map<std::pair<int, int>, std::unique_ptr<Pipeline>> pipelines;  // one per image size
-  const int64_t total = static_cast<int64_t>((*source)->files().size());
-  RecordingRun run;
-  Frame frame;
-  int64_t done = 0;
-  while (true) {
-    const ReadResult r = (*source)->Read(frame);
-    if (r.status == ReadStatus::kEnd) break;
-    ++done;
-    if (r.status == ReadStatus::kBadFrame) {
-      run.skipped.push_back(r.message);
-    } else if (r.status != ReadStatus::kFrame) {
-      return Error{r.message};
-    } else {
-      auto& p = pipelines[{frame.bgr.cols, frame.bgr.rows}];
-      if (!p) {
-        const CameraModel model = camera && camera->image_size() == frame.bgr.size() ? *camera
-                                                                                   : PinholeCamera(frame.bgr.size(), fallback_hfov_rad);
-        p = std::make_unique<Pipeline>(Camera(model), config);
-      }
-      run.detections.push_back(p->Process(frame));
+  const auto total = static_cast<int64_t>((*source)->files().size());
+  return RunOverSource(**source, total, [&](const Frame& frame) -> Result<Detections> {
+    auto& p = pipelines[{frame.bgr.cols, frame.bgr.rows}];
+    if (!p) {
+      const CameraModel model = camera && camera->image_size() == frame.bgr.size() ? *camera
+                                                                                 : PinholeCamera(frame.bgr.size(), fallback_hfov_rad);
+      p = std::make_unique<Pipeline>(Camera(model), config);
     }
-    if (progress && !progress(done, total)) return Error{"cancelled"};
-  }
-  return run;
+    return p->Process(frame);
+  }, progress);
 }
 
 Status WriteDetectionsFile(const std::filesystem::path& path, const std::vector<Detections>& detections) {

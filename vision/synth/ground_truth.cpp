@@ -1,55 +1,12 @@
 #include "vision/synth/ground_truth.h"
 
 #include <filesystem>
-#include <sstream>
 
-#include "vision/core/atomic_file.h"
+#include "vision/core/json_reader.h"
 #include "vision/pipeline/detections.h"
 
 namespace sv::vision {
 namespace {
-
-class Reader {
- public:
-  bool failed() const { return !error_.empty(); }
-  const std::string& error() const { return error_; }
-  void Fail(const std::string& e) { if (error_.empty()) error_ = e; }
-  double Number(const Json& o, const std::string& key, const std::string& where) {
-    const Json* j = o.Find(key);
-    if (!j || !j->is_number()) { Fail(where + key + ": expected a number"); return 0; }
-    return j->as_number();
-  }
-  bool Bool(const Json& o, const std::string& key, const std::string& where) {
-    const Json* j = o.Find(key);
-    if (!j || !j->is_bool()) { Fail(where + key + ": expected true or false"); return false; }
-    return j->as_bool();
-  }
-  std::string String(const Json& o, const std::string& key, const std::string& where) {
-    const Json* j = o.Find(key);
-    if (!j || !j->is_string()) { Fail(where + key + ": expected a string"); return {}; }
-    return j->as_string();
-  }
-  Eigen::Vector2d Vec(const Json& o, const std::string& key, const std::string& where) {
-    auto v = Vector2FromJson(o.Find(key), where + key);
-    if (!v) { Fail(v.error()); return {0, 0}; }
-    return v.value();
-  }
-  template <typename F>
-  void Each(const Json& o, const std::string& key, F&& read) {
-    if (failed()) return;
-    const Json* list = o.Find(key);
-    if (!list || !list->is_array()) return Fail(key + ": expected a list");
-    for (size_t i = 0; i < list->as_array().size() && !failed(); ++i) {
-      const Json& item = list->as_array()[i];
-      const std::string where = key + "[" + std::to_string(i) + "].";
-      if (!item.is_object()) return Fail(where + ": expected an object");
-      read(item, where);
-    }
-  }
-
- private:
-  std::string error_;
-};
 
 }  // namespace
 
@@ -140,7 +97,7 @@ Json ToJson(const FrameTruth& t) {
 
 Result<FrameTruth> FrameTruthFromJson(const Json& j) {
   if (!j.is_object()) return Error{"expected a JSON object"};
-  Reader r;
+  JsonReader r;
   FrameTruth t;
   t.index = static_cast<int64_t>(r.Number(j, "index", ""));
   t.lighting = r.String(j, "lighting", "");
@@ -228,22 +185,14 @@ Result<FrameTruth> FrameTruthFromJson(const Json& j) {
 }
 
 Result<std::vector<FrameTruth>> ReadGroundTruth(const std::string& folder) {
-  const std::filesystem::path path = std::filesystem::path(folder) / "ground_truth.jsonl";
-  auto text = ReadWholeFile(path);
-  if (!text) return Error{text.error()};
   std::vector<FrameTruth> out;
-  std::istringstream lines(text.value());
-  std::string line;
-  int n = 0;
-  while (std::getline(lines, line)) {
-    ++n;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    auto j = Json::Parse(line);
-    if (!j) return Error{path.string() + ":" + std::to_string(n) + ": " + j.error()};
-    auto t = FrameTruthFromJson(j.value());
-    if (!t) return Error{path.string() + ":" + std::to_string(n) + ": " + t.error()};
+  const Status read = ReadJsonLines(std::filesystem::path(folder) / "ground_truth.jsonl", [&](const Json& j, int) -> Status {
+    auto t = FrameTruthFromJson(j);
+    if (!t) return Error{t.error()};
     out.push_back(std::move(t).value());
-  }
+    return Ok();
+  });
+  if (!read) return Error{read.error()};
   return out;
 }
 
