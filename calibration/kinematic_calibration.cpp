@@ -12,6 +12,7 @@
 #include <memory>
 #include <sstream>
 
+#include "calibration/ceres_job_callback.h"
 #include "calibration/kinematic_residual.h"
 #include "vision/core/error.h"
 
@@ -117,26 +118,6 @@ SolveOutcome HillClimb(const std::vector<KinematicResidual>& residuals, const Ki
   return out;
 }
 
-class CancelCallback : public ceres::IterationCallback {
- public:
-  CancelCallback(const JobCallbacks& callbacks, int max_iterations, bool& cancelled)
-      : callbacks_(callbacks), max_iterations_(max_iterations), cancelled_(cancelled) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
-    callbacks_.Report(std::min(0.95, static_cast<double>(summary.iteration) / std::min(max_iterations_, 50)),
-                      "Levenberg-Marquardt");
-    if (callbacks_.Cancelled()) {
-      cancelled_ = true;
-      return ceres::SOLVER_ABORT;
-    }
-    return ceres::SOLVER_CONTINUE;
-  }
-
- private:
-  const JobCallbacks& callbacks_;
-  int max_iterations_;
-  bool& cancelled_;
-};
-
 // Whether the (robustified) Jacobian at the solution has full rank with margin. ceres::Covariance
 // would find out too, but it reports a rank-deficient problem through glog on stderr, and a library
 // does not print: a degenerate sample set (all clicks at one head pose and place) just gets no
@@ -179,7 +160,7 @@ SolveOutcome SolveWithCeres(const std::vector<KinematicResidual>& residuals, con
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
   bool cancelled = false;
-  CancelCallback cancel(callbacks, o.max_iterations, cancelled);
+  CeresJobCallback cancel(callbacks, cancelled, "Levenberg-Marquardt", std::min(o.max_iterations, 50));
   options.callbacks.push_back(&cancel);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);

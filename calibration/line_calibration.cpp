@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "calibration/ceres_job_callback.h"
 #include "calibration/kinematic_residual.h"
 #include "vision/core/error.h"
 
@@ -83,22 +84,6 @@ std::optional<Eigen::Vector2d> ToGround(const Eigen::Isometry3d& ego_from_camera
   if (!(ray.z() < -1e-9)) return std::nullopt;
   return (o - o.z() / ray.z() * ray).head<2>();
 }
-
-class CancelCallback : public ceres::IterationCallback {
- public:
-  CancelCallback(const JobCallbacks& callbacks, bool& cancelled) : callbacks_(callbacks), cancelled_(cancelled) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    if (callbacks_.Cancelled()) {
-      cancelled_ = true;
-      return ceres::SOLVER_ABORT;
-    }
-    return ceres::SOLVER_CONTINUE;
-  }
-
- private:
-  const JobCallbacks& callbacks_;
-  bool& cancelled_;
-};
 
 std::array<double, kNumOffsetParameters> ToParameters(const vision::KinematicOffset& o) {
   return {o.translation_m.x(), o.translation_m.y(), o.translation_m.z(),
@@ -244,7 +229,7 @@ vision::Result<LineCalibration> CalibrateKinematicsFromLines(const vision::Camer
     so.num_threads = 1;
     so.logging_type = ceres::SILENT;
     so.minimizer_progress_to_stdout = false;
-    CancelCallback cancel(callbacks, cancelled);
+    CeresJobCallback cancel(callbacks, cancelled);
     so.callbacks.push_back(&cancel);
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);

@@ -1,6 +1,7 @@
 #include "vision/evaluation/frame_scorer.h"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "vision/core/error.h"
@@ -59,43 +60,45 @@ FeatureScore ScoreBalls(const FrameTruth& truth, const Detections& det, const Ev
   return s;
 }
 
-FeatureScore ScoreCircle(const FrameTruth& truth, const Detections& det, const EvaluationOptions& o) {
+namespace {
+
+// Point features matched in the ground plane within one radius: each detection is mapped to its
+// ego point, each true object to its ego point and observability.
+template <typename Detected, typename True, typename DetPoint, typename TruePoint>
+FeatureScore ScoreGroundPoints(const std::vector<Detected>& detected, const std::vector<True>& truth, double radius_m,
+                               DetPoint&& det_point, TruePoint&& true_point) {
   std::vector<Eigen::Vector2d> d, t;
   std::vector<bool> obs;
-  if (det.centre_circle) d.push_back(det.centre_circle->center_m);
-  if (truth.centre_circle) {
-    t.push_back(truth.centre_circle->center_m);
-    obs.push_back(truth.centre_circle->observable);
+  for (const auto& x : detected) d.push_back(det_point(x));
+  for (const auto& x : truth) {
+    t.push_back(true_point(x));
+    obs.push_back(x.observable);
   }
   FeatureScore s;
-  CountPointMatches(MatchNearest(d, t, std::vector<double>(t.size(), o.circle_max_distance_m)), obs, s);
+  CountPointMatches(MatchNearest(d, t, std::vector<double>(t.size(), radius_m)), obs, s);
   return s;
+}
+
+template <typename T>
+std::vector<T> AsList(const std::optional<T>& x) {
+  return x ? std::vector<T>{*x} : std::vector<T>{};
+}
+
+}  // namespace
+
+FeatureScore ScoreCircle(const FrameTruth& truth, const Detections& det, const EvaluationOptions& o) {
+  return ScoreGroundPoints(AsList(det.centre_circle), AsList(truth.centre_circle), o.circle_max_distance_m,
+                           [](const CircleDetection& c) { return c.center_m; }, [](const TruthCircle& c) { return c.center_m; });
 }
 
 FeatureScore ScorePosts(const FrameTruth& truth, const Detections& det, const EvaluationOptions& o) {
-  std::vector<Eigen::Vector2d> d, t;
-  std::vector<bool> obs;
-  for (const auto& g : det.goal_posts) d.push_back(g.base_m);
-  for (const auto& g : truth.goal_posts) {
-    t.push_back(g.base_m);
-    obs.push_back(g.observable);
-  }
-  FeatureScore s;
-  CountPointMatches(MatchNearest(d, t, std::vector<double>(t.size(), o.goal_post_max_distance_m)), obs, s);
-  return s;
+  return ScoreGroundPoints(det.goal_posts, truth.goal_posts, o.goal_post_max_distance_m,
+                           [](const GoalPostDetection& g) { return g.base_m; }, [](const TruthGoalPost& g) { return g.base_m; });
 }
 
 FeatureScore ScoreRobots(const FrameTruth& truth, const Detections& det, const EvaluationOptions& o) {
-  std::vector<Eigen::Vector2d> d, t;
-  std::vector<bool> obs;
-  for (const auto& ob : det.obstacles) d.push_back(ob.ego_m);
-  for (const auto& r : truth.robots) {
-    t.push_back(r.ego_m);
-    obs.push_back(r.observable);
-  }
-  FeatureScore s;
-  CountPointMatches(MatchNearest(d, t, std::vector<double>(t.size(), o.robot_max_distance_m)), obs, s);
-  return s;
+  return ScoreGroundPoints(det.obstacles, truth.robots, o.robot_max_distance_m,
+                           [](const ObstacleDetection& ob) { return ob.ego_m; }, [](const TruthRobot& r) { return r.ego_m; });
 }
 
 FeatureScore ScoreLines(const FrameTruth& truth, const Detections& det, const std::vector<FieldSegment>& marks,
