@@ -1,6 +1,7 @@
 #include "vision/detectors/obstacle_detector.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
@@ -20,6 +21,8 @@ bool ObstacleOptions::Check(std::string* why) const {
   if (!(max_white_surround > 0 && max_white_surround <= 1)) return fail("max_white_surround: must be in (0, 1]");
   if (!(max_width_m > 0)) return fail("max_width_m: must be > 0");
   if (!(min_green_below >= 0 && min_green_below <= 1)) return fail("min_green_below: must be in [0, 1]");
+  if (!(standing_low_m > 0 && standing_low_m <= standing_high_m)) return fail("standing_low_m: must be in (0, standing_high_m]");
+  if (!(min_standing_fraction >= 0 && min_standing_fraction <= 1)) return fail("min_standing_fraction: must be in [0, 1]");
   std::string w;
   if (!body.Check(&w)) {
     if (why) *why = "body." + w;
@@ -148,6 +151,37 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     if (d < o.min_distance_m || d > o.max_distance_m) {
       reject("outside the distance interval");
       continue;
+    }
+    // Something stands on it: above the foot the rays meet a leg (neither grass nor black), not the
+    // grass behind or an unlit floor. Each height checks a row span as wide as the component, since
+    // between two legs the grass shows through.
+    // The legs stand on the middle of the feet (not on their front edge, the lowest point): look
+    // above the ground point of the component's box centre.
+    const auto middle = ctx.projection.PixelToGround({box.x + 0.5 * box.width, box.y + 0.5 * box.height}, o.max_distance_m + 5.0);
+    if (o.min_standing_fraction > 0 && ctx.frame.has_pose && middle) {
+      int seen = 0, standing = 0;
+      const int half = std::max(2, box.width / 2);
+      for (int k = 0; k < 5; ++k) {
+        const double h = o.standing_low_m + (o.standing_high_m - o.standing_low_m) * k / 4.0;
+        const auto up = ctx.projection.EgoToPixel({middle->x(), middle->y(), h});
+        if (!up) continue;
+        const int u = static_cast<int>(std::lround(up->x())), v = static_cast<int>(std::lround(up->y()));
+        if (v < 0 || v >= ctx.green_mask.rows || u < 0 || u >= ctx.green_mask.cols) continue;
+        const uint8_t* green = ctx.green_mask.ptr<uint8_t>(v);
+        const uint8_t* dark = ctx.black_mask.ptr<uint8_t>(v);
+        const uint8_t* field = ctx.field_mask.ptr<uint8_t>(v);
+        int span = 0, body = 0;
+        for (int x = std::max(0, u - half); x <= std::min(ctx.green_mask.cols - 1, u + half); ++x) {
+          ++span;
+          body += green[x] == 0 && (dark[x] == 0 || field[x] != 0);
+        }
+        ++seen;
+        standing += body >= 0.3 * span;
+      }
+      if (seen > 0 && standing < o.min_standing_fraction * seen) {
+        reject("nothing stands on it (a ball's patch or a shadow)");
+        continue;
+      }
     }
     // As wide on the ground as a robot's feet at most.
     const auto left = ctx.projection.PixelToGround({box.x, row + roi.y}, o.max_distance_m + 5.0);

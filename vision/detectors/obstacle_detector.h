@@ -27,6 +27,13 @@ struct ObstacleOptions {
   double max_white_surround = 0.5;   // a component ringed mostly by white is a pattern on a ball or a body; (0, 1]
   double max_width_m = 0.6;          // wider on the ground than a robot's feet: not a robot; > 0
   double min_green_below = 0.3;      // share of green 2..6 px under the lowest row (feet stand on grass); [0, 1]
+  // Beyond the paper: a robot stands on its feet. Five points straight above the foot's ground
+  // point, at standing_low_m..standing_high_m, are projected into the image; when fewer than
+  // min_standing_fraction of those inside it show a body (a row span as wide as the component,
+  // 30 % neither green nor black), nothing stands there (a ball's patch, a shadow). 0 = off.
+  double standing_low_m = 0.25;      // above a size-4 ball (0.2 m); (0, standing_high_m]
+  double standing_high_m = 0.45;     // below a robot's hip
+  double min_standing_fraction = 0.4;  // [0, 1]
   BodyMaskOptions body;
   bool Check(std::string* why = nullptr) const;
 };

@@ -1,0 +1,138 @@
+#include "vision/detectors/obstacle_detector.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "vision/geometry/kinematics.h"
+#include "vision/pipeline/pipeline_config.h"
+
+namespace sv::vision {
+namespace {
+
+struct Box3 {
+  Eigen::Vector3d lo, hi;
+  cv::Vec3b bgr;
+};
+
+// Nearest hit of the ray o + t d with an axis-aligned box (slab test); negative when none.
+double Hit(const Box3& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  double t0 = 0, t1 = 1e9;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-12) {
+      if (o[k] < b.lo[k] || o[k] > b.hi[k]) return -1;
+      continue;
+    }
+    double a = (b.lo[k] - o[k]) / d[k], c = (b.hi[k] - o[k]) / d[k];
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
+    if (t0 > t1) return -1;
+  }
+  return t0;
+}
+
+// A hand-made scene seen from the default robot looking down at the field: lit green grass, a
+// robot 2 m ahead (black feet, grey legs above them) and a flat black patch on the grass (a cast
+// shadow or a ball's dark patch) to its right, with nothing standing on it.
+class ObstacleDetectorTest : public ::testing::Test {
+ protected:
+  ObstacleDetectorTest() : proj_(Camera(DefaultWideAngleCamera()), Pose()) {
+    const std::vector<Box3> boxes = {
+        {{1.95, 0.20, 0.0}, {2.09, 0.28, 0.05}, {20, 20, 20}},     // left foot
+        {{1.95, 0.32, 0.0}, {2.09, 0.40, 0.05}, {20, 20, 20}},     // right foot
+        {{1.99, 0.21, 0.05}, {2.06, 0.27, 0.50}, {170, 170, 170}},  // left leg
+        {{1.99, 0.33, 0.05}, {2.06, 0.39, 0.50}, {170, 170, 170}},  // right leg
+        {{2.00, 0.24, 0.50}, {2.08, 0.36, 0.85}, {190, 190, 190}},  // torso
+    };
+    bgr_ = cv::Mat(480, 640, CV_8UC3, cv::Scalar(110, 110, 110));
+    const Eigen::Vector3d o = proj_.camera_position_in_ego();
+    for (int v = 0; v < bgr_.rows; ++v)
+      for (int u = 0; u < bgr_.cols; ++u) {
+        const auto d = proj_.PixelToRay({u, v});
+        if (!d) continue;
+        double best = 1e9;
+        cv::Vec3b colour = bgr_.at<cv::Vec3b>(v, u);
+        if (d->z() < 0) {
+          const double t = -o.z() / d->z();
+          const Eigen::Vector3d g = o + t * *d;
+          if (std::abs(g.x()) < 6 && std::abs(g.y()) < 4) {
+            best = t;
+            const bool patch = g.x() > 1.9 && g.x() < 2.05 && g.y() > -0.45 && g.y() < -0.3;
+            colour = patch ? cv::Vec3b(15, 15, 15) : cv::Vec3b(40, 140, 50);
+          }
+        }
+        for (const Box3& b : boxes)
+          if (const double t = Hit(b, o, *d); t > 0 && t < best) {
+            best = t;
+            colour = b.bgr;
+          }
+        bgr_.at<cv::Vec3b>(v, u) = colour;
+      }
+  }
+
+  static Eigen::Isometry3d Pose() {
+    KinematicState s;
+    s.head_pitch_rad = 0.6;
+    return EgoFromCamera(RobotDescription{}, s);
+  }
+
+  ObstacleResult Detect(const ObstacleOptions& o) {
+    frame_.bgr = bgr_;
+    frame_.has_pose = true;
+    frame_.ego_from_camera = Pose();
+    ctx_ = std::make_unique<FrameContext>(frame_, proj_);
+    FrameContext& c = *ctx_;
+    const PipelineConfig config;
+    cv::cvtColor(bgr_, c.hsv, cv::COLOR_BGR2HSV);
+    cv::split(c.hsv, c.planes);
+    InRange(c.hsv, config.green, c.green_mask);
+    InRange(c.hsv, config.white, c.white_mask);
+    InRange(c.hsv, config.black, c.black_mask);
+    // The whole ground in view is field.
+    c.field_mask = cv::Mat::zeros(bgr_.size(), CV_8U);
+    for (int v = 0; v < bgr_.rows; ++v)
+      for (int u = 0; u < bgr_.cols; ++u)
+        if (const auto g = proj_.PixelToGround({u, v}); g && std::abs(g->x()) < 6 && std::abs(g->y()) < 4) c.field_mask.at<uint8_t>(v, u) = 255;
+    return DetectObstacles(c, o);
+  }
+
+  Projection proj_;
+  cv::Mat bgr_;
+  Frame frame_;
+  std::unique_ptr<FrameContext> ctx_;
+};
+
+TEST_F(ObstacleDetectorTest, FindsTheRobotAtItsFeetAndRejectsTheFlatPatch) {
+  const ObstacleResult r = Detect(ObstacleOptions{});
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  // The feet's front edge (x = 1.95) is the lowest point in the image; between the feet, y ~ 0.3.
+  EXPECT_NEAR(r.obstacles[0].ego_m.x(), 1.95, 0.1);
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  const bool patch_rejected = std::any_of(r.rejected.begin(), r.rejected.end(), [](const ObstacleResult::Rejection& j) {
+    return j.reason.find("nothing stands on it") != std::string::npos;
+  });
+  EXPECT_TRUE(patch_rejected);
+}
+
+TEST_F(ObstacleDetectorTest, WithoutTheStandingCheckThePatchIsAnObstacle) {
+  ObstacleOptions o;
+  o.min_standing_fraction = 0;
+  const ObstacleResult r = Detect(o);
+  ASSERT_EQ(r.obstacles.size(), 2u);
+  const bool patch = std::any_of(r.obstacles.begin(), r.obstacles.end(),
+                                 [](const ObstacleDetection& d) { return std::abs(d.ego_m.y() + 0.37) < 0.1; });
+  EXPECT_TRUE(patch);
+}
+
+TEST_F(ObstacleDetectorTest, WhatTheBodyMaskCoversIsNeverAnObstacle) {
+  // The default own-body box (around the robot's own feet) leaves the robot 2 m ahead alone; a box
+  // moved over that robot masks it out.
+  ObstacleOptions o;
+  o.body.min_m = {1.8, 0.1, 0.0};
+  o.body.max_m = {2.2, 0.5, 0.9};
+  const ObstacleResult r = Detect(o);
+  EXPECT_TRUE(r.obstacles.empty());
+}
+
+}  // namespace
+}  // namespace sv::vision
