@@ -22,6 +22,7 @@ bool ObstacleOptions::Check(std::string* why) const {
   if (!(max_width_m > 0)) return fail("max_width_m: must be > 0");
   if (!(min_green_below >= 0 && min_green_below <= 1)) return fail("min_green_below: must be in [0, 1]");
   if (!(standing_low_m > 0 && standing_low_m <= standing_high_m)) return fail("standing_low_m: must be in (0, standing_high_m]");
+  if (!(shadow_ratio >= 0 && shadow_ratio < 1)) return fail("shadow_ratio: must be in [0, 1)");
   if (!(min_standing_fraction >= 0 && min_standing_fraction <= 1)) return fail("min_standing_fraction: must be in [0, 1]");
   std::string w;
   if (!body.Check(&w)) {
@@ -141,7 +142,46 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       reject("inside something white (a ball's or a body's pattern)");
       continue;
     }
-    const Eigen::Vector2d px(sum / count + roi.x, row + roi.y);
+    // Black, not unlit: under one hard light a shadow is far darker than a lit black foot. The
+    // pixels darker than shadow_ratio of the lit grass around are left out of the foot (its
+    // lowest point and box); a component made only of them is a shadow.
+    int foot_row = row;
+    double foot_sum = sum;
+    int foot_count = count;
+    cv::Rect foot_box = box;
+    if (o.shadow_ratio > 0) {
+      const double floor_v = o.shadow_ratio * around_v / around_n;
+      int lit = 0, x0 = local.x + local.width, x1 = -1, y0 = local.y + local.height, y1 = -1;
+      foot_count = 0;
+      for (int v = local.y + local.height - 1; v >= local.y; --v) {
+        const int* lab_v = labels.ptr<int>(v);
+        const uint8_t* value = ctx.planes[2].ptr<uint8_t>(v + roi.y) + roi.x;
+        double row_sum = 0;
+        int row_count = 0;
+        for (int u = local.x; u < local.x + local.width; ++u)
+          if (lab_v[u] == i && value[u] >= floor_v) {
+            row_sum += u;
+            ++row_count;
+            x0 = std::min(x0, u);
+            x1 = std::max(x1, u);
+          }
+        if (row_count == 0) continue;
+        lit += row_count;
+        y0 = v;
+        y1 = std::max(y1, v);
+        if (foot_count == 0 && row_count >= 2) {
+          foot_row = v;
+          foot_sum = row_sum;
+          foot_count = row_count;
+        }
+      }
+      if (lit < o.min_area_px || foot_count == 0) {
+        reject("a shadow (darker than a lit black foot)");
+        continue;
+      }
+      foot_box = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) + roi.tl();
+    }
+    const Eigen::Vector2d px(foot_sum / foot_count + roi.x, foot_row + roi.y);
     const auto g = ctx.projection.PixelToGround(px, o.max_distance_m + 1.0);
     if (!g) {
       reject("not on the ground");
@@ -157,10 +197,10 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     // between two legs the grass shows through.
     // The legs stand on the middle of the feet (not on their front edge, the lowest point): look
     // above the ground point of the component's box centre.
-    const auto middle = ctx.projection.PixelToGround({box.x + 0.5 * box.width, box.y + 0.5 * box.height}, o.max_distance_m + 5.0);
+    const auto middle = ctx.projection.PixelToGround({foot_box.x + 0.5 * foot_box.width, foot_box.y + 0.5 * foot_box.height}, o.max_distance_m + 5.0);
     if (o.min_standing_fraction > 0 && ctx.frame.has_pose && middle) {
       int seen = 0, standing = 0;
-      const int half = std::max(2, box.width / 2);
+      const int half = std::max(2, foot_box.width / 2);
       for (int k = 0; k < 5; ++k) {
         const double h = o.standing_low_m + (o.standing_high_m - o.standing_low_m) * k / 4.0;
         const auto up = ctx.projection.EgoToPixel({middle->x(), middle->y(), h});
@@ -184,13 +224,13 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       }
     }
     // As wide on the ground as a robot's feet at most.
-    const auto left = ctx.projection.PixelToGround({box.x, row + roi.y}, o.max_distance_m + 5.0);
-    const auto right = ctx.projection.PixelToGround({box.x + box.width - 1, row + roi.y}, o.max_distance_m + 5.0);
+    const auto left = ctx.projection.PixelToGround({foot_box.x, foot_row + roi.y}, o.max_distance_m + 5.0);
+    const auto right = ctx.projection.PixelToGround({foot_box.x + foot_box.width - 1, foot_row + roi.y}, o.max_distance_m + 5.0);
     if (!left || !right || (*left - *right).norm() > o.max_width_m) {
       reject("wider than a robot's feet");
       continue;
     }
-    feet.push_back({px, *g, box, area});
+    feet.push_back({px, *g, foot_box, area});
   }
   // A dark torso seen against the far field projects to the ground behind its own robot: a
   // component with another one just below it (sharing its columns, starting within half its height

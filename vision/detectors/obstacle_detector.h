@@ -31,6 +31,9 @@ struct ObstacleOptions {
   // point, at standing_low_m..standing_high_m, are projected into the image; when fewer than
   // min_standing_fraction of those inside it show a body (a row span as wide as the component,
   // 30 % neither green nor black), nothing stands there (a ball's patch, a shadow). 0 = off.
+  // Beyond the paper: pixels darker than this fraction of the lit grass around are shadow or
+  // unlit floor, not a lit black foot; they are left out of the foot. [0, 1); 0 = off
+  double shadow_ratio = 0.2;
   double standing_low_m = 0.25;      // above a size-4 ball (0.2 m); (0, standing_high_m]
   double standing_high_m = 0.45;     // below a robot's hip
   double min_standing_fraction = 0.4;  // [0, 1]

@@ -119,6 +119,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("max_white_surround", ob.max_white_surround, 0.01, 1, "components ringed by more white than this are patterns, not feet");
     v.Real("max_width_m", ob.max_width_m, 0.01, 10, "components wider on the ground than this are not robots, m");
     v.Real("min_green_below", ob.min_green_below, 0, 1, "share of green 2..6 px under a component's lowest row (feet stand on grass)");
+    v.Real("shadow_ratio", ob.shadow_ratio, 0, 0.99, "pixels darker than this fraction of the lit grass around are shadow, not foot (0: off)");
     v.Real("standing_low_m", ob.standing_low_m, 0.01, 2, "lowest of the points checked above a foot for a standing body, m");
     v.Real("standing_high_m", ob.standing_high_m, 0.01, 2, "highest of the points checked above a foot, m");
     v.Real("min_standing_fraction", ob.min_standing_fraction, 0, 1, "share of those points off the green, at least (0: off)");

@@ -32,14 +32,14 @@ double Hit(const Box3& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
 }
 
 // A hand-made scene seen from the default robot looking down at the field: lit green grass, a
-// robot 2 m ahead (black feet, grey legs above them) and a flat black patch on the grass (a cast
-// shadow or a ball's dark patch) to its right, with nothing standing on it.
+// robot 2 m ahead (black feet, grey legs above them) and a flat black patch on the grass to its
+// right with nothing standing on it: lit black (a ball's dark patch) or pitch dark (a cast shadow).
 class ObstacleDetectorTest : public ::testing::Test {
  protected:
-  ObstacleDetectorTest() : proj_(Camera(DefaultWideAngleCamera()), Pose()) {
+  explicit ObstacleDetectorTest(uint8_t patch_value = 35) : proj_(Camera(DefaultWideAngleCamera()), Pose()) {
     const std::vector<Box3> boxes = {
-        {{1.95, 0.20, 0.0}, {2.09, 0.28, 0.05}, {20, 20, 20}},     // left foot
-        {{1.95, 0.32, 0.0}, {2.09, 0.40, 0.05}, {20, 20, 20}},     // right foot
+        {{1.95, 0.20, 0.0}, {2.09, 0.28, 0.05}, {40, 40, 40}},     // left foot (lit black)
+        {{1.95, 0.32, 0.0}, {2.09, 0.40, 0.05}, {40, 40, 40}},     // right foot
         {{1.99, 0.21, 0.05}, {2.06, 0.27, 0.50}, {170, 170, 170}},  // left leg
         {{1.99, 0.33, 0.05}, {2.06, 0.39, 0.50}, {170, 170, 170}},  // right leg
         {{2.00, 0.24, 0.50}, {2.08, 0.36, 0.85}, {190, 190, 190}},  // torso
@@ -58,7 +58,7 @@ class ObstacleDetectorTest : public ::testing::Test {
           if (std::abs(g.x()) < 6 && std::abs(g.y()) < 4) {
             best = t;
             const bool patch = g.x() > 1.9 && g.x() < 2.05 && g.y() > -0.45 && g.y() < -0.3;
-            colour = patch ? cv::Vec3b(15, 15, 15) : cv::Vec3b(40, 140, 50);
+            colour = patch ? cv::Vec3b(patch_value, patch_value, patch_value) : cv::Vec3b(40, 140, 50);
           }
         }
         for (const Box3& b : boxes)
@@ -132,6 +132,26 @@ TEST_F(ObstacleDetectorTest, WhatTheBodyMaskCoversIsNeverAnObstacle) {
   o.body.max_m = {2.2, 0.5, 0.9};
   const ObstacleResult r = Detect(o);
   EXPECT_TRUE(r.obstacles.empty());
+}
+
+class ShadowPatchTest : public ObstacleDetectorTest {
+ protected:
+  ShadowPatchTest() : ObstacleDetectorTest(8) {}
+};
+
+TEST_F(ShadowPatchTest, APitchDarkPatchIsAShadowNotAFoot) {
+  // Even without the standing check, a patch far darker than lit black is not an obstacle.
+  ObstacleOptions o;
+  o.min_standing_fraction = 0;
+  const ObstacleResult r = Detect(o);
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  const bool shadow = std::any_of(r.rejected.begin(), r.rejected.end(),
+                                  [](const ObstacleResult::Rejection& j) { return j.reason.find("a shadow") == 0; });
+  EXPECT_TRUE(shadow);
+  // With the shadow rule off too, the patch counts.
+  o.shadow_ratio = 0;
+  EXPECT_EQ(Detect(o).obstacles.size(), 2u);
 }
 
 }  // namespace
