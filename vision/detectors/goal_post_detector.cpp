@@ -283,9 +283,15 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     for (const Eigen::Vector2d& e : {h.a, h.b})
       if (const auto p = cam.NormalizedToPixel(e)) crossbar_ends_px.push_back(*p);
 
-  cv::Mat field = ctx.field_mask;
-  if (!field.empty() && o.base_field_margin_px > 0)
-    cv::dilate(ctx.field_mask, field, cv::getStructuringElement(cv::MORPH_RECT, {2 * o.base_field_margin_px + 1, 2 * o.base_field_margin_px + 1}));
+  const cv::Mat& field = ctx.field_mask;
+  // Within base_field_margin_px of the field mask (the mask dilated by a square, tested only where
+  // a candidate's base is).
+  auto near_field = [&](const Eigen::Vector2d& p) {
+    const int m = o.base_field_margin_px;
+    const cv::Point c(cvRound(std::clamp(p.x(), 0.0, field.cols - 1.0)), cvRound(std::clamp(p.y(), 0.0, field.rows - 1.0)));
+    const cv::Rect window = cv::Rect(c.x - m, c.y - m, 2 * m + 1, 2 * m + 1) & cv::Rect(0, 0, field.cols, field.rows);
+    return cv::countNonZero(field(window)) > 0;
+  };
 
   struct Post {
     GoalPostDetection d;
@@ -307,8 +313,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     }
     auto reject = [&](const char* why) { out.rejected.push_back({*base_px, *top_px, why}); };
     // Base inside the field.
-    if (field.empty() || !cam.model().InImage(*base_px) ||
-        field.at<uint8_t>(cvRound(std::clamp(base_px->y(), 0.0, field.rows - 1.0)), cvRound(std::clamp(base_px->x(), 0.0, field.cols - 1.0))) == 0) {
+    if (field.empty() || !cam.model().InImage(*base_px) || !near_field(*base_px)) {
       reject("base outside the field");
       continue;
     }
