@@ -178,6 +178,24 @@ bool CrossbarNear(const std::vector<Eigen::Vector2d>& crossbar_ends_px, const Pr
 // A candidate often lies on one edge of its post: move a check point `shift` px into the post,
 // towards the side with more white (within r px), so the hue check looks at the post and not at
 // what is behind it.
+// The white run across row p.y that holds p, or starts within `reach` px of it: [first, last]
+// columns; nullopt when there is no white there.
+std::optional<std::pair<int, int>> WhiteRunAcross(const cv::Mat& white, const Eigen::Vector2d& p, int reach) {
+  const int v = cvRound(p.y()), u = cvRound(p.x());
+  if (v < 0 || v >= white.rows || u < 0 || u >= white.cols) return std::nullopt;
+  const uint8_t* row = white.ptr<uint8_t>(v);
+  int start = -1;
+  for (int d = 0; d <= reach && start < 0; ++d) {
+    if (u - d >= 0 && row[u - d]) start = u - d;
+    else if (u + d < white.cols && row[u + d]) start = u + d;
+  }
+  if (start < 0) return std::nullopt;
+  int first = start, last = start;
+  while (first > 0 && row[first - 1]) --first;
+  while (last + 1 < white.cols && row[last + 1]) ++last;
+  return std::make_pair(first, last);
+}
+
 cv::Point IntoThePost(const cv::Mat& white, cv::Point p, int shift, int r) {
   if (p.y < 0 || p.y >= white.rows) return p;
   const uint8_t* row = white.ptr<uint8_t>(p.y);
@@ -369,8 +387,32 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
         reject("top below the horizon");
         continue;
       }
-      const double width_px = cam.model().fx() * o.post_diameter_m / std::max(0.3, distance);
-      if (o.require_line_at_base && !LineAtBase(ctx, base_m, *base_px, *top_px, width_px, o)) {
+      // The post's width in the image at its base: across the ray, through the lens (at the image
+      // edge the 150 deg lens shows it much narrower than fx * diameter / distance).
+      double width_px = cam.model().fx() * o.post_diameter_m / std::max(0.3, distance);
+      if (distance > 1e-6) {
+        const Eigen::Vector3d side = Eigen::Vector3d(-base_m.y(), base_m.x(), 0.0) / distance * (0.5 * o.post_diameter_m);
+        const auto l = proj.EgoToPixel(base3 - side), r = proj.EgoToPixel(base3 + side);
+        if (l && r) width_px = std::max(1.0, (*l - *r).norm());
+      }
+      // The segment may run along one side of the post: the ring is centred on the middle of the
+      // white run across the post's bottom row.
+      bool line_at_base = !o.require_line_at_base;
+      if (!line_at_base) {
+        // (Measured a fifth of the way up: at the bottom row the goal line's white joins the run.)
+        Eigen::Vector2d centre_px = *base_px, centre_m = base_m;
+        const Eigen::Vector2d probe = *base_px + 0.2 * (*top_px - *base_px);
+        if (const auto run = WhiteRunAcross(white_mask, probe, static_cast<int>(std::ceil(width_px)) + 2)) {
+          const Eigen::Vector2d c(run->first + 0.5 * (run->second - run->first) + (base_px->x() - probe.x()), base_px->y());
+          const auto g = proj.PixelToGround(c, o.max_distance_m + 1.0);
+          if (run->second - run->first + 1 <= 2.0 * width_px + 2 && g) {
+            centre_px = c;
+            centre_m = *g;
+          }
+        }
+        line_at_base = LineAtBase(ctx, centre_m, centre_px, *top_px + (centre_px - *base_px), width_px, o);
+      }
+      if (!line_at_base) {
         reject("no field line at the base (a net frame?)");
         continue;
       }
@@ -451,6 +493,28 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       if (!behind) front.push_back(p);
     }
     out.posts = std::move(front);
+    // The goal mouth: between two posts a goal's width apart there is only net and back frame.
+    if (o.goal_mouth_rule && out.posts.size() > 2) {
+      std::vector<bool> inside(out.posts.size(), false);
+      for (size_t i = 0; i < out.posts.size(); ++i)
+        for (size_t j = i + 1; j < out.posts.size(); ++j) {
+          const Eigen::Vector2d a = out.posts[i].base_m, ab = out.posts[j].base_m - a;
+          if (std::abs(ab.norm() - o.goal_width_m) > 0.25 * o.goal_width_m) continue;
+          for (size_t k = 0; k < out.posts.size(); ++k) {
+            if (k == i || k == j) continue;
+            const Eigen::Vector2d ak = out.posts[k].base_m - a;
+            const double t = ak.dot(ab) / ab.squaredNorm();
+            const double off = std::abs(ak.x() * ab.y() - ak.y() * ab.x()) / ab.norm();
+            if (t > 0.1 && t < 0.9 && off < o.back_frame_max_m + 0.5) inside[k] = true;
+          }
+        }
+      std::vector<GoalPostDetection> kept;
+      for (size_t k = 0; k < out.posts.size(); ++k) {
+        if (inside[k]) out.rejected.push_back({out.posts[k].base_px, out.posts[k].top_px, "inside a goal's mouth (net or back frame)"});
+        else kept.push_back(out.posts[k]);
+      }
+      out.posts = std::move(kept);
+    }
     kept_m.clear();
     for (const GoalPostDetection& p : out.posts) kept_m.push_back(p.base_m);
   }

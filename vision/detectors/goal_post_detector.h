@@ -64,6 +64,10 @@ struct GoalPostOptions {
   // this far apart on the ground, the one farther from the robot is the frame (the robot is on the
   // field, in front of the goal). [0, back_frame_max_m], and back_frame_max_m >= that
   double back_frame_min_m = 0.4, back_frame_max_m = 0.85;
+  // Beyond the paper: with two posts about goal_width_m apart (within 25 %), a third post between
+  // them (and within back_frame_max_m + 0.5 m of the line joining them) is the net or the back
+  // frame.
+  bool goal_mouth_rule = true;
   // Frames without a pose (foreign images): vertical means the image's, the length test is a
   // minimum pixel length, the top must lie above the field boundary, a crossbar must be near the
   // top at every distance, and bases closer than duplicate_distance_px are one post.

@@ -3,33 +3,12 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "tests/support/raycast_scene.h"
 #include "vision/geometry/kinematics.h"
 #include "vision/pipeline/pipeline_config.h"
 
 namespace sv::vision {
 namespace {
-
-struct Box3 {
-  Eigen::Vector3d lo, hi;
-  cv::Vec3b bgr;
-};
-
-// Nearest hit of the ray o + t d with an axis-aligned box (slab test); negative when none.
-double Hit(const Box3& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-  double t0 = 0, t1 = 1e9;
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(d[k]) < 1e-12) {
-      if (o[k] < b.lo[k] || o[k] > b.hi[k]) return -1;
-      continue;
-    }
-    double a = (b.lo[k] - o[k]) / d[k], c = (b.hi[k] - o[k]) / d[k];
-    if (a > c) std::swap(a, c);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, c);
-    if (t0 > t1) return -1;
-  }
-  return t0;
-}
 
 // A hand-made scene seen from the default robot looking down at the field: lit green grass, a
 // robot 2 m ahead (black feet, grey legs above them) and a flat black patch on the grass to its
@@ -37,37 +16,18 @@ double Hit(const Box3& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
 class ObstacleDetectorTest : public ::testing::Test {
  protected:
   explicit ObstacleDetectorTest(uint8_t patch_value = 35) : proj_(Camera(DefaultWideAngleCamera()), Pose()) {
-    const std::vector<Box3> boxes = {
+    const std::vector<test::SceneBox> boxes = {
         {{1.95, 0.20, 0.0}, {2.09, 0.28, 0.05}, {40, 40, 40}},     // left foot (lit black)
         {{1.95, 0.32, 0.0}, {2.09, 0.40, 0.05}, {40, 40, 40}},     // right foot
         {{1.99, 0.21, 0.05}, {2.06, 0.27, 0.50}, {170, 170, 170}},  // left leg
         {{1.99, 0.33, 0.05}, {2.06, 0.39, 0.50}, {170, 170, 170}},  // right leg
         {{2.00, 0.24, 0.50}, {2.08, 0.36, 0.85}, {190, 190, 190}},  // torso
     };
-    bgr_ = cv::Mat(480, 640, CV_8UC3, cv::Scalar(110, 110, 110));
-    const Eigen::Vector3d o = proj_.camera_position_in_ego();
-    for (int v = 0; v < bgr_.rows; ++v)
-      for (int u = 0; u < bgr_.cols; ++u) {
-        const auto d = proj_.PixelToRay({u, v});
-        if (!d) continue;
-        double best = 1e9;
-        cv::Vec3b colour = bgr_.at<cv::Vec3b>(v, u);
-        if (d->z() < 0) {
-          const double t = -o.z() / d->z();
-          const Eigen::Vector3d g = o + t * *d;
-          if (std::abs(g.x()) < 6 && std::abs(g.y()) < 4) {
-            best = t;
-            const bool patch = g.x() > 1.9 && g.x() < 2.05 && g.y() > -0.45 && g.y() < -0.3;
-            colour = patch ? cv::Vec3b(patch_value, patch_value, patch_value) : cv::Vec3b(40, 140, 50);
-          }
-        }
-        for (const Box3& b : boxes)
-          if (const double t = Hit(b, o, *d); t > 0 && t < best) {
-            best = t;
-            colour = b.bgr;
-          }
-        bgr_.at<cv::Vec3b>(v, u) = colour;
-      }
+    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [&](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+      if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
+      const bool patch = g.x() > 1.9 && g.x() < 2.05 && g.y() > -0.45 && g.y() < -0.3;
+      return patch ? cv::Vec3b(patch_value, patch_value, patch_value) : cv::Vec3b(40, 140, 50);
+    }, {110, 110, 110});
   }
 
   static Eigen::Isometry3d Pose() {

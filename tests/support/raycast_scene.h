@@ -1,0 +1,28 @@
+#pragma once
+// Hand-made scenes for detector tests: axis-aligned boxes over a flat ground, ray cast through the
+// real camera model (one ray per pixel), so that what a detector sees follows the projection.
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "vision/geometry/projection.h"
+
+namespace sv::test {
+
+struct SceneBox {
+  Eigen::Vector3d lo, hi;  // ego frame, m
+  cv::Vec3b bgr;
+};
+
+// Nearest hit (ray parameter) of o + t d with the box; negative when none.
+double RayHitsBox(const SceneBox& box, const Eigen::Vector3d& o, const Eigen::Vector3d& d);
+
+// Renders the boxes over the ground z = 0, whose colour at (x, y) `ground` gives (nullopt: no
+// ground there, the background shows). Pixels whose ray hits nothing are `background`.
+cv::Mat RayCastScene(const vision::Projection& proj, cv::Size size, const std::vector<SceneBox>& boxes,
+                     const std::function<std::optional<cv::Vec3b>(const Eigen::Vector2d&)>& ground, cv::Vec3b background);
+
+}  // namespace sv::test

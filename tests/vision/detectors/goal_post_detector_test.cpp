@@ -1,0 +1,105 @@
+#include "vision/detectors/goal_post_detector.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "tests/support/raycast_scene.h"
+#include "vision/detectors/field_boundary_detector.h"
+#include "vision/geometry/kinematics.h"
+#include "vision/pipeline/pipeline_config.h"
+
+namespace sv::vision {
+namespace {
+
+// A hand-made goal seen from 3 m, off its centre line: white posts (0.1 m, 1.2 m high) on a white
+// goal line, a crossbar, the net's back frame 0.6 m behind, green carpet beyond the line as on a
+// real field, a grey hall around. Ray cast through the 150 deg lens.
+class GoalPostDetectorTest : public ::testing::Test {
+ protected:
+  explicit GoalPostDetectorTest(bool middle_bar = false) : proj_(Camera(DefaultWideAngleCamera()), Pose()) {
+    const cv::Vec3b white(235, 235, 235), frame(215, 215, 215);
+    std::vector<test::SceneBox> boxes = {
+        {{3.0, -0.35, 0.0}, {3.1, -0.25, 1.2}, white},  // left post, base centre (3.05, -0.3)
+        {{3.0, 2.25, 0.0}, {3.1, 2.35, 1.2}, white},    // right post, base centre (3.05, 2.3)
+        {{3.0, -0.35, 1.1}, {3.1, 2.35, 1.2}, white},   // crossbar
+    };
+    for (const double y : {-0.3, 2.3}) {
+      boxes.push_back({{3.62, y - 0.02, 0.0}, {3.66, y + 0.02, 1.1}, frame});     // back frame vertical
+      boxes.push_back({{3.1, y - 0.02, 1.08}, {3.66, y + 0.02, 1.12}, frame});    // top side bar
+    }
+    boxes.push_back({{3.62, -0.32, 1.08}, {3.66, 2.32, 1.12}, frame});  // back top bar
+    if (middle_bar) boxes.push_back({{3.0, 0.95, 0.0}, {3.1, 1.05, 1.2}, white});  // a post-like bar in the mouth
+    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+      if (g.x() < -2 || g.x() > 4.0 || std::abs(g.y() - 1.0) > 4.0) return cv::Vec3b(120, 120, 120);  // hall floor
+      const bool line = std::abs(g.x() - 3.0) < 0.025 || std::abs(g.x() - 2.0) < 0.025;         // goal line, goal area
+      return line ? cv::Vec3b(200, 215, 200) : cv::Vec3b(40, 140, 50);
+    }, {150, 150, 150});
+  }
+
+  static Eigen::Isometry3d Pose() {
+    KinematicState s;
+    s.head_pitch_rad = 0.35;
+    s.head_yaw_rad = 0.3;
+    return EgoFromCamera(RobotDescription{}, s);
+  }
+
+  GoalPostResult Detect(const GoalPostOptions& o) {
+    frame_.bgr = bgr_;
+    frame_.has_pose = true;
+    frame_.ego_from_camera = Pose();
+    ctx_ = std::make_unique<FrameContext>(frame_, proj_);
+    FrameContext& c = *ctx_;
+    const PipelineConfig config;
+    cv::cvtColor(bgr_, c.hsv, cv::COLOR_BGR2HSV);
+    cv::split(c.hsv, c.planes);
+    InRange(c.hsv, config.green, c.green_mask);
+    InRange(c.hsv, config.white, c.white_mask);
+    InRange(c.hsv, config.black, c.black_mask);
+    const FieldBoundaryResult fb = DetectFieldBoundary(c, config.field_boundary);
+    c.field_mask = fb.field_mask;
+    c.field_polygon = fb.polygon;
+    return DetectGoalPosts(c, o);
+  }
+
+  Projection proj_;
+  cv::Mat bgr_;
+  Frame frame_;
+  std::unique_ptr<FrameContext> ctx_;
+};
+
+TEST_F(GoalPostDetectorTest, FindsBothPostsAtTheirBasesAndNothingElse) {
+  const GoalPostResult r = Detect(GoalPostOptions{});
+  std::string seen;
+  for (const auto& p : r.posts) seen += " (" + std::to_string(p.base_m.x()) + ", " + std::to_string(p.base_m.y()) + ")";
+  ASSERT_EQ(r.posts.size(), 2u) << seen;
+  for (const Eigen::Vector2d& truth : {Eigen::Vector2d(3.05, -0.3), Eigen::Vector2d(3.05, 2.3)}) {
+    const bool found = std::any_of(r.posts.begin(), r.posts.end(), [&](const GoalPostDetection& p) { return (p.base_m - truth).norm() < 0.3; });
+    EXPECT_TRUE(found) << truth.transpose() << " not among" << seen;
+  }
+  // Eq. (3) with two posts a goal's width apart: close to 1.
+  EXPECT_GT(r.posts[0].probability, 0.9);
+  EXPECT_EQ(r.posts[0].probability, r.posts[1].probability);
+}
+
+class GoalMouthTest : public GoalPostDetectorTest {
+ protected:
+  GoalMouthTest() : GoalPostDetectorTest(true) {}
+};
+
+TEST_F(GoalMouthTest, APostLikeBarBetweenTwoPostsIsNotAPost) {
+  // A white bar on the goal line under the crossbar passes every test a post passes; between two
+  // posts a goal's width apart it can only be part of the goal.
+  GoalPostResult r = Detect(GoalPostOptions{});
+  ASSERT_EQ(r.posts.size(), 2u);
+  for (const auto& p : r.posts) EXPECT_GT(std::abs(p.base_m.y() - 1.0), 0.5) << p.base_m.transpose();
+  const bool mouth = std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
+    return j.reason.find("mouth") != std::string::npos;
+  });
+  EXPECT_TRUE(mouth);
+  GoalPostOptions off;
+  off.goal_mouth_rule = false;
+  EXPECT_EQ(Detect(off).posts.size(), 3u);
+}
+
+}  // namespace
+}  // namespace sv::vision
