@@ -55,11 +55,7 @@ Prepared Prepare(const Frame& f, const Data& d, bool with_field) {
   p.projection = std::make_unique<Projection>(*d.camera, f.ego_from_camera);
   p.ctx = std::make_unique<FrameContext>(f, *p.projection);
   FrameContext& c = *p.ctx;
-  cv::cvtColor(f.bgr, c.hsv, cv::COLOR_BGR2HSV);
-  cv::split(c.hsv, c.planes);
-  InRange(c.hsv, d.config.green, c.green_mask);
-  InRange(c.hsv, d.config.white, c.white_mask);
-  InRange(c.hsv, d.config.black, c.black_mask);
+  PrepareColours(c, d.config);
   c.below_horizon = p.projection->BelowHorizonMask();
   if (with_field) {
     FieldBoundaryResult fb = DetectFieldBoundary(c, d.config.field_boundary);

@@ -38,6 +38,14 @@ void AdaptWhiteToTheField(FrameContext& ctx, const PipelineConfig& config) {
 
 }  // namespace
 
+void PrepareColours(FrameContext& ctx, const PipelineConfig& config) {
+  cv::cvtColor(ctx.frame.bgr, ctx.hsv, cv::COLOR_BGR2HSV);
+  cv::split(ctx.hsv, ctx.planes);
+  InRange(ctx.hsv, config.green, ctx.green_mask);
+  InRange(ctx.hsv, config.white, ctx.white_mask);
+  InRange(ctx.hsv, config.black, ctx.black_mask);
+}
+
 Pipeline::Pipeline(Camera camera, PipelineConfig config) : camera_(std::move(camera)), config_(std::move(config)) {
   std::string why;
   SV_REQUIRE(config_.Check(&why), why);
@@ -56,11 +64,7 @@ Detections Pipeline::Process(const Frame& frame) const {
 
   const Projection projection(camera_, frame.ego_from_camera);
   FrameContext ctx(frame, projection);
-  cv::cvtColor(frame.bgr, ctx.hsv, cv::COLOR_BGR2HSV);
-  cv::split(ctx.hsv, ctx.planes);
-  InRange(ctx.hsv, config_.green, ctx.green_mask);
-  InRange(ctx.hsv, config_.white, ctx.white_mask);
-  InRange(ctx.hsv, config_.black, ctx.black_mask);
+  PrepareColours(ctx, config_);
   out.pose_known = frame.has_pose;
   // Without a pose there is no horizon: everything counts as below it. With one, the field
   // boundary (its only reader) computes it at its working scale.

@@ -7,9 +7,14 @@
 #include "vision/camera/camera.h"
 #include "vision/io/frame.h"
 #include "vision/pipeline/detections.h"
+#include "vision/pipeline/frame_context.h"
 #include "vision/pipeline/pipeline_config.h"
 
 namespace sv::vision {
+
+// The first stage, shared by every detector: the frame to HSV once, its planes, and the user's
+// green, white and black masks (for tests and benchmarks that run one detector on its own).
+void PrepareColours(FrameContext& ctx, const PipelineConfig& config);
 
 class Pipeline {
  public:

@@ -6,7 +6,7 @@
 #include "tests/support/raycast_scene.h"
 #include "vision/detectors/field_boundary_detector.h"
 #include "vision/geometry/kinematics.h"
-#include "vision/pipeline/pipeline_config.h"
+#include "vision/pipeline/pipeline.h"
 
 namespace sv::vision {
 namespace {
@@ -50,11 +50,7 @@ class GoalPostDetectorTest : public ::testing::Test {
     ctx_ = std::make_unique<FrameContext>(frame_, proj_);
     FrameContext& c = *ctx_;
     const PipelineConfig config;
-    cv::cvtColor(bgr_, c.hsv, cv::COLOR_BGR2HSV);
-    cv::split(c.hsv, c.planes);
-    InRange(c.hsv, config.green, c.green_mask);
-    InRange(c.hsv, config.white, c.white_mask);
-    InRange(c.hsv, config.black, c.black_mask);
+    PrepareColours(c, config);
     const FieldBoundaryResult fb = DetectFieldBoundary(c, config.field_boundary);
     c.field_mask = fb.field_mask;
     c.field_polygon = fb.polygon;

@@ -5,7 +5,7 @@
 
 #include "tests/support/raycast_scene.h"
 #include "vision/geometry/kinematics.h"
-#include "vision/pipeline/pipeline_config.h"
+#include "vision/pipeline/pipeline.h"
 
 namespace sv::vision {
 namespace {
@@ -43,11 +43,7 @@ class ObstacleDetectorTest : public ::testing::Test {
     ctx_ = std::make_unique<FrameContext>(frame_, proj_);
     FrameContext& c = *ctx_;
     const PipelineConfig config;
-    cv::cvtColor(bgr_, c.hsv, cv::COLOR_BGR2HSV);
-    cv::split(c.hsv, c.planes);
-    InRange(c.hsv, config.green, c.green_mask);
-    InRange(c.hsv, config.white, c.white_mask);
-    InRange(c.hsv, config.black, c.black_mask);
+    PrepareColours(c, config);
     // The whole ground in view is field.
     c.field_mask = cv::Mat::zeros(bgr_.size(), CV_8U);
     for (int v = 0; v < bgr_.rows; ++v)

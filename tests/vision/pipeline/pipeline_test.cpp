@@ -84,11 +84,7 @@ TEST_F(RenderedRecordingTest, TheGoalPostStageLeavesTheSharedMasksAsTheyWere) {
   while ((*source)->Read(f).status == ReadStatus::kFrame && checked < 8) {
     const Projection proj(camera, f.ego_from_camera);
     FrameContext ctx(f, proj);
-    cv::cvtColor(f.bgr, ctx.hsv, cv::COLOR_BGR2HSV);
-    cv::split(ctx.hsv, ctx.planes);
-    InRange(ctx.hsv, config.green, ctx.green_mask);
-    InRange(ctx.hsv, config.white, ctx.white_mask);
-    InRange(ctx.hsv, config.black, ctx.black_mask);
+    PrepareColours(ctx, config);
     const FieldBoundaryResult fb = DetectFieldBoundary(ctx, config.field_boundary);
     ctx.field_mask = fb.field_mask;
     ctx.field_polygon = fb.polygon;
