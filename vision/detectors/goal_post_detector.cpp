@@ -15,6 +15,7 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (strip_px < 16 || strip_px > 4096) return fail("strip_px: must be in [16, 4096]");
   if (!(value_canny_low > 0 && value_canny_low <= value_canny_high)) return fail("value_canny_low: must be in (0, value_canny_high]");
   if (!(base_line_radius_m > 0)) return fail("base_line_radius_m: must be > 0");
+  if (!(min_field_under_base >= 0 && min_field_under_base <= 1)) return fail("min_field_under_base: must be in [0, 1]");
   if (!(post_diameter_m > 0)) return fail("post_diameter_m: must be > 0");
   if (!(back_frame_min_m >= 0 && back_frame_min_m <= back_frame_max_m)) return fail("back_frame_min_m: must be in [0, back_frame_max_m]");
   if (base_line_contrast < 0 || base_line_contrast > 255) return fail("base_line_contrast: must be in [0, 255]");
@@ -415,6 +416,22 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       if (!line_at_base) {
         reject("no field line at the base (a net frame?)");
         continue;
+      }
+      // A post stands on the field: just under its base there is grass or the painted line, not
+      // the grey leg of a white robot whose body the candidate ran down.
+      if (o.min_field_under_base > 0) {
+        const int half = std::max(1, static_cast<int>(std::lround(0.5 * width_px)));
+        const int u0 = cvRound(base_px->x()), v0 = cvRound(base_px->y());
+        int under = 0, field_under = 0;
+        for (int v = v0 + 2; v <= v0 + 5 && v < ctx.green_mask.rows; ++v)
+          for (int u = std::max(0, u0 - half); u <= std::min(ctx.green_mask.cols - 1, u0 + half); ++u) {
+            ++under;
+            field_under += (ctx.green_mask.at<uint8_t>(v, u) | white_mask.at<uint8_t>(v, u)) != 0;
+          }
+        if (under > 0 && field_under < o.min_field_under_base * under) {
+          reject("not standing on the field (a robot's body?)");
+          continue;
+        }
       }
       // Beyond crossbar_distance_m a crossbar must be near the post's top.
       if (distance > o.crossbar_distance_m) {

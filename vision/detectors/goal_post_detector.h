@@ -68,6 +68,9 @@ struct GoalPostOptions {
   // them (and within back_frame_max_m + 0.5 m of the line joining them) is the net or the back
   // frame.
   bool goal_mouth_rule = true;
+  // Beyond the paper: the share of grass or white 2..5 px under the base, at least (a white robot's
+  // body ends on its grey legs). [0, 1]; 0 = off
+  double min_field_under_base = 0.5;
   // Frames without a pose (foreign images): vertical means the image's, the length test is a
   // minimum pixel length, the top must lie above the field boundary, a crossbar must be near the
   // top at every distance, and bases closer than duplicate_distance_px are one post.
