@@ -30,4 +30,18 @@ double Median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+vision::Json JsonVector3(const Eigen::Vector3d& v) { return vision::Json(vision::Json::Array{v.x(), v.y(), v.z()}); }
+
+void WriteOffsetInto(const std::filesystem::path& path, const vision::RobotConfig& base, const vision::KinematicOffset& offset,
+                     const std::string& command) {
+  vision::RobotConfig config = base;
+  if (std::filesystem::exists(path)) {
+    auto existing = vision::ReadRobotConfig(path);
+    if (!existing) throw UsageError(command + ": --out: " + existing.error());
+    config = existing.value();
+  }
+  config.offset = offset;
+  if (auto s = vision::WriteRobotConfig(path, config); !s) throw UsageError(command + ": --out: " + s.error());
+}
+
 }  // namespace sv::app

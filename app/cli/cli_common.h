@@ -1,9 +1,12 @@
 #pragma once
 // Helpers shared by the CLI's commands: loading the inputs every command takes the same way.
+#include <filesystem>
 #include <string>
 
 #include "app/cli/cli_args.h"
 #include "vision/camera/camera_model.h"
+#include "vision/core/json.h"
+#include "vision/geometry/robot_config.h"
 #include "vision/pipeline/pipeline_config.h"
 
 namespace sv::app {
@@ -14,6 +17,14 @@ vision::CameraModel LoadCameraOrDefault(const CliArgs& args, const std::string& 
 
 // --config FILE if given, else the built-in defaults; a bad file is a UsageError naming file and key.
 vision::PipelineConfig LoadPipelineConfigOrDefault(const CliArgs& args, const std::string& option = "--config");
+
+// Writes `offset` into the robot config at `path`: the file's other keys are kept when it exists,
+// else `base` supplies them. A bad file or a failed write is a UsageError naming `command`.
+void WriteOffsetInto(const std::filesystem::path& path, const vision::RobotConfig& base, const vision::KinematicOffset& offset,
+                     const std::string& command);
+
+// [x, y, z] as a JSON list.
+vision::Json JsonVector3(const Eigen::Vector3d& v);
 
 // Median of a copy of the values (0 for none).
 double Median(std::vector<double> values);

@@ -16,6 +16,8 @@ const std::vector<Command>& Commands() {
        RunCalibrateIntrinsics},
       {"calibrate-kinematics", "torso-camera offsets from clicked correspondences (hill-climbing or Ceres)",
        RunCalibrateKinematics},
+      {"calibrate-lines", "torso-camera offsets from field lines in a recording with known field poses (no clicks)",
+       RunCalibrateLines},
   };
   return kCommands;
 }

@@ -28,5 +28,6 @@ int RunEvaluate(const Argv& args, std::ostream& out, std::ostream& err);
 int RunSynth(const Argv& args, std::ostream& out, std::ostream& err);
 int RunCalibrateIntrinsics(const Argv& args, std::ostream& out, std::ostream& err);
 int RunCalibrateKinematics(const Argv& args, std::ostream& out, std::ostream& err);
+int RunCalibrateLines(const Argv& args, std::ostream& out, std::ostream& err);
 
 }  // namespace sv::app

@@ -13,12 +13,6 @@
 #include "vision/geometry/robot_config.h"
 
 namespace sv::app {
-namespace {
-
-vision::Json Vector3(const Eigen::Vector3d& v) { return vision::Json(vision::Json::Array{v.x(), v.y(), v.z()}); }
-
-}  // namespace
-
 int RunCalibrateKinematics(const Argv& argv, std::ostream& out, std::ostream& err) {
   CliArgs args("calibrate-kinematics",
                {{"--samples", "FILE", "correspondence file (JSON, docs/formats.md) (required)"},
@@ -54,28 +48,18 @@ int RunCalibrateKinematics(const Argv& argv, std::ostream& out, std::ostream& er
   const calibration::KinematicCalibration& r = result.value();
   const bool failed = r.termination == calibration::SolverTermination::kFailed;
 
-  if (out_path && !failed) {
-    vision::RobotConfig config = problem->robot;
-    if (std::filesystem::exists(*out_path)) {
-      auto existing = vision::ReadRobotConfig(*out_path);
-      if (!existing) throw UsageError("calibrate-kinematics: --out: " + existing.error());
-      config = existing.value();
-    }
-    config.offset = r.offset;
-    if (auto s = vision::WriteRobotConfig(*out_path, config); !s)
-      throw UsageError("calibrate-kinematics: --out: " + s.error());
-  }
+  if (out_path && !failed) WriteOffsetInto(*out_path, problem->robot, r.offset, "calibrate-kinematics");
 
   if (args.Flag("--json")) {
     vision::Json j = vision::Json::MakeObject();
     j.Set("method", calibration::ToString(r.method));
     j.Set("rms_before_px", r.rms_before_px);
     j.Set("rms_after_px", r.rms_after_px);
-    j.Set("translation_m", Vector3(r.offset.translation_m));
-    j.Set("rotation_rad", Vector3(r.offset.rotation_rad));
+    j.Set("translation_m", JsonVector3(r.offset.translation_m));
+    j.Set("rotation_rad", JsonVector3(r.offset.rotation_rad));
     if (r.std_dev) {
-      j.Set("translation_std_m", Vector3(r.std_dev->head<3>()));
-      j.Set("rotation_std_rad", Vector3(r.std_dev->tail<3>()));
+      j.Set("translation_std_m", JsonVector3(r.std_dev->head<3>()));
+      j.Set("rotation_std_rad", JsonVector3(r.std_dev->tail<3>()));
     }
     j.Set("seconds", r.seconds);
     j.Set("covariance_seconds", r.covariance_seconds);

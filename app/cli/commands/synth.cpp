@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "vision/geometry/robot_config.h"
 #include "vision/synth/synth_recording.h"
 
 namespace sv::app {
@@ -38,7 +39,8 @@ int RunSynth(const Argv& argv, std::ostream& out, std::ostream&) {
                 {"--seed", "S", "random seed, 0..2^53-1 (default 1); the same seed gives the same recording"},
                 {"--lighting", "L", "normal, poor, natural, dark, or all: four equal consecutive blocks (default)"},
                 {"--blur", "", "add linear motion blur (2.5..7 px, random direction) to every frame"},
-                {"--camera", "FILE", "camera file (OpenCV or ROS YAML); default: the built-in 150 deg lens"}});
+                {"--camera", "FILE", "camera file (OpenCV or ROS YAML); default: the built-in 150 deg lens"},
+                {"--robot", "FILE", "robot config (description and torso-camera offset) of the camera robot; default: built in"}});
   args.Parse(argv);
   if (args.help_requested()) {
     out << args.Usage();
@@ -56,6 +58,11 @@ int RunSynth(const Argv& argv, std::ostream& out, std::ostream&) {
     o.camera = LoadCameraOrDefault(args);
   } catch (const UsageError& e) {
     throw UsageError(std::string("synth: --camera: ") + e.what());
+  }
+  if (const auto robot = args.Value("--robot")) {
+    auto config = vision::ReadRobotConfig(*robot);
+    if (!config) throw UsageError("synth: --robot: " + config.error());
+    o.robot = config.value();
   }
   std::string why;
   if (!o.Check(&why)) throw UsageError("synth: " + why);
