@@ -40,6 +40,8 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
   const cv::Rect roi = ctx.field_polygon.empty() ? image : cv::boundingRect(ctx.field_polygon) & image;
   if (roi.area() == 0) return out;
   out.body_mask = BodyMask(ctx.projection, o.body);
+  // White as the goal posts see it: relative to the field in dim light (a ball there is grey).
+  const cv::Mat& white_mask = ctx.white_relative_mask.empty() ? ctx.white_mask : ctx.white_relative_mask;
   cv::Mat black;
   cv::bitwise_and(ctx.black_mask(roi), ctx.field_mask(roi), black);
   black.setTo(0, out.body_mask(roi));
@@ -112,7 +114,7 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     for (int v = around.y; v < around.y + around.height; ++v) {
       const uint8_t* value = ctx.planes[2].ptr<uint8_t>(v);
       const uint8_t* green = ctx.green_mask.ptr<uint8_t>(v);
-      const uint8_t* white = ctx.white_mask.ptr<uint8_t>(v);
+      const uint8_t* white = white_mask.ptr<uint8_t>(v);
       const bool in_roi_row = v >= roi.y && v < roi.y + roi.height;
       const int* lab_row = in_roi_row ? labels.ptr<int>(v - roi.y) : nullptr;
       for (int u = around.x; u < around.x + around.width; ++u) {
