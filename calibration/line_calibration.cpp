@@ -153,7 +153,22 @@ vision::Result<LineCalibration> CalibrateKinematicsFromLines(const vision::Camer
   out.segments = static_cast<int>(segments.size());
 
   // The field lines in each frame's torso frame (the robot pose is known).
-  const std::vector<vision::FieldSegment> lines = vision::FieldLines(options.field);
+  // The model: each line's centre line, or with model_line_edges its two painted edges (where an
+  // edge detector puts its segments), half a line width to either side.
+  std::vector<vision::FieldSegment> lines;
+  for (const vision::FieldSegment& l : vision::FieldLines(options.field)) {
+    if (!options.model_line_edges) {
+      lines.push_back(l);
+      continue;
+    }
+    const Eigen::Vector2d d = (l.b - l.a).normalized(), n(-d.y(), d.x());
+    for (const double side : {-0.5, 0.5}) {
+      vision::FieldSegment e = l;
+      e.a = l.a + side * options.field.line_width_m * n;
+      e.b = l.b + side * options.field.line_width_m * n;
+      lines.push_back(e);
+    }
+  }
   std::vector<std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>> lines_in_torso(frames.size());
   for (size_t f = 0; f < frames.size(); ++f) {
     const Eigen::Isometry3d torso_from_field =

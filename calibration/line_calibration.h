@@ -57,6 +57,9 @@ struct LineCalibrationOptions {
   double huber_px = 2.0;         // Huber scale of the point-to-line distance, px; (0, 1000]
   int max_iterations = 50;       // Levenberg-Marquardt iterations per round; [1, 10000]
   int min_matched_segments = 6;  // fewer matched segments in the last round is an error; [3, 1e6]
+  // Match segments to the painted lines' two edges (half field.line_width_m either side of the
+  // centre line), as an edge detector finds them, instead of to the centre lines.
+  bool model_line_edges = false;
   bool Check(std::string* why = nullptr) const;
 };
 

@@ -1,8 +1,8 @@
 // soccer-vision-cli calibrate-lines, run as a user runs it: a recording rendered with a robot whose
 // torso-camera offset is off by a few cm and degrees, calibrated from zero offsets without clicks,
-// gives that offset back from the pipeline's own line segments; --out writes it into a robot
-// config. (From detected lines the translation is looser than from clicks: a painted line's two
-// edges lie 2.5 cm either side of the line the field model holds.)
+// gives that offset back from the pipeline's own line segments (matched to the painted lines'
+// edges, where the edge detector puts them) as well as clicks do: 1 cm and 0.3 deg; --out writes
+// it into a robot config.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -37,12 +37,13 @@ TEST(CalibrateLinesCommandTest, FindsTheOffsetARecordingWasRenderedWith) {
     ASSERT_NE(j->Find(key), nullptr) << key;
   EXPECT_EQ(j->Find("frames")->as_number(), 24);
   EXPECT_GT(j->Find("matched")->as_number(), 100);
-  EXPECT_LT(j->Find("rms_after_px")->as_number(), 0.75 * j->Find("rms_before_px")->as_number());
+  EXPECT_GT(j->Find("rms_before_px")->as_number(), 5.0);
+  EXPECT_LT(j->Find("rms_after_px")->as_number(), 2.0);
   const auto& t = j->Find("translation_m")->as_array();
   const auto& r = j->Find("rotation_rad")->as_array();
   for (size_t i = 0; i < 3; ++i) {
-    EXPECT_NEAR(r[i].as_number(), truth.offset.rotation_rad[static_cast<int>(i)], 0.5 * M_PI / 180) << "rotation " << i;
-    EXPECT_NEAR(t[i].as_number(), truth.offset.translation_m[static_cast<int>(i)], 0.03) << "translation " << i;
+    EXPECT_NEAR(r[i].as_number(), truth.offset.rotation_rad[static_cast<int>(i)], 0.3 * M_PI / 180) << "rotation " << i;
+    EXPECT_NEAR(t[i].as_number(), truth.offset.translation_m[static_cast<int>(i)], 0.01) << "translation " << i;
   }
   // --out holds the result, and the description of the config it started from.
   auto written = vision::ReadRobotConfig(dir / "calibrated.yaml");

@@ -93,6 +93,7 @@ int RunCalibrateLines(const Argv& argv, std::ostream& out, std::ostream& err) {
 
   calibration::LineCalibrationOptions options;
   options.initial = start.offset;
+  options.model_line_edges = true;  // the segments are Canny/Hough edges of the painted lines
   auto result = calibration::CalibrateKinematicsFromLines(rec.camera, frames, options);
   if (!result) throw UsageError("calibrate-lines: " + folder.string() + ": " + result.error());
   const calibration::LineCalibration& r = result.value();
