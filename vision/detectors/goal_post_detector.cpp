@@ -176,9 +176,6 @@ bool CrossbarNear(const std::vector<Eigen::Vector2d>& crossbar_ends_px, const Pr
                      [&](const Eigen::Vector2d& e) { return (e - *top_px).norm() < radius; });
 }
 
-// A candidate often lies on one edge of its post: move a check point `shift` px into the post,
-// towards the side with more white (within r px), so the hue check looks at the post and not at
-// what is behind it.
 // The white run across row p.y that holds p, or starts within `reach` px of it: [first, last]
 // columns; nullopt when there is no white there.
 std::optional<std::pair<int, int>> WhiteRunAcross(const cv::Mat& white, const Eigen::Vector2d& p, int reach) {
@@ -197,6 +194,9 @@ std::optional<std::pair<int, int>> WhiteRunAcross(const cv::Mat& white, const Ei
   return std::make_pair(first, last);
 }
 
+// A candidate often lies on one edge of its post: move a check point `shift` px into the post,
+// towards the side with more white (within r px), so the hue check looks at the post and not at
+// what is behind it.
 cv::Point IntoThePost(const cv::Mat& white, cv::Point p, int shift, int r) {
   if (p.y < 0 || p.y >= white.rows) return p;
   const uint8_t* row = white.ptr<uint8_t>(p.y);
