@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -31,6 +32,75 @@ bool ObstacleOptions::Check(std::string* why) const {
   }
   return true;
 }
+
+namespace {
+
+// The pixels of component `label` at least `floor_v` bright in `value` (the component's frame):
+// their box, their count, and the lowest row with two or more of them (its column sum and count).
+struct LitPixels {
+  cv::Rect box;
+  int pixels = 0;
+  int bottom_row = -1;
+  double bottom_sum = 0;
+  int bottom_count = 0;
+};
+std::optional<LitPixels> LitPart(const cv::Mat& labels, int label, const cv::Rect& local, const cv::Mat& value, double floor_v) {
+  LitPixels out;
+  int x0 = local.x + local.width, x1 = -1, y0 = local.y + local.height, y1 = -1;
+  for (int v = local.y + local.height - 1; v >= local.y; --v) {
+    const int* lab = labels.ptr<int>(v);
+    const uint8_t* val = value.ptr<uint8_t>(v);
+    double row_sum = 0;
+    int row_count = 0;
+    for (int u = local.x; u < local.x + local.width; ++u)
+      if (lab[u] == label && val[u] >= floor_v) {
+        row_sum += u;
+        ++row_count;
+        x0 = std::min(x0, u);
+        x1 = std::max(x1, u);
+      }
+    if (row_count == 0) continue;
+    out.pixels += row_count;
+    y0 = v;
+    y1 = std::max(y1, v);
+    if (out.bottom_count == 0 && row_count >= 2) {
+      out.bottom_row = v;
+      out.bottom_sum = row_sum;
+      out.bottom_count = row_count;
+    }
+  }
+  if (out.bottom_count == 0) return std::nullopt;
+  out.box = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+  return out;
+}
+
+// Five points standing_low_m..standing_high_m above `ground`, projected into the image: does at
+// least min_standing_fraction of those in view show a body? Each looks at a row span of
+// +-half_px (between two legs the grass shows through); a body pixel is neither grass nor black
+// (black counts inside the field: a dark leg, not the unlit floor beyond it).
+bool SomethingStandsOn(const FrameContext& ctx, const Eigen::Vector2d& ground, int half_px, const ObstacleOptions& o) {
+  int seen = 0, standing = 0;
+  for (int k = 0; k < 5; ++k) {
+    const double h = o.standing_low_m + (o.standing_high_m - o.standing_low_m) * k / 4.0;
+    const auto up = ctx.projection.EgoToPixel({ground.x(), ground.y(), h});
+    if (!up) continue;
+    const int u = static_cast<int>(std::lround(up->x())), v = static_cast<int>(std::lround(up->y()));
+    if (v < 0 || v >= ctx.green_mask.rows || u < 0 || u >= ctx.green_mask.cols) continue;
+    const uint8_t* green = ctx.green_mask.ptr<uint8_t>(v);
+    const uint8_t* dark = ctx.black_mask.ptr<uint8_t>(v);
+    const uint8_t* field = ctx.field_mask.ptr<uint8_t>(v);
+    int span = 0, body = 0;
+    for (int x = std::max(0, u - half_px); x <= std::min(ctx.green_mask.cols - 1, u + half_px); ++x) {
+      ++span;
+      body += green[x] == 0 && (dark[x] == 0 || field[x] != 0);
+    }
+    ++seen;
+    standing += body >= 0.3 * span;
+  }
+  return seen == 0 || standing >= o.min_standing_fraction * seen;
+}
+
+}  // namespace
 
 ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o) {
   ObstacleResult out;
@@ -152,36 +222,15 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     int foot_count = count;
     cv::Rect foot_box = box;
     if (o.shadow_ratio > 0) {
-      const double floor_v = o.shadow_ratio * around_v / around_n;
-      int lit = 0, x0 = local.x + local.width, x1 = -1, y0 = local.y + local.height, y1 = -1;
-      foot_count = 0;
-      for (int v = local.y + local.height - 1; v >= local.y; --v) {
-        const int* lab_v = labels.ptr<int>(v);
-        const uint8_t* value = ctx.planes[2].ptr<uint8_t>(v + roi.y) + roi.x;
-        double row_sum = 0;
-        int row_count = 0;
-        for (int u = local.x; u < local.x + local.width; ++u)
-          if (lab_v[u] == i && value[u] >= floor_v) {
-            row_sum += u;
-            ++row_count;
-            x0 = std::min(x0, u);
-            x1 = std::max(x1, u);
-          }
-        if (row_count == 0) continue;
-        lit += row_count;
-        y0 = v;
-        y1 = std::max(y1, v);
-        if (foot_count == 0 && row_count >= 2) {
-          foot_row = v;
-          foot_sum = row_sum;
-          foot_count = row_count;
-        }
-      }
-      if (lit < o.min_area_px || foot_count == 0) {
+      const auto lit = LitPart(labels, i, local, ctx.planes[2](roi), o.shadow_ratio * around_v / around_n);
+      if (!lit || lit->pixels < o.min_area_px) {
         reject("a shadow (darker than a lit black foot)");
         continue;
       }
-      foot_box = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) + roi.tl();
+      foot_row = lit->bottom_row;
+      foot_sum = lit->bottom_sum;
+      foot_count = lit->bottom_count;
+      foot_box = lit->box + roi.tl();
     }
     const Eigen::Vector2d px(foot_sum / foot_count + roi.x, foot_row + roi.y);
     const auto g = ctx.projection.PixelToGround(px, o.max_distance_m + 1.0);
@@ -194,33 +243,11 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       reject("outside the distance interval");
       continue;
     }
-    // Something stands on it: above the foot the rays meet a leg (neither grass nor black), not the
-    // grass behind or an unlit floor. Each height checks a row span as wide as the component, since
-    // between two legs the grass shows through.
-    // The legs stand on the middle of the feet (not on their front edge, the lowest point): look
-    // above the ground point of the component's box centre.
-    const auto middle = ctx.projection.PixelToGround({foot_box.x + 0.5 * foot_box.width, foot_box.y + 0.5 * foot_box.height}, o.max_distance_m + 5.0);
-    if (o.min_standing_fraction > 0 && ctx.frame.has_pose && middle) {
-      int seen = 0, standing = 0;
-      const int half = std::max(2, foot_box.width / 2);
-      for (int k = 0; k < 5; ++k) {
-        const double h = o.standing_low_m + (o.standing_high_m - o.standing_low_m) * k / 4.0;
-        const auto up = ctx.projection.EgoToPixel({middle->x(), middle->y(), h});
-        if (!up) continue;
-        const int u = static_cast<int>(std::lround(up->x())), v = static_cast<int>(std::lround(up->y()));
-        if (v < 0 || v >= ctx.green_mask.rows || u < 0 || u >= ctx.green_mask.cols) continue;
-        const uint8_t* green = ctx.green_mask.ptr<uint8_t>(v);
-        const uint8_t* dark = ctx.black_mask.ptr<uint8_t>(v);
-        const uint8_t* field = ctx.field_mask.ptr<uint8_t>(v);
-        int span = 0, body = 0;
-        for (int x = std::max(0, u - half); x <= std::min(ctx.green_mask.cols - 1, u + half); ++x) {
-          ++span;
-          body += green[x] == 0 && (dark[x] == 0 || field[x] != 0);
-        }
-        ++seen;
-        standing += body >= 0.3 * span;
-      }
-      if (seen > 0 && standing < o.min_standing_fraction * seen) {
+    // Something stands on it (a leg above the middle of the feet, not their front edge).
+    if (o.min_standing_fraction > 0 && ctx.frame.has_pose) {
+      const auto middle = ctx.projection.PixelToGround({foot_box.x + 0.5 * foot_box.width, foot_box.y + 0.5 * foot_box.height},
+                                                       o.max_distance_m + 5.0);
+      if (middle && !SomethingStandsOn(ctx, *middle, std::max(2, foot_box.width / 2), o)) {
         reject("nothing stands on it (a ball's patch or a shadow)");
         continue;
       }
