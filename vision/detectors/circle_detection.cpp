@@ -54,12 +54,16 @@ std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, con
     }
     keep = std::move(best);
   }
-  if (static_cast<int>(keep.size()) < o.min_points) return std::nullopt;
   CircleFit fit;
   std::vector<bool> contributed(segments.size(), false);
   for (size_t k : keep) {
     fit.points.push_back(points[k]);
     contributed[static_cast<size_t>(pairs[k].first)] = contributed[static_cast<size_t>(pairs[k].second)] = true;
+  }
+  if (static_cast<int>(keep.size()) < o.min_points) {
+    // Fewer points than Algorithm 1 asks: enough when every pair of at least three segments agrees.
+    const auto n = static_cast<size_t>(std::count(contributed.begin(), contributed.end(), true));
+    if (!(o.all_pairs_agree && n >= 3 && keep.size() == n * (n - 1) / 2)) return std::nullopt;
   }
   fit.spread_m = MaxPointDistance(fit.points);
   if (!(fit.spread_m < o.max_spread_m)) return std::nullopt;

@@ -13,13 +13,17 @@ struct CircleFitOptions {
   double radius_tolerance_m = 0.12;  // "DistanceToLine(C, X) ~ 0.75": |d - radius| below this; > 0
   int min_points = 5;              // |P| >= this; >= 1
   double max_spread_m = 0.75;      // MaxPtDistance(P) < this; > 0
-  // Beyond the paper (both on by default; off gives Algorithm 1 exactly):
+  // Beyond the paper (all on by default; all off gives Algorithm 1 exactly):
   // - a segment of length L on the circle is a chord, DistanceToLine(C, X) = sqrt(r^2 - L^2/4):
   //   the tolerance grows by that chord's sagitta, so merged arcs of a metre still vote;
   bool chord_tolerance = true;
   // - P is the largest cluster of centre estimates (points within max_spread_m / 2 of one of them),
   //   so a few wrong pairs (a crossing line, a robot's edge) do not veto a circle seen by many.
   bool cluster = true;
+  // - fewer than min_points points are enough when they come from every pair of three or more
+  //   segments (a circle a third in view often leaves only three or four arcs, and one short
+  //   noisy one spoils the pairs it is in).
+  bool all_pairs_agree = true;
   bool Check(std::string* why = nullptr) const;
 };
 

@@ -64,6 +64,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("max_spread_m", cc.fit.max_spread_m, 0.001, 10, "MaxPtDistance(P) below this, m (paper: 0.75)");
     v.Bool("chord_tolerance", cc.fit.chord_tolerance, "widen the radius tolerance by each segment's chord sagitta (beyond the paper)");
     v.Bool("cluster", cc.fit.cluster, "P is the largest cluster of centre estimates (beyond the paper)");
+    v.Bool("all_pairs_agree", cc.fit.all_pairs_agree, "fewer points suffice when every pair of 3+ segments agrees (beyond the paper)");
   });
   v.Section("goal_posts", "white-mask Hough segments, merged, then the paper's rejections and the hue check", [&] {
     GoalPostOptions& g = c.goal_posts;

@@ -32,6 +32,7 @@ CircleFitOptions Paper() {
   CircleFitOptions o;
   o.chord_tolerance = false;
   o.cluster = false;
+  o.all_pairs_agree = false;
   return o;
 }
 
@@ -69,7 +70,9 @@ TEST(CircleDetectionTest, AFewWrongPairsDoNotVetoAClusteredCircle) {
   ASSERT_TRUE(ours.has_value());
   EXPECT_LT((ours->center - c).norm(), 0.05);
   // Algorithm 1 as written either rejects it or agrees; it never does better.
-  if (paper) EXPECT_LT((paper->center - c).norm(), 0.05);
+  if (paper) {
+    EXPECT_LT((paper->center - c).norm(), 0.05);
+  }
 }
 
 TEST(CircleDetectionTest, LongMergedChordsVoteWithTheChordTolerance) {
@@ -109,6 +112,23 @@ TEST(CircleDetectionTest, NoisyChordsStillGiveTheCentre) {
   const auto fit = DetectCircle(chords, CircleFitOptions{});
   ASSERT_TRUE(fit.has_value());
   EXPECT_LT((fit->center - Eigen::Vector2d(0.5, 2.0)).norm(), 0.1);
+}
+
+TEST(CircleDetectionTest, ThreeArcsWhoseEveryPairAgreesAreACircle) {
+  // Three chords of a third of the circle give three points: below Algorithm 1's five, but every
+  // pair agrees.
+  const Eigen::Vector2d c(1.5, -2.0);
+  const auto three = Chords(c, 200, 320, 40);
+  ASSERT_EQ(three.size(), 3u);
+  EXPECT_FALSE(DetectCircle(three, Paper()).has_value());
+  const auto ours = DetectCircle(three, CircleFitOptions{});
+  ASSERT_TRUE(ours.has_value());
+  EXPECT_LT((ours->center - c).norm(), 0.05);
+  EXPECT_EQ(ours->points.size(), 3u);
+  // Two chords are never enough, and a third that disagrees (a straight line's piece) spoils it.
+  EXPECT_FALSE(DetectCircle({three[0], three[1]}, CircleFitOptions{}).has_value());
+  auto spoiled = std::vector<Segment2>{three[0], three[1], {{c.x() + 0.2, c.y() + 0.9}, {c.x() + 0.6, c.y() + 0.95}}};
+  EXPECT_FALSE(DetectCircle(spoiled, CircleFitOptions{}).has_value());
 }
 
 }  // namespace

@@ -2,9 +2,9 @@
 // by the evaluator: a regression guard for the figures reported in the issue notes. The floors
 // are the paper's Table II success rates; a recording of 80 frames is small, so the features with
 // few observable instances in it are checked only when there are enough of them. The centre
-// circle is not asserted: on this recording it is found in 6 of 20 frames (6 of the 10 at 3.5 m;
-// none of the 10 where it lies 4.7 m away, a thin ellipse), below the paper's 63 %; the issue
-// note reports it.
+// circle is not asserted: on this recording it is found in 7 of 20 frames (6 of the 10 at 3.5 m;
+// 1 of the 10 where it lies 4.7 m away, a thin ellipse), below the paper's 63 %; the issue note
+// reports it.
 #include "vision/pipeline/pipeline.h"
 
 #include <gtest/gtest.h>
