@@ -56,12 +56,7 @@ Prepared Prepare(const Frame& f, const Data& d, bool with_field) {
   p.ctx = std::make_unique<FrameContext>(f, *p.projection);
   FrameContext& c = *p.ctx;
   PrepareColours(c, d.config);
-  c.below_horizon = p.projection->BelowHorizonMask();
-  if (with_field) {
-    FieldBoundaryResult fb = DetectFieldBoundary(c, d.config.field_boundary);
-    c.field_mask = fb.field_mask;
-    c.field_polygon = fb.polygon;
-  }
+  if (with_field) PrepareField(c, d.config);
   return p;
 }
 

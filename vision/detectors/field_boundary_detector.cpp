@@ -54,14 +54,17 @@ FieldBoundaryResult DetectFieldBoundary(const FrameContext& ctx, const FieldBoun
   const int s = o.scale;
   const cv::Size full = ctx.green_mask.size();
   // The green mask at 1/scale (nearest pixel), and below the horizon there: the context's full
-  // mask when it has one, else computed at this scale (cheaper by scale^2).
+  // mask when it has one, else computed at this scale (cheaper by scale^2); without a pose there
+  // is no horizon and all of the image counts.
   cv::Mat green;
   cv::resize(ctx.green_mask, green, cv::Size((full.width + s - 1) / s, (full.height + s - 1) / s), 0, 0, cv::INTER_NEAREST);
   cv::Mat below;
   if (!ctx.below_horizon.empty()) {
     cv::resize(ctx.below_horizon, below, green.size(), 0, 0, cv::INTER_NEAREST);
-  } else {
+  } else if (ctx.frame.has_pose) {
     below = ctx.projection.BelowHorizonMask(s);
+  } else {
+    below = cv::Mat(green.size(), CV_8U, cv::Scalar(255));
   }
   cv::bitwise_and(green, below, green);
   if (o.open_px > 0)

@@ -31,8 +31,8 @@ struct FieldBoundaryResult {
   std::vector<Eigen::Vector2d> hull_normalized;  // the hull in the undistorted plane (for overlays, tests)
 };
 
-// Reads ctx.green_mask, ctx.below_horizon (computed here at 1/scale when the context has none) and
-// the camera of ctx.projection.
+// Reads ctx.green_mask, ctx.below_horizon (computed here at 1/scale when the context has none;
+// without a pose, the whole image) and the camera of ctx.projection.
 FieldBoundaryResult DetectFieldBoundary(const FrameContext& ctx, const FieldBoundaryOptions& options);
 
 // The distortion-aware hull: undistorts `points_px`, takes their convex hull in the normalized

@@ -46,6 +46,13 @@ void PrepareColours(FrameContext& ctx, const PipelineConfig& config) {
   InRange(ctx.hsv, config.black, ctx.black_mask);
 }
 
+FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config) {
+  FieldBoundaryResult field = DetectFieldBoundary(ctx, config.field_boundary);
+  ctx.field_mask = std::move(field.field_mask);
+  ctx.field_polygon = std::move(field.polygon);
+  return field;
+}
+
 Pipeline::Pipeline(Camera camera, PipelineConfig config) : camera_(std::move(camera)), config_(std::move(config)) {
   std::string why;
   SV_REQUIRE(config_.Check(&why), why);
@@ -66,9 +73,6 @@ Detections Pipeline::Process(const Frame& frame) const {
   FrameContext ctx(frame, projection);
   PrepareColours(ctx, config_);
   out.pose_known = frame.has_pose;
-  // Without a pose there is no horizon: everything counts as below it. With one, the field
-  // boundary (its only reader) computes it at its working scale.
-  if (!frame.has_pose) ctx.below_horizon = cv::Mat(frame.bgr.size(), CV_8U, cv::Scalar(255));
   auto t = Clock::now();
   out.times.hsv_ms = Ms(t0, t);
   auto lap = [&t](double& slot) {
@@ -78,10 +82,7 @@ Detections Pipeline::Process(const Frame& frame) const {
   };
 
   // 1. Field boundary: its mask and polygon become part of the context for the others.
-  FieldBoundaryResult field = DetectFieldBoundary(ctx, config_.field_boundary);
-  out.field_boundary = field.detection;
-  ctx.field_mask = std::move(field.field_mask);
-  ctx.field_polygon = std::move(field.polygon);
+  out.field_boundary = PrepareField(ctx, config_).detection;
   if (config_.relative_white.enabled && !ctx.field_mask.empty()) AdaptWhiteToTheField(ctx, config_);
   lap(out.times.field_boundary_ms);
 

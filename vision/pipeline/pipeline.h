@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "vision/camera/camera.h"
+#include "vision/detectors/field_boundary_detector.h"
 #include "vision/io/frame.h"
 #include "vision/pipeline/detections.h"
 #include "vision/pipeline/frame_context.h"
@@ -15,6 +16,9 @@ namespace sv::vision {
 // The first stage, shared by every detector: the frame to HSV once, its planes, and the user's
 // green, white and black masks (for tests and benchmarks that run one detector on its own).
 void PrepareColours(FrameContext& ctx, const PipelineConfig& config);
+// The second: the field boundary, whose mask and polygon move into the context for the stages
+// after it (the returned result keeps the detection and the hull).
+FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config);
 
 class Pipeline {
  public:

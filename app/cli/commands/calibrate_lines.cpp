@@ -12,7 +12,6 @@
 #include "calibration/line_calibration.h"
 #include "vision/camera/camera.h"
 #include "vision/core/json.h"
-#include "vision/detectors/field_boundary_detector.h"
 #include "vision/detectors/field_line_detector.h"
 #include "vision/geometry/robot_config.h"
 #include "vision/io/recording.h"
@@ -75,9 +74,7 @@ int RunCalibrateLines(const Argv& argv, std::ostream& out, std::ostream& err) {
     const vision::Projection projection(camera, frame.ego_from_camera);
     vision::FrameContext ctx(frame, projection);
     vision::PrepareColours(ctx, config);
-    const vision::FieldBoundaryResult field = vision::DetectFieldBoundary(ctx, config.field_boundary);
-    ctx.field_mask = field.field_mask;
-    ctx.field_polygon = field.polygon;
+    vision::PrepareField(ctx, config);
     const vision::FieldLineResult lines = vision::DetectFieldLines(ctx, config.field_lines);
     calibration::LineFrame lf;
     lf.name = rf.file;

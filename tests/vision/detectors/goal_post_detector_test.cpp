@@ -4,7 +4,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tests/support/raycast_scene.h"
-#include "vision/detectors/field_boundary_detector.h"
 #include "vision/geometry/kinematics.h"
 #include "vision/pipeline/pipeline.h"
 
@@ -51,9 +50,7 @@ class GoalPostDetectorTest : public ::testing::Test {
     FrameContext& c = *ctx_;
     const PipelineConfig config;
     PrepareColours(c, config);
-    const FieldBoundaryResult fb = DetectFieldBoundary(c, config.field_boundary);
-    c.field_mask = fb.field_mask;
-    c.field_polygon = fb.polygon;
+    PrepareField(c, config);
     return DetectGoalPosts(c, o);
   }
 

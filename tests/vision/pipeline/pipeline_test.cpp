@@ -11,7 +11,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tests/support/test_paths.h"
-#include "vision/detectors/field_boundary_detector.h"
 #include "vision/detectors/goal_post_detector.h"
 #include "vision/evaluation/evaluator.h"
 #include "vision/io/recording.h"
@@ -85,9 +84,7 @@ TEST_F(RenderedRecordingTest, TheGoalPostStageLeavesTheSharedMasksAsTheyWere) {
     const Projection proj(camera, f.ego_from_camera);
     FrameContext ctx(f, proj);
     PrepareColours(ctx, config);
-    const FieldBoundaryResult fb = DetectFieldBoundary(ctx, config.field_boundary);
-    ctx.field_mask = fb.field_mask;
-    ctx.field_polygon = fb.polygon;
+    PrepareField(ctx, config);
     const cv::Mat field = ctx.field_mask.clone(), white = ctx.white_mask.clone(), value = ctx.planes[2].clone();
     DetectGoalPosts(ctx, config.goal_posts);
     EXPECT_EQ(cv::countNonZero(field != ctx.field_mask), 0) << "frame " << f.index;
