@@ -43,14 +43,6 @@ std::vector<std::string> RenderBoards(const fs::path& dir, int count) {
   return files;
 }
 
-void ExpectUsageError(const std::vector<std::string>& args, const std::string& names) {
-  const test::CliRun r = test::RunCli(args);
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(names), std::string::npos) << "expected '" << names << "' in: " << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
-}
-
 TEST(CalibrateIntrinsicsCommandTest, WritesTheCameraAndReportsBadImagesByName) {
   test::ScratchDir dir;
   std::vector<std::string> args = {"calibrate-intrinsics",
@@ -126,20 +118,20 @@ TEST(CalibrateIntrinsicsCommandTest, BadOptionsAndHopelessInputsExitWithTwo) {
   const std::string out = (dir / "c.yaml").string();
   test::WriteText(dir / "broken.png", "not an image");
   const std::string img = (dir / "broken.png").string();
-  ExpectUsageError({"calibrate-intrinsics", "--board", "9", "--square", "0.03", "--out", out, img}, "--board");
-  ExpectUsageError({"calibrate-intrinsics", "--board", "1x6", "--square", "0.03", "--out", out, img}, "--board");
-  ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--square", "-1", "--out", out, img}, "--square");
-  ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--out", out, img}, "--square is required");
-  ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--square", "0.03", img}, "--out is required");
-  ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--square", "0.03", "--out", out}, "no images");
-  ExpectUsageError(
+  test::ExpectUsageError({"calibrate-intrinsics", "--board", "9", "--square", "0.03", "--out", out, img}, "--board");
+  test::ExpectUsageError({"calibrate-intrinsics", "--board", "1x6", "--square", "0.03", "--out", out, img}, "--board");
+  test::ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--square", "-1", "--out", out, img}, "--square");
+  test::ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--out", out, img}, "--square is required");
+  test::ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--square", "0.03", img}, "--out is required");
+  test::ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--square", "0.03", "--out", out}, "no images");
+  test::ExpectUsageError(
       {"calibrate-intrinsics", "--board", "9x6", "--square", "0.03", "--model", "pinhole", "--out", out, img},
       "--model");
-  ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--square", "0.03", "--model", "fisheye", "--fix-aspect",
+  test::ExpectUsageError({"calibrate-intrinsics", "--board", "9x6", "--square", "0.03", "--model", "fisheye", "--fix-aspect",
                     "--out", out, img},
                    "fix_aspect_ratio");
   // Only bad images: the error names them; nothing is written.
-  ExpectUsageError(
+  test::ExpectUsageError(
       {"calibrate-intrinsics", "--board", "9x6", "--square", "0.03", "--out", out, img, (dir / "absent.png").string()},
       "broken.png (unreadable)");
   EXPECT_FALSE(fs::exists(out));

@@ -34,14 +34,6 @@ fs::path WriteProblem(const test::ScratchDir& dir, int count = 20) {
   return dir / "samples.json";
 }
 
-void ExpectUsageError(const std::vector<std::string>& args, const std::string& names) {
-  const test::CliRun r = test::RunCli(args);
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(names), std::string::npos) << "expected '" << names << "' in: " << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
-}
-
 TEST(CalibrateKinematicsCommandTest, BothMethodsFindTheOffsetAndJsonHasEveryKey) {
   test::ScratchDir dir;
   const fs::path samples = WriteProblem(dir);
@@ -105,18 +97,18 @@ TEST(CalibrateKinematicsCommandTest, OutWritesTheOffsetsKeepingTheOtherKeys) {
 TEST(CalibrateKinematicsCommandTest, BadInputExitsWithTwoNamingFileAndField) {
   test::ScratchDir dir;
   const fs::path samples = WriteProblem(dir);
-  ExpectUsageError({"calibrate-kinematics"}, "--samples is required");
-  ExpectUsageError({"calibrate-kinematics", "--samples", samples.string(), "--method", "newton"}, "--method");
-  ExpectUsageError({"calibrate-kinematics", "--samples", (dir / "absent.json").string()}, "absent.json: no such file");
+  test::ExpectUsageError({"calibrate-kinematics"}, "--samples is required");
+  test::ExpectUsageError({"calibrate-kinematics", "--samples", samples.string(), "--method", "newton"}, "--method");
+  test::ExpectUsageError({"calibrate-kinematics", "--samples", (dir / "absent.json").string()}, "absent.json: no such file");
 
   test::WriteText(
       dir / "bad.json",
       "{\"camera\": \"camera.yaml\", \"samples\": [{\"T_ego_torso\": [1,0,0,0, 0,1,0,0, 0,0,1,0.45, 0,0,0,1],"
       " \"head_yaw\": 0, \"head_pitch\": 0.5, \"pixel\": [320], \"field\": [1, 0]}]}");
-  ExpectUsageError({"calibrate-kinematics", "--samples", (dir / "bad.json").string()},
+  test::ExpectUsageError({"calibrate-kinematics", "--samples", (dir / "bad.json").string()},
                    "bad.json: samples[0].pixel: expected [u, v]");
   test::WriteText(dir / "nocam.json", "{\"camera\": \"nothere.yaml\", \"samples\": []}");
-  ExpectUsageError({"calibrate-kinematics", "--samples", (dir / "nocam.json").string()}, "nothere.yaml: no such file");
+  test::ExpectUsageError({"calibrate-kinematics", "--samples", (dir / "nocam.json").string()}, "nothere.yaml: no such file");
 
   // Fewer than 4 usable samples: a clear error naming what was skipped.
   auto set = calibration::ReadCorrespondenceFile(samples);
@@ -124,7 +116,7 @@ TEST(CalibrateKinematicsCommandTest, BadInputExitsWithTwoNamingFileAndField) {
   set.value().samples.resize(4);
   set.value().samples[2].pixel = {900.0, 10.0};
   ASSERT_TRUE(calibration::WriteCorrespondenceFile(dir / "few.json", set.value()).ok());
-  ExpectUsageError({"calibrate-kinematics", "--samples", (dir / "few.json").string()},
+  test::ExpectUsageError({"calibrate-kinematics", "--samples", (dir / "few.json").string()},
                    "needs at least 4 usable samples, got 3 of 4 (skipped: sample 2: pixel (900.0, 10.0) outside");
 
   // A skipped sample among enough good ones is reported, not fatal.

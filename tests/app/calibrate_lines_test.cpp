@@ -5,8 +5,6 @@
 // it into a robot config.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
 #include "vision/core/json.h"
@@ -58,10 +56,7 @@ TEST(CalibrateLinesCommandTest, BadInputIsOneLineAndExitTwo) {
        {std::vector<std::string>{"calibrate-lines", (dir / "missing").string()},
         std::vector<std::string>{"calibrate-lines"},
         std::vector<std::string>{"calibrate-lines", dir.path().string(), "--initial", (dir / "nope.yaml").string()}}) {
-    const test::CliRun r = test::RunCli(args);
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find("calibrate-lines"), std::string::npos) << r.err;
+    test::ExpectUsageError(args, "calibrate-lines");
   }
 }
 

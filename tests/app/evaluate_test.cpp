@@ -23,14 +23,6 @@ class EvaluateCliTest : public ::testing::Test {
     d[0].balls.push_back({{600, 40}, 10, {0, 0}, 0.5});
     test::WriteDetectionsFile(det_, d);
   }
-  void ExpectUsageError(const std::vector<std::string>& args, const std::string& message) {
-    const test::CliRun run = test::RunCli(args);
-    EXPECT_EQ(run.exit_code, 2) << run.err;
-    EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
-    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-    EXPECT_TRUE(run.out.empty()) << run.out;
-  }
-
   test::ScratchDir dir_;
   std::filesystem::path rec_ = dir_ / "rec";
   std::filesystem::path det_ = dir_ / "det.jsonl";
@@ -96,26 +88,26 @@ TEST_F(EvaluateCliTest, EmptyDetectionFileScoresZero) {
 
 TEST_F(EvaluateCliTest, BadInputExitsWithTwoAndNamesTheInput) {
   WriteHalfDetections();
-  ExpectUsageError({"evaluate", (dir_ / "absent").string(), "--detections", det_.string()},
+  test::ExpectUsageError({"evaluate", (dir_ / "absent").string(), "--detections", det_.string()},
                    "absent: no such recording folder");
   std::filesystem::create_directories(dir_ / "plain");
-  ExpectUsageError({"evaluate", (dir_ / "plain").string(), "--detections", det_.string()}, "plain: not a recording");
-  ExpectUsageError({"evaluate", rec_.string(), "--detections", (dir_ / "none.jsonl").string()},
+  test::ExpectUsageError({"evaluate", (dir_ / "plain").string(), "--detections", det_.string()}, "plain: not a recording");
+  test::ExpectUsageError({"evaluate", rec_.string(), "--detections", (dir_ / "none.jsonl").string()},
                    "none.jsonl: no such file");
-  ExpectUsageError({"evaluate", rec_.string()}, "--detections is required");
-  ExpectUsageError({"evaluate", "--detections", det_.string()}, "missing the recording folder");
+  test::ExpectUsageError({"evaluate", rec_.string()}, "--detections is required");
+  test::ExpectUsageError({"evaluate", "--detections", det_.string()}, "missing the recording folder");
 
   test::WriteText(dir_ / "broken.jsonl",
                   "{\"frame\": 0, \"field_boundary\": {\"found\": false, \"polygon_px\": []},\n");
-  ExpectUsageError({"evaluate", rec_.string(), "--detections", (dir_ / "broken.jsonl").string()}, "broken.jsonl:1: ");
+  test::ExpectUsageError({"evaluate", rec_.string(), "--detections", (dir_ / "broken.jsonl").string()}, "broken.jsonl:1: ");
 
   auto other = test::EmptyDetections(12);
   test::WriteDetectionsFile(dir_ / "other.jsonl", {other});
-  ExpectUsageError({"evaluate", rec_.string(), "--detections", (dir_ / "other.jsonl").string()},
+  test::ExpectUsageError({"evaluate", rec_.string(), "--detections", (dir_ / "other.jsonl").string()},
                    "other.jsonl:1: frame 12 is not a frame of the recording");
 
   std::filesystem::remove(rec_ / "ground_truth.jsonl");
-  ExpectUsageError({"evaluate", rec_.string(), "--detections", det_.string()}, "no ground truth");
+  test::ExpectUsageError({"evaluate", rec_.string(), "--detections", det_.string()}, "no ground truth");
 }
 
 }  // namespace

@@ -21,26 +21,19 @@ int Lines(const fs::path& p) {
   return n;
 }
 
-void ExpectUsageError(const std::vector<std::string>& args, const std::string& names) {
-  const test::CliRun r = test::RunCli(args);
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(names), std::string::npos) << "expected '" << names << "' in: " << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-}
-
 TEST(SynthCommandTest, BadArgumentsExitWithTwoAndNameTheOption) {
   test::ScratchDir dir;
   const std::string out = (dir / "rec").string();
-  ExpectUsageError({"synth"}, "--out");
-  ExpectUsageError({"synth", "--out", out, "--frames", "0"}, "--frames");
-  ExpectUsageError({"synth", "--out", out, "--frames", "many"}, "--frames");
-  ExpectUsageError({"synth", "--out", out, "--seed", "-1"}, "--seed");
-  ExpectUsageError({"synth", "--out", out, "--seed", "9007199254740992"}, "--seed");
-  ExpectUsageError({"synth", "--out", out, "--lighting", "bright"}, "--lighting");
-  ExpectUsageError({"synth", "--out", out, "--blur=yes"}, "--blur");
-  ExpectUsageError({"synth", "--out", out, "--camera", (dir / "absent.yaml").string()}, "--camera");
-  ExpectUsageError({"synth", "--out", out, "--frobnicate"}, "--frobnicate");
-  ExpectUsageError({"synth", "--out", out, "extra"}, "extra");
+  test::ExpectUsageError({"synth"}, "--out");
+  test::ExpectUsageError({"synth", "--out", out, "--frames", "0"}, "--frames");
+  test::ExpectUsageError({"synth", "--out", out, "--frames", "many"}, "--frames");
+  test::ExpectUsageError({"synth", "--out", out, "--seed", "-1"}, "--seed");
+  test::ExpectUsageError({"synth", "--out", out, "--seed", "9007199254740992"}, "--seed");
+  test::ExpectUsageError({"synth", "--out", out, "--lighting", "bright"}, "--lighting");
+  test::ExpectUsageError({"synth", "--out", out, "--blur=yes"}, "--blur");
+  test::ExpectUsageError({"synth", "--out", out, "--camera", (dir / "absent.yaml").string()}, "--camera");
+  test::ExpectUsageError({"synth", "--out", out, "--frobnicate"}, "--frobnicate");
+  test::ExpectUsageError({"synth", "--out", out, "extra"}, "extra");
   EXPECT_FALSE(fs::exists(dir / "rec" / "recording.json"));
   EXPECT_EQ(test::RunCli({"synth", "--help"}).exit_code, 0);
 }

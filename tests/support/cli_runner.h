@@ -13,4 +13,8 @@ struct CliRun {
 
 CliRun RunCli(const std::vector<std::string>& args);
 
+// Runs the CLI and expects a usage error: exit code 2, nothing on stdout, and one line on stderr
+// that contains `names` (the option, file or field at fault).
+void ExpectUsageError(const std::vector<std::string>& args, const std::string& names);
+
 }  // namespace sv::test

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vision/pipeline/pipeline.h"
+
 namespace sv::test {
 
 double RayHitsBox(const SceneBox& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
@@ -47,6 +49,14 @@ cv::Mat RayCastScene(const vision::Projection& proj, cv::Size size, const std::v
       bgr.at<cv::Vec3b>(v, u) = colour;
     }
   return bgr;
+}
+
+SceneFrame::SceneFrame(const cv::Mat& bgr, const vision::Projection& proj, const vision::PipelineConfig& config) {
+  frame_.bgr = bgr;
+  frame_.has_pose = true;
+  frame_.ego_from_camera = proj.ego_from_camera();
+  ctx_ = std::make_unique<vision::FrameContext>(frame_, proj);
+  vision::PrepareColours(*ctx_, config);
 }
 
 }  // namespace sv::test

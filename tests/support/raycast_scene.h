@@ -2,6 +2,7 @@
 // Hand-made scenes for detector tests: axis-aligned boxes over a flat ground, ray cast through the
 // real camera model (one ray per pixel), so that what a detector sees follows the projection.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -9,6 +10,8 @@
 #include <opencv2/core.hpp>
 
 #include "vision/geometry/projection.h"
+#include "vision/pipeline/frame_context.h"
+#include "vision/pipeline/pipeline_config.h"
 
 namespace sv::test {
 
@@ -24,5 +27,19 @@ double RayHitsBox(const SceneBox& box, const Eigen::Vector3d& o, const Eigen::Ve
 // ground there, the background shows). Pixels whose ray hits nothing are `background`.
 cv::Mat RayCastScene(const vision::Projection& proj, cv::Size size, const std::vector<SceneBox>& boxes,
                      const std::function<std::optional<cv::Vec3b>(const Eigen::Vector2d&)>& ground, cv::Vec3b background);
+
+// A rendered scene as one posed frame with the pipeline's colour masks, ready for a detector (the
+// context refers to the frame and projection held here).
+class SceneFrame {
+ public:
+  SceneFrame(const cv::Mat& bgr, const vision::Projection& proj, const vision::PipelineConfig& config = {});
+  SceneFrame(const SceneFrame&) = delete;
+  SceneFrame& operator=(const SceneFrame&) = delete;
+  vision::FrameContext& ctx() { return *ctx_; }
+
+ private:
+  vision::Frame frame_;
+  std::unique_ptr<vision::FrameContext> ctx_;
+};
 
 }  // namespace sv::test

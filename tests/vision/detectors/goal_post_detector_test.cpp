@@ -43,21 +43,14 @@ class GoalPostDetectorTest : public ::testing::Test {
   }
 
   GoalPostResult Detect(const GoalPostOptions& o) {
-    frame_.bgr = bgr_;
-    frame_.has_pose = true;
-    frame_.ego_from_camera = Pose();
-    ctx_ = std::make_unique<FrameContext>(frame_, proj_);
-    FrameContext& c = *ctx_;
-    const PipelineConfig config;
-    PrepareColours(c, config);
-    PrepareField(c, config);
-    return DetectGoalPosts(c, o);
+    scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
+    PrepareField(scene_->ctx(), PipelineConfig{});
+    return DetectGoalPosts(scene_->ctx(), o);
   }
 
   Projection proj_;
   cv::Mat bgr_;
-  Frame frame_;
-  std::unique_ptr<FrameContext> ctx_;
+  std::unique_ptr<test::SceneFrame> scene_;
 };
 
 TEST_F(GoalPostDetectorTest, FindsBothPostsAtTheirBasesAndNothingElse) {

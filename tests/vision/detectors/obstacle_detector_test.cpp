@@ -37,13 +37,8 @@ class ObstacleDetectorTest : public ::testing::Test {
   }
 
   ObstacleResult Detect(const ObstacleOptions& o) {
-    frame_.bgr = bgr_;
-    frame_.has_pose = true;
-    frame_.ego_from_camera = Pose();
-    ctx_ = std::make_unique<FrameContext>(frame_, proj_);
-    FrameContext& c = *ctx_;
-    const PipelineConfig config;
-    PrepareColours(c, config);
+    scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
+    FrameContext& c = scene_->ctx();
     // The whole ground in view is field.
     c.field_mask = cv::Mat::zeros(bgr_.size(), CV_8U);
     for (int v = 0; v < bgr_.rows; ++v)
@@ -54,8 +49,7 @@ class ObstacleDetectorTest : public ::testing::Test {
 
   Projection proj_;
   cv::Mat bgr_;
-  Frame frame_;
-  std::unique_ptr<FrameContext> ctx_;
+  std::unique_ptr<test::SceneFrame> scene_;
 };
 
 TEST_F(ObstacleDetectorTest, FindsTheRobotAtItsFeetAndRejectsTheFlatPatch) {
