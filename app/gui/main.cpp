@@ -34,24 +34,22 @@ int main(int argc, char** argv) {
   parser.addOptions({camera_opt, config_opt, shot_opt});
   parser.process(app);
 
+  // A bad input file: one line on stderr, a message box unless headless, exit code 2.
+  auto refuse = [&](const QString& title, const std::string& message) {
+    std::cerr << "soccer-vision: " << message << "\n";
+    if (!parser.isSet(shot_opt)) QMessageBox::critical(nullptr, title, QString::fromStdString(message));
+    return 2;
+  };
   sv::vision::CameraModel model = sv::vision::DefaultWideAngleCamera();
   if (parser.isSet(camera_opt)) {
     auto file = sv::vision::ReadCameraFile(parser.value(camera_opt).toStdString());
-    if (!file) {
-      std::cerr << "soccer-vision: " << file.error() << "\n";
-      if (!parser.isSet(shot_opt)) QMessageBox::critical(nullptr, QObject::tr("Bad camera file"), QString::fromStdString(file.error()));
-      return 2;
-    }
+    if (!file) return refuse(QObject::tr("Bad camera file"), file.error());
     model = file->camera;
   }
   sv::vision::PipelineConfig config;
   if (parser.isSet(config_opt)) {
     auto c = sv::vision::ReadPipelineConfig(parser.value(config_opt).toStdString());
-    if (!c) {
-      std::cerr << "soccer-vision: " << c.error() << "\n";
-      if (!parser.isSet(shot_opt)) QMessageBox::critical(nullptr, QObject::tr("Bad pipeline config"), QString::fromStdString(c.error()));
-      return 2;
-    }
+    if (!c) return refuse(QObject::tr("Bad pipeline config"), c.error());
     config = c.value();
   }
   sv::app::MainWindow window{sv::vision::Camera(model), config};
