@@ -16,6 +16,12 @@ const CliArgs::Option* CliArgs::Find(const std::string& name) const {
   return nullptr;
 }
 
+bool CliArgs::ParseOrHelp(const std::vector<std::string>& argv, std::ostream& out) {
+  Parse(argv);
+  if (help_) out << Usage();
+  return !help_;
+}
+
 void CliArgs::Parse(const std::vector<std::string>& argv) {
   for (size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];

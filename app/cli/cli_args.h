@@ -3,6 +3,7 @@
 // parsed; anything undeclared, a missing value or a malformed number is a UsageError (exit 2).
 #include <map>
 #include <optional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,10 +25,10 @@ class CliArgs {
   };
 
   CliArgs(std::string command, std::vector<Option> options, std::string positional_help = "");
-  // Parses; throws UsageError. "--help" sets help_requested().
-  void Parse(const std::vector<std::string>& argv);
+  // Parses (throws UsageError); with --help writes the usage to `out` instead. True when the
+  // command should go on.
+  bool ParseOrHelp(const std::vector<std::string>& argv, std::ostream& out);
 
-  bool help_requested() const { return help_; }
   std::string Usage() const;
 
   bool Flag(const std::string& name) const;
@@ -39,6 +40,7 @@ class CliArgs {
   const std::vector<std::string>& positionals() const { return positionals_; }
 
  private:
+  void Parse(const std::vector<std::string>& argv);
   const Option* Find(const std::string& name) const;
 
   std::string command_;

@@ -62,8 +62,7 @@ int RunBench(const Argv& argv, std::ostream& out, std::ostream&) {
                {{"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
                 {"--json", "", "print one JSON object"}},
                "DIR");
-  args.Parse(argv);
-  if (args.help_requested()) { out << args.Usage(); return 0; }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (args.positionals().size() != 1) throw UsageError("bench: expected one recording folder (see --help)");
   const vision::PipelineConfig config = LoadPipelineConfigOrDefault(args);
   auto source = vision::RecordingSource::Open(args.positionals()[0]);

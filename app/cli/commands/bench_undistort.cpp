@@ -73,8 +73,7 @@ int RunBenchUndistort(const Argv& argv, std::ostream& out, std::ostream&) {
                {{"--camera", "FILE", "camera file (OpenCV or ROS YAML); default: the built-in 150 deg lens"},
                 {"--repeats", "N", "timing runs per method, the median is reported (default 5)"},
                 {"--json", "", "print one JSON object"}});
-  args.Parse(argv);
-  if (args.help_requested()) { out << args.Usage(); return 0; }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (!args.positionals().empty()) throw UsageError("bench-undistort: unexpected argument " + args.positionals()[0]);
   const int repeats = args.Integer("--repeats", 5, 1, 1000);
   const vision::CameraModel model = LoadCameraOrDefault(args);

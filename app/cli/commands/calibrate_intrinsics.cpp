@@ -69,11 +69,7 @@ int RunCalibrateIntrinsics(const Argv& argv, std::ostream& out, std::ostream&) {
                 {"--ros", "FILE", "also export ROS camera_info YAML"},
                 {"--json", "", "print one JSON object"}},
                "IMAGE...");
-  args.Parse(argv);
-  if (args.help_requested()) {
-    out << args.Usage();
-    return 0;
-  }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   calibration::IntrinsicOptions options;
   options.board.inner_corners = ParseBoard(args.Required("--board"));
   args.Required("--square");

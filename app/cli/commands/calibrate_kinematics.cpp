@@ -20,11 +20,7 @@ int RunCalibrateKinematics(const Argv& argv, std::ostream& out, std::ostream& er
                 {"--huber", "PX", "Huber loss scale, px, (0, 1000] (default 3); 0: plain least squares"},
                 {"--out", "FILE", "write the offsets into this robot config (other keys kept; created if absent)"},
                 {"--json", "", "print one JSON object"}});
-  args.Parse(argv);
-  if (args.help_requested()) {
-    out << args.Usage();
-    return 0;
-  }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (!args.positionals().empty())
     throw UsageError("calibrate-kinematics: unexpected argument " + args.positionals()[0]);
   const std::filesystem::path samples_path = args.Required("--samples");

@@ -27,11 +27,7 @@ int RunCalibrateLines(const Argv& argv, std::ostream& out, std::ostream& err) {
                 {"--out", "FILE", "write the offsets into this robot config (other keys kept; created if absent)"},
                 {"--json", "", "print one JSON object"}},
                "DIR");
-  args.Parse(argv);
-  if (args.help_requested()) {
-    out << args.Usage();
-    return 0;
-  }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (args.positionals().size() != 1) throw UsageError("calibrate-lines: expected one recording folder");
   const std::filesystem::path folder = args.positionals()[0];
   auto recording = vision::ReadRecording(folder);

@@ -9,8 +9,7 @@ namespace sv::app {
 
 int RunConfigDefaults(const Argv& argv, std::ostream& out, std::ostream&) {
   CliArgs args("config-defaults", {{"--check", "FILE", "validate a config file instead, and print it with defaults filled in"}});
-  args.Parse(argv);
-  if (args.help_requested()) { out << args.Usage(); return 0; }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (!args.positionals().empty()) throw UsageError("config-defaults: unexpected argument " + args.positionals()[0]);
   const vision::PipelineConfig config = LoadPipelineConfigOrDefault(args, "--check");
   out << vision::FormatPipelineConfig(config);

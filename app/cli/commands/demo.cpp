@@ -21,8 +21,7 @@ int RunDemo(const Argv& argv, std::ostream& out, std::ostream& err) {
                 {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
                 {"--keep", "DIR", "write the recording and detections to DIR (must not hold a recording) and keep them"},
                 {"--json", "", "print the evaluation as JSON"}});
-  args.Parse(argv);
-  if (args.help_requested()) { out << args.Usage(); return 0; }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (!args.positionals().empty()) throw UsageError("demo: unexpected argument " + args.positionals()[0]);
   const int frames = args.Integer("--frames", 40, 4, 100000);
   const int seed = args.Integer("--seed", 1, 0, 2147483647);

@@ -14,8 +14,7 @@ int RunDetect(const Argv& argv, std::ostream& out, std::ostream& err) {
                 {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
                 {"--quiet", "", "no summary line"}},
                "DIR");
-  args.Parse(argv);
-  if (args.help_requested()) { out << args.Usage(); return 0; }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (args.positionals().size() != 1) throw UsageError("detect: expected one recording folder (see --help)");
   const std::string out_path = args.Required("--out");
   const vision::PipelineConfig config = LoadPipelineConfigOrDefault(args);

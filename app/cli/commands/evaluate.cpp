@@ -16,11 +16,7 @@ int RunEvaluate(const Argv& argv, std::ostream& out, std::ostream&) {
                {{"--detections", "FILE", "detections, one JSON object per frame (written by `detect`); required"},
                 {"--json", "", "print one JSON object"}},
                "DIR");
-  args.Parse(argv);
-  if (args.help_requested()) {
-    out << args.Usage();
-    return 0;
-  }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (args.positionals().empty()) throw UsageError("evaluate: missing the recording folder DIR");
   if (args.positionals().size() > 1) throw UsageError("evaluate: unexpected argument " + args.positionals()[1]);
   const std::string detections = args.Required("--detections");

@@ -57,8 +57,7 @@ int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
                 {"--first", "N", "first frame index (default 0)"},
                 {"--count", "N", "number of frames (default: all)"}},
                "DIR");
-  args.Parse(argv);
-  if (args.help_requested()) { out << args.Usage(); return 0; }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (args.positionals().size() != 1) throw UsageError("overlay: expected one recording or image folder (see --help)");
   const std::filesystem::path in = args.positionals()[0], out_dir = args.Required("--out");
   const int first = args.Integer("--first", 0, 0, 100000000);

@@ -41,11 +41,7 @@ int RunSynth(const Argv& argv, std::ostream& out, std::ostream&) {
                 {"--blur", "", "add linear motion blur (2.5..7 px, random direction) to every frame"},
                 {"--camera", "FILE", "camera file (OpenCV or ROS YAML); default: the built-in 150 deg lens"},
                 {"--robot", "FILE", "robot config (description and torso-camera offset) of the camera robot; default: built in"}});
-  args.Parse(argv);
-  if (args.help_requested()) {
-    out << args.Usage();
-    return 0;
-  }
+  if (!args.ParseOrHelp(argv, out)) return 0;
   if (!args.positionals().empty()) throw UsageError("synth: unexpected argument " + args.positionals()[0]);
   vision::SynthOptions o;
   o.out = args.Required("--out");
