@@ -24,6 +24,8 @@ bool ObstacleOptions::Check(std::string* why) const {
   if (!(min_green_below >= 0 && min_green_below <= 1)) return fail("min_green_below: must be in [0, 1]");
   if (!(standing_low_m > 0 && standing_low_m <= standing_high_m)) return fail("standing_low_m: must be in (0, standing_high_m]");
   if (!(shadow_ratio >= 0 && shadow_ratio < 1)) return fail("shadow_ratio: must be in [0, 1)");
+  if (!(solid_ratio >= 0 && solid_ratio <= shadow_ratio)) return fail("solid_ratio: must be in [0, shadow_ratio]");
+  if (!(ball_diameter_m >= 0 && ball_diameter_m < standing_low_m)) return fail("ball_diameter_m: must be in [0, standing_low_m)");
   if (!(min_standing_fraction >= 0 && min_standing_fraction <= 1)) return fail("min_standing_fraction: must be in [0, 1]");
   std::string w;
   if (!body.Check(&w)) {
@@ -35,8 +37,9 @@ bool ObstacleOptions::Check(std::string* why) const {
 
 namespace {
 
-// The pixels of component `label` at least `floor_v` bright in `value` (the component's frame):
-// their box, their count, and the lowest row with two or more of them (its column sum and count).
+// The pixels of component `label` at least `floor_v` bright in `value` (the component's frame),
+// opened with a 3x3 square when `open`: their box, their count, and the lowest row with two or
+// more of them (its column sum and count). Box and row are in the frame of `labels`.
 struct LitPixels {
   cv::Rect box;
   int pixels = 0;
@@ -44,16 +47,24 @@ struct LitPixels {
   double bottom_sum = 0;
   int bottom_count = 0;
 };
-std::optional<LitPixels> LitPart(const cv::Mat& labels, int label, const cv::Rect& local, const cv::Mat& value, double floor_v) {
+std::optional<LitPixels> LitPart(const cv::Mat& labels, int label, const cv::Rect& local, const cv::Mat& value, double floor_v,
+                                 bool open) {
+  cv::Mat lit(local.size(), CV_8U);
+  for (int v = 0; v < local.height; ++v) {
+    const int* lab = labels.ptr<int>(v + local.y) + local.x;
+    const uint8_t* val = value.ptr<uint8_t>(v + local.y) + local.x;
+    uint8_t* out = lit.ptr<uint8_t>(v);
+    for (int u = 0; u < local.width; ++u) out[u] = (lab[u] == label && val[u] >= floor_v) ? 255 : 0;
+  }
+  if (open) cv::morphologyEx(lit, lit, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}), {-1, -1}, 1, cv::BORDER_REPLICATE);
   LitPixels out;
-  int x0 = local.x + local.width, x1 = -1, y0 = local.y + local.height, y1 = -1;
-  for (int v = local.y + local.height - 1; v >= local.y; --v) {
-    const int* lab = labels.ptr<int>(v);
-    const uint8_t* val = value.ptr<uint8_t>(v);
+  int x0 = local.width, x1 = -1, y0 = local.height, y1 = -1;
+  for (int v = local.height - 1; v >= 0; --v) {
+    const uint8_t* row = lit.ptr<uint8_t>(v);
     double row_sum = 0;
     int row_count = 0;
-    for (int u = local.x; u < local.x + local.width; ++u)
-      if (lab[u] == label && val[u] >= floor_v) {
+    for (int u = 0; u < local.width; ++u)
+      if (row[u]) {
         row_sum += u;
         ++row_count;
         x0 = std::min(x0, u);
@@ -64,13 +75,13 @@ std::optional<LitPixels> LitPart(const cv::Mat& labels, int label, const cv::Rec
     y0 = v;
     y1 = std::max(y1, v);
     if (out.bottom_count == 0 && row_count >= 2) {
-      out.bottom_row = v;
-      out.bottom_sum = row_sum;
+      out.bottom_row = v + local.y;
+      out.bottom_sum = row_sum + static_cast<double>(row_count) * local.x;
       out.bottom_count = row_count;
     }
   }
   if (out.bottom_count == 0) return std::nullopt;
-  out.box = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+  out.box = cv::Rect(x0 + local.x, y0 + local.y, x1 - x0 + 1, y1 - y0 + 1);
   return out;
 }
 
@@ -98,6 +109,31 @@ bool SomethingStandsOn(const FrameContext& ctx, const Eigen::Vector2d& ground, i
     standing += body >= 0.3 * span;
   }
   return seen == 0 || standing >= o.min_standing_fraction * seen;
+}
+
+// The share of white pixels in the row span +-half_px around the image of the point `height_m`
+// straight above `ground`; nullopt when that point is not in the image.
+std::optional<double> WhiteShareAbove(const FrameContext& ctx, const cv::Mat& white_mask, const Eigen::Vector2d& ground,
+                                      double height_m, int half_px) {
+  const auto up = ctx.projection.EgoToPixel({ground.x(), ground.y(), height_m});
+  if (!up) return std::nullopt;
+  const int u = static_cast<int>(std::lround(up->x())), v = static_cast<int>(std::lround(up->y()));
+  if (v < 0 || v >= white_mask.rows || u < 0 || u >= white_mask.cols) return std::nullopt;
+  const uint8_t* white = white_mask.ptr<uint8_t>(v);
+  int span = 0, count = 0;
+  for (int x = std::max(0, u - half_px); x <= std::min(white_mask.cols - 1, u + half_px); ++x) {
+    ++span;
+    count += white[x] != 0;
+  }
+  return static_cast<double>(count) / span;
+}
+
+// A ball on it: white at half the ball's height above `ground` and no longer white at one and a
+// half times it (a white leg goes on up; a ball's shadow or patch is capped by the ball).
+bool BallOn(const FrameContext& ctx, const cv::Mat& white_mask, const Eigen::Vector2d& ground, int half_px, double diameter_m) {
+  const auto low = WhiteShareAbove(ctx, white_mask, ground, 0.5 * diameter_m, half_px);
+  const auto high = WhiteShareAbove(ctx, white_mask, ground, 1.5 * diameter_m, half_px);
+  return low && high && *low >= 0.5 && *high < 0.2;
 }
 
 }  // namespace
@@ -222,10 +258,15 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     int foot_count = count;
     cv::Rect foot_box = box;
     if (o.shadow_ratio > 0) {
-      const auto lit = LitPart(labels, i, local, ctx.planes[2](roi), o.shadow_ratio * around_v / around_n);
+      auto lit = LitPart(labels, i, local, ctx.planes[2](roi), o.shadow_ratio * around_v / around_n, false);
       if (!lit || lit->pixels < o.min_area_px) {
         reject("a shadow (darker than a lit black foot)");
         continue;
+      }
+      // The lowest point from the solid part, not from a shadow's rim (ObstacleOptions::solid_ratio).
+      if (o.solid_ratio > 0) {
+        auto solid = LitPart(labels, i, local, ctx.planes[2](roi), o.solid_ratio * around_v / around_n, true);
+        if (solid && solid->pixels >= o.min_area_px) lit = solid;
       }
       foot_row = lit->bottom_row;
       foot_sum = lit->bottom_sum;
@@ -243,12 +284,17 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       reject("outside the distance interval");
       continue;
     }
-    // Something stands on it (a leg above the middle of the feet, not their front edge).
-    if (o.min_standing_fraction > 0 && ctx.frame.has_pose) {
+    // Something stands on it (a leg above the middle of the feet, not their front edge), and it is
+    // not a ball.
+    if (ctx.frame.has_pose && (o.min_standing_fraction > 0 || o.ball_diameter_m > 0)) {
       const auto middle = ctx.projection.PixelToGround({foot_box.x + 0.5 * foot_box.width, foot_box.y + 0.5 * foot_box.height},
                                                        o.max_distance_m + 5.0);
-      if (middle && !SomethingStandsOn(ctx, *middle, std::max(2, foot_box.width / 2), o)) {
+      if (middle && o.min_standing_fraction > 0 && !SomethingStandsOn(ctx, *middle, std::max(2, foot_box.width / 2), o)) {
         reject("nothing stands on it (a ball's patch or a shadow)");
+        continue;
+      }
+      if (middle && o.ball_diameter_m > 0 && BallOn(ctx, white_mask, *middle, std::max(1, foot_box.width / 4), o.ball_diameter_m)) {
+        reject("a ball stands on it (its shadow or patches)");
         continue;
       }
     }

@@ -27,16 +27,25 @@ struct ObstacleOptions {
   double max_white_surround = 0.5;   // a component ringed mostly by white is a pattern on a ball or a body; (0, 1]
   double max_width_m = 0.6;          // wider on the ground than a robot's feet: not a robot; > 0
   double min_green_below = 0.3;      // share of green 2..6 px under the lowest row (feet stand on grass); [0, 1]
+  // Beyond the paper: pixels darker than this fraction of the lit grass around are shadow or
+  // unlit floor, not a lit black foot; they are left out of the foot. [0, 1); 0 = off
+  double shadow_ratio = 0.2;
+  // Beyond the paper: under one hard light a robot's shadow joins its feet, and the blurred rim
+  // where the shadow meets the lit grass is as bright as a lit foot. The foot's lowest point is
+  // taken from its solid part instead: pixels above this fraction of the lit grass, opened with a
+  // 3x3 square (a rim is a pixel or two thick), when that keeps min_area_px. [0, shadow_ratio]; 0 = off
+  double solid_ratio = 0.1;
   // Beyond the paper: a robot stands on its feet. Five points straight above the foot's ground
   // point, at standing_low_m..standing_high_m, are projected into the image; when fewer than
   // min_standing_fraction of those inside it show a body (a row span as wide as the component,
   // 30 % neither green nor black), nothing stands there (a ball's patch, a shadow). 0 = off.
-  // Beyond the paper: pixels darker than this fraction of the lit grass around are shadow or
-  // unlit floor, not a lit black foot; they are left out of the foot. [0, 1); 0 = off
-  double shadow_ratio = 0.2;
   double standing_low_m = 0.25;      // above a size-4 ball (0.2 m); (0, standing_high_m]
   double standing_high_m = 0.45;     // below a robot's hip
   double min_standing_fraction = 0.4;  // [0, 1]
+  // Beyond the paper: a ball's shadow and its dark patches are black too. A component with white
+  // across the middle of its columns at half the ball's height above it, and no white at one and
+  // a half times that height, is capped by a ball, not a white leg. 0 = off.
+  double ball_diameter_m = 0.2;      // [0, standing_low_m)
   BodyMaskOptions body;
   bool Check(std::string* why = nullptr) const;
 };

@@ -123,9 +123,11 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("max_width_m", ob.max_width_m, 0.01, 10, "components wider on the ground than this are not robots, m");
     v.Real("min_green_below", ob.min_green_below, 0, 1, "share of green 2..6 px under a component's lowest row (feet stand on grass)");
     v.Real("shadow_ratio", ob.shadow_ratio, 0, 0.99, "pixels darker than this fraction of the lit grass around are shadow, not foot (0: off)");
+    v.Real("solid_ratio", ob.solid_ratio, 0, 0.99, "a foot's lowest point comes from its pixels above this fraction of the lit grass, opened 3x3 (0: off)");
     v.Real("standing_low_m", ob.standing_low_m, 0.01, 2, "lowest of the points checked above a foot for a standing body, m");
     v.Real("standing_high_m", ob.standing_high_m, 0.01, 2, "highest of the points checked above a foot, m");
     v.Real("min_standing_fraction", ob.min_standing_fraction, 0, 1, "share of those points off the green, at least (0: off)");
+    v.Real("ball_diameter_m", ob.ball_diameter_m, 0, 0.5, "white at half this height above it and none at 1.5 times: a ball's shadow (0: off)");
     v.Vec3("body_min_m", ob.body.min_m, "own body box, ego frame: lower corner [x, y, z], m");
     v.Vec3("body_max_m", ob.body.max_m, "own body box, ego frame: upper corner [x, y, z], m");
     v.Int("body_dilate_px", ob.body.dilate_px, 0, 50, "grow the own-body mask by this much, px");

@@ -1,5 +1,7 @@
 #include "vision/detectors/obstacle_detector.h"
 
+#include <functional>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -102,6 +104,94 @@ TEST_F(ShadowPatchTest, APitchDarkPatchIsAShadowNotAFoot) {
   // With the shadow rule off too, the patch counts.
   o.shadow_ratio = 0;
   EXPECT_EQ(Detect(o).obstacles.size(), 2u);
+}
+
+// The robot of ObstacleDetectorTest (black feet, grey legs) and, on its left, a white ball at the
+// field's edge with the wall right behind it; the ball's lit black shadow lies on the grass in
+// front of it. Above the ball the standing check sees the wall, not grass: only the ball rule
+// tells its shadow from a foot. A second variant joins a pitch-dark shadow to the robot's feet,
+// reaching towards the camera, and blurs the image (a real lens's edge spread): the shadow's rim is
+// then as bright as a lit foot.
+class BallAndShadowTest : public ::testing::Test {
+ protected:
+  BallAndShadowTest() : proj_(Camera(DefaultWideAngleCamera()), Pose()) {}
+
+  static Eigen::Isometry3d Pose() {
+    KinematicState s;
+    s.head_pitch_rad = 0.6;
+    return EgoFromCamera(RobotDescription{}, s);
+  }
+
+  // The robot's feet at x 1.95..2.09; with `shadow`, a pitch-dark shadow from x 1.6 up to them.
+  void Render(bool ball, bool shadow) {
+    std::vector<test::SceneBox> boxes = {
+        {{1.95, 0.20, 0.0}, {2.09, 0.28, 0.05}, {40, 40, 40}},
+        {{1.95, 0.32, 0.0}, {2.09, 0.40, 0.05}, {40, 40, 40}},
+        {{1.99, 0.21, 0.05}, {2.06, 0.27, 0.50}, {170, 170, 170}},
+        {{1.99, 0.33, 0.05}, {2.06, 0.39, 0.50}, {170, 170, 170}},
+        {{2.00, 0.24, 0.50}, {2.08, 0.36, 0.85}, {190, 190, 190}},
+    };
+    if (ball) boxes.push_back({{2.0, -0.7, 0.0}, {2.2, -0.5, 0.2}, {225, 225, 225}});
+    ground_ = [ball, shadow](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+      if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
+      if (ball && g.y() < -0.4 && g.x() > 2.25) return std::nullopt;  // the field ends behind the ball
+      if (ball && g.x() > 1.85 && g.x() < 2.1 && g.y() > -0.72 && g.y() < -0.48) return cv::Vec3b(35, 35, 35);
+      if (shadow && g.x() > 1.6 && g.x() < 2.0 && g.y() > 0.18 && g.y() < 0.42) return cv::Vec3b(5, 5, 5);
+      return cv::Vec3b(40, 140, 50);
+    };
+    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, ground_, {110, 110, 110});
+    if (shadow) cv::GaussianBlur(bgr_, bgr_, {5, 5}, 1.0);
+  }
+
+  ObstacleResult Detect(const ObstacleOptions& o) {
+    scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
+    FrameContext& c = scene_->ctx();
+    c.field_mask = cv::Mat::zeros(bgr_.size(), CV_8U);
+    for (int v = 0; v < bgr_.rows; ++v)
+      for (int u = 0; u < bgr_.cols; ++u)
+        if (const auto g = proj_.PixelToGround({u, v}); g && ground_(*g)) c.field_mask.at<uint8_t>(v, u) = 255;
+    return DetectObstacles(c, o);
+  }
+
+  static bool HasRejection(const ObstacleResult& r, const std::string& reason) {
+    return std::any_of(r.rejected.begin(), r.rejected.end(),
+                       [&](const ObstacleResult::Rejection& j) { return j.reason.find(reason) == 0; });
+  }
+
+  Projection proj_;
+  cv::Mat bgr_;
+  std::function<std::optional<cv::Vec3b>(const Eigen::Vector2d&)> ground_;
+  std::unique_ptr<test::SceneFrame> scene_;
+};
+
+TEST_F(BallAndShadowTest, ABallsShadowAtTheFieldEdgeIsNotARobot) {
+  Render(/*ball=*/true, /*shadow=*/false);
+  const ObstacleResult r = Detect(ObstacleOptions{});
+  ASSERT_EQ(r.obstacles.size(), 1u);  // the robot, whose grey legs go on up past the ball's height
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  EXPECT_TRUE(HasRejection(r, "a ball stands on it"));
+  // Without the ball rule the shadow passes every other check (the wall behind the ball looks
+  // like a body standing there).
+  ObstacleOptions off;
+  off.ball_diameter_m = 0;
+  const ObstacleResult r_off = Detect(off);
+  ASSERT_EQ(r_off.obstacles.size(), 2u);
+  EXPECT_TRUE(std::any_of(r_off.obstacles.begin(), r_off.obstacles.end(),
+                          [](const ObstacleDetection& d) { return std::abs(d.ego_m.y() + 0.6) < 0.15; }));
+}
+
+TEST_F(BallAndShadowTest, AShadowJoinedToTheFeetDoesNotMoveTheirGroundPoint) {
+  Render(/*ball=*/false, /*shadow=*/true);
+  const ObstacleResult r = Detect(ObstacleOptions{});
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_NEAR(r.obstacles[0].ego_m.x(), 1.95, 0.1);  // the feet's front edge, not the shadow's tip
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  // Without the solid part the blurred rim at the shadow's tip becomes the "foot".
+  ObstacleOptions off;
+  off.solid_ratio = 0;
+  const ObstacleResult r_off = Detect(off);
+  ASSERT_EQ(r_off.obstacles.size(), 1u);
+  EXPECT_LT(r_off.obstacles[0].ego_m.x(), 1.8);
 }
 
 }  // namespace
