@@ -50,6 +50,7 @@ FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config
   FieldBoundaryResult field = DetectFieldBoundary(ctx, config.field_boundary);
   ctx.field_mask = std::move(field.field_mask);
   ctx.field_polygon = std::move(field.polygon);
+  if (config.relative_white.enabled && !ctx.field_mask.empty()) AdaptWhiteToTheField(ctx, config);
   return field;
 }
 
@@ -83,7 +84,6 @@ Detections Pipeline::Process(const Frame& frame) const {
 
   // 1. Field boundary: its mask and polygon become part of the context for the others.
   out.field_boundary = PrepareField(ctx, config_).detection;
-  if (config_.relative_white.enabled && !ctx.field_mask.empty()) AdaptWhiteToTheField(ctx, config_);
   lap(out.times.field_boundary_ms);
 
   // 2. Ball: candidates and the HOG/AdaBoost cascade come with the ball issue; nothing yet.

@@ -17,7 +17,8 @@ namespace sv::vision {
 // green, white and black masks (for tests and benchmarks that run one detector on its own).
 void PrepareColours(FrameContext& ctx, const PipelineConfig& config);
 // The second: the field boundary, whose mask and polygon move into the context for the stages
-// after it (the returned result keeps the detection and the hull).
+// after it (the returned result keeps the detection and the hull), and the white mask relative to
+// that field's brightness (RelativeWhiteOptions).
 FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config);
 
 class Pipeline {
