@@ -125,9 +125,13 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
   const cv::Mat v = value(roi);
   cv::Mat edges = cv::Mat::zeros(ctx.field_mask.size(), CV_8U);
   cv::Canny(v, edges(roi), o.canny_low, o.canny_high, 3, true);
+  // Eroded into a mask of its own: the context's field mask is shared with the stages after this.
   cv::Mat inside = ctx.field_mask(roi);
-  if (o.field_erode_px > 0)
-    cv::erode(ctx.field_mask(roi), inside, cv::getStructuringElement(cv::MORPH_RECT, {2 * o.field_erode_px + 1, 2 * o.field_erode_px + 1}));
+  if (o.field_erode_px > 0) {
+    cv::Mat eroded;
+    cv::erode(inside, eroded, cv::getStructuringElement(cv::MORPH_RECT, {2 * o.field_erode_px + 1, 2 * o.field_erode_px + 1}));
+    inside = eroded;
+  }
   cv::Mat field_edges;
   cv::bitwise_and(edges(roi), inside, field_edges);
   std::vector<cv::Vec4i> segments;

@@ -7,11 +7,15 @@
 // reports it.
 #include "vision/pipeline/pipeline.h"
 
+#include <functional>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
 #include "tests/support/test_paths.h"
+#include "vision/detectors/field_line_detector.h"
 #include "vision/detectors/goal_post_detector.h"
+#include "vision/detectors/obstacle_detector.h"
 #include "vision/evaluation/evaluator.h"
 #include "vision/io/recording.h"
 #include "vision/pipeline/frame_context.h"
@@ -71,13 +75,19 @@ TEST_F(RenderedRecordingTest, MeetsThePaperSuccessRatesWithOneParameterSet) {
   }
 }
 
-TEST_F(RenderedRecordingTest, TheGoalPostStageLeavesTheSharedMasksAsTheyWere) {
-  // Stages share the frame context: one that wrote into the field mask (e.g. dilating it in
-  // place) would change what the obstacle stage after it sees.
+TEST_F(RenderedRecordingTest, NoStageWritesIntoTheSharedContext) {
+  // Stages share the frame context, and a cv::Mat handed on as const still shares its pixels: a
+  // stage that wrote into the field mask (the goal-post stage once dilated it in place, the line
+  // stage once eroded it in place) changes what every stage after it sees.
   auto source = RecordingSource::Open(Recording());
   ASSERT_TRUE(source.ok()) << source.error();
   const Camera camera((*source)->recording().camera);
   const PipelineConfig config;
+  const std::vector<std::pair<std::string, std::function<void(const FrameContext&)>>> stages = {
+      {"field lines", [&](const FrameContext& c) { DetectFieldLines(c, config.field_lines); }},
+      {"goal posts", [&](const FrameContext& c) { DetectGoalPosts(c, config.goal_posts); }},
+      {"obstacles", [&](const FrameContext& c) { DetectObstacles(c, config.obstacles); }},
+  };
   Frame f;
   int checked = 0;
   while ((*source)->Read(f).status == ReadStatus::kFrame && checked < 8) {
@@ -85,11 +95,20 @@ TEST_F(RenderedRecordingTest, TheGoalPostStageLeavesTheSharedMasksAsTheyWere) {
     FrameContext ctx(f, proj);
     PrepareColours(ctx, config);
     PrepareField(ctx, config);
-    const cv::Mat field = ctx.field_mask.clone(), white = ctx.white_mask.clone(), value = ctx.planes[2].clone();
-    DetectGoalPosts(ctx, config.goal_posts);
-    EXPECT_EQ(cv::countNonZero(field != ctx.field_mask), 0) << "frame " << f.index;
-    EXPECT_EQ(cv::countNonZero(white != ctx.white_mask), 0) << "frame " << f.index;
-    EXPECT_EQ(cv::countNonZero(value != ctx.planes[2]), 0) << "frame " << f.index;
+    const std::vector<std::pair<const char*, const cv::Mat*>> shared = {
+        {"field mask", &ctx.field_mask}, {"green mask", &ctx.green_mask}, {"white mask", &ctx.white_mask},
+        {"relative white mask", &ctx.white_relative_mask}, {"black mask", &ctx.black_mask}, {"H", &ctx.planes[0]},
+        {"S", &ctx.planes[1]}, {"V", &ctx.planes[2]}};
+    std::vector<cv::Mat> before;
+    for (const auto& [name, m] : shared) before.push_back(m->clone());
+    for (const auto& [stage, run] : stages) {
+      run(ctx);
+      for (size_t k = 0; k < shared.size(); ++k) {
+        const cv::Mat& now = *shared[k].second;
+        const bool same = before[k].size() == now.size() && (now.empty() || cv::countNonZero(before[k] != now) == 0);
+        EXPECT_TRUE(same) << stage << " changed the " << shared[k].first << " of frame " << f.index;
+      }
+    }
     ++checked;
   }
   EXPECT_EQ(checked, 8);
