@@ -37,8 +37,9 @@ bool ObstacleOptions::Check(std::string* why) const {
 
 namespace {
 
-// The pixels of component `label` at least `floor_v` bright in `value` (the component's frame),
-// opened with a 3x3 square when `open`: their box, their count, and the lowest row with two or
+// The pixels of component `label` at least `floor_v` bright in `value` (the component's frame);
+// when `solid`, less those within 2 px of the component's pixels below half of floor_v (a
+// shadow's rim) and opened with a 3x3 square: their box, their count, and the lowest row with two or
 // more of them (its column sum and count). Box and row are in the frame of `labels`.
 struct LitPixels {
   cv::Rect box;
@@ -48,7 +49,7 @@ struct LitPixels {
   int bottom_count = 0;
 };
 std::optional<LitPixels> LitPart(const cv::Mat& labels, int label, const cv::Rect& local, const cv::Mat& value, double floor_v,
-                                 bool open) {
+                                 bool solid) {
   cv::Mat lit(local.size(), CV_8U);
   for (int v = 0; v < local.height; ++v) {
     const int* lab = labels.ptr<int>(v + local.y) + local.x;
@@ -56,7 +57,18 @@ std::optional<LitPixels> LitPart(const cv::Mat& labels, int label, const cv::Rec
     uint8_t* out = lit.ptr<uint8_t>(v);
     for (int u = 0; u < local.width; ++u) out[u] = (lab[u] == label && val[u] >= floor_v) ? 255 : 0;
   }
-  if (open) cv::morphologyEx(lit, lit, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}), {-1, -1}, 1, cv::BORDER_REPLICATE);
+  if (solid) {
+    cv::Mat deep(local.size(), CV_8U);
+    for (int v = 0; v < local.height; ++v) {
+      const int* lab = labels.ptr<int>(v + local.y) + local.x;
+      const uint8_t* val = value.ptr<uint8_t>(v + local.y) + local.x;
+      uint8_t* out = deep.ptr<uint8_t>(v);
+      for (int u = 0; u < local.width; ++u) out[u] = (lab[u] == label && val[u] < 0.5 * floor_v) ? 255 : 0;
+    }
+    cv::dilate(deep, deep, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+    lit.setTo(0, deep);
+    cv::morphologyEx(lit, lit, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}), {-1, -1}, 1, cv::BORDER_REPLICATE);
+  }
   LitPixels out;
   int x0 = local.width, x1 = -1, y0 = local.height, y1 = -1;
   for (int v = local.height - 1; v >= 0; --v) {
@@ -266,7 +278,12 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       // The lowest point from the solid part, not from a shadow's rim (ObstacleOptions::solid_ratio).
       if (o.solid_ratio > 0) {
         auto solid = LitPart(labels, i, local, ctx.planes[2](roi), o.solid_ratio * around_v / around_n, true);
-        if (solid && solid->pixels >= o.min_area_px) lit = solid;
+        if (solid && solid->pixels >= o.min_area_px) {
+          lit = solid;
+        } else if (area >= 4 * o.min_area_px) {
+          reject("a shadow (only its rim is as bright as a lit foot)");
+          continue;
+        }
       }
       foot_row = lit->bottom_row;
       foot_sum = lit->bottom_sum;

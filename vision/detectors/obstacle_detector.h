@@ -32,9 +32,11 @@ struct ObstacleOptions {
   double shadow_ratio = 0.2;
   // Beyond the paper: under one hard light a robot's shadow joins its feet, and the blurred rim
   // where the shadow meets the lit grass is as bright as a lit foot. The foot's lowest point is
-  // taken from its solid part instead: pixels above this fraction of the lit grass, opened with a
-  // 3x3 square (a rim is a pixel or two thick), when that keeps min_area_px. [0, shadow_ratio]; 0 = off
-  double solid_ratio = 0.1;
+  // taken from its solid part instead: pixels above this fraction of the lit grass, less those
+  // within 2 px of the component's deep shadow (below half that) and opened with a 3x3 square.
+  // A component of 4 x min_area_px or more with less than min_area_px of solid part is a shadow
+  // (only its rim was bright); a smaller one (a far foot) keeps its lit part. [0, shadow_ratio]; 0 = off
+  double solid_ratio = 0.08;
   // Beyond the paper: a robot stands on its feet. Five points straight above the foot's ground
   // point, at standing_low_m..standing_high_m, are projected into the image; when fewer than
   // min_standing_fraction of those inside it show a body (a row span as wide as the component,

@@ -123,7 +123,7 @@ class BallAndShadowTest : public ::testing::Test {
   }
 
   // The robot's feet at x 1.95..2.09; with `shadow`, a pitch-dark shadow from x 1.6 up to them.
-  void Render(bool ball, bool shadow) {
+  void Render(bool ball, bool shadow, bool dark_patch = false) {
     std::vector<test::SceneBox> boxes = {
         {{1.95, 0.20, 0.0}, {2.09, 0.28, 0.05}, {40, 40, 40}},
         {{1.95, 0.32, 0.0}, {2.09, 0.40, 0.05}, {40, 40, 40}},
@@ -132,15 +132,16 @@ class BallAndShadowTest : public ::testing::Test {
         {{2.00, 0.24, 0.50}, {2.08, 0.36, 0.85}, {190, 190, 190}},
     };
     if (ball) boxes.push_back({{2.0, -0.7, 0.0}, {2.2, -0.5, 0.2}, {225, 225, 225}});
-    ground_ = [ball, shadow](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+    ground_ = [ball, shadow, dark_patch](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
       if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
       if (ball && g.y() < -0.4 && g.x() > 2.25) return std::nullopt;  // the field ends behind the ball
       if (ball && g.x() > 1.85 && g.x() < 2.1 && g.y() > -0.72 && g.y() < -0.48) return cv::Vec3b(35, 35, 35);
       if (shadow && g.x() > 1.6 && g.x() < 2.0 && g.y() > 0.18 && g.y() < 0.42) return cv::Vec3b(5, 5, 5);
+      if (dark_patch && g.x() > 1.7 && g.x() < 2.1 && g.y() > -0.75 && g.y() < -0.35) return cv::Vec3b(5, 5, 5);
       return cv::Vec3b(40, 140, 50);
     };
     bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, ground_, {110, 110, 110});
-    if (shadow) cv::GaussianBlur(bgr_, bgr_, {5, 5}, 1.0);
+    if (shadow || dark_patch) cv::GaussianBlur(bgr_, bgr_, {5, 5}, 1.0);
   }
 
   ObstacleResult Detect(const ObstacleOptions& o) {
@@ -192,6 +193,20 @@ TEST_F(BallAndShadowTest, AShadowJoinedToTheFeetDoesNotMoveTheirGroundPoint) {
   const ObstacleResult r_off = Detect(off);
   ASSERT_EQ(r_off.obstacles.size(), 1u);
   EXPECT_LT(r_off.obstacles[0].ego_m.x(), 1.8);
+}
+
+TEST_F(BallAndShadowTest, AShadowWhoseOnlyBrightPixelsAreItsRimIsNotAFoot) {
+  // A pitch-dark patch with nothing on it, blurred: its rim is as bright as lit black, so it is
+  // not "made only of shadow pixels", but nothing of it survives the 3x3 opening.
+  Render(/*ball=*/false, /*shadow=*/false, /*dark_patch=*/true);
+  ObstacleOptions o;
+  o.min_standing_fraction = 0;  // the rule under test alone
+  const ObstacleResult r = Detect(o);
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  EXPECT_TRUE(HasRejection(r, "a shadow (only its rim"));
+  o.solid_ratio = 0;
+  EXPECT_EQ(Detect(o).obstacles.size(), 2u);
 }
 
 }  // namespace
