@@ -12,6 +12,7 @@ namespace sv::vision {
 bool GoalPostOptions::Check(std::string* why) const {
   auto fail = [&](const char* m) { if (why) *why = m; return false; };
   if (scale < 1 || scale > 4) return fail("scale: must be in [1, 4]");
+  if (on_robot_margin_px < -1) return fail("on_robot_margin_px: must be >= -1");
   if (strip_px < 16 || strip_px > 4096) return fail("strip_px: must be in [16, 4096]");
   if (!(value_canny_low > 0 && value_canny_low <= value_canny_high)) return fail("value_canny_low: must be in (0, value_canny_high]");
   if (!(base_line_radius_m > 0)) return fail("base_line_radius_m: must be > 0");
@@ -539,6 +540,28 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
   const double probability = posed || kept_m.size() != 2 ? GoalPostProbability(kept_m, o.goal_width_m) : 0.75;
   for (auto& p : out.posts) p.probability = probability;
   return out;
+}
+
+int DropPostsOnRobots(std::vector<GoalPostDetection>& posts, const std::vector<ObstacleDetection>& robots,
+                      const GoalPostOptions& o) {
+  if (o.on_robot_margin_px < 0) return 0;
+  const double m = o.on_robot_margin_px;
+  auto on_a_robot = [&](const GoalPostDetection& p) {
+    return std::any_of(robots.begin(), robots.end(), [&](const ObstacleDetection& r) {
+      const Eigen::Vector4d& b = r.box_px;  // x, y, width, height
+      return p.base_px.x() >= b[0] - m && p.base_px.x() <= b[0] + b[2] + m && b[1] + b[3] > p.base_px.y() &&
+             r.ego_m.norm() < p.base_m.norm();
+    });
+  };
+  const size_t before = posts.size();
+  posts.erase(std::remove_if(posts.begin(), posts.end(), on_a_robot), posts.end());
+  if (posts.size() != before) {
+    std::vector<Eigen::Vector2d> bases_m;
+    for (const GoalPostDetection& p : posts) bases_m.push_back(p.base_m);
+    const double probability = GoalPostProbability(bases_m, o.goal_width_m);
+    for (GoalPostDetection& p : posts) p.probability = probability;
+  }
+  return static_cast<int>(before - posts.size());
 }
 
 }  // namespace sv::vision

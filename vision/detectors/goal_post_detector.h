@@ -71,6 +71,11 @@ struct GoalPostOptions {
   // Beyond the paper: the share of grass or white 2..5 px under the base, at least (a white robot's
   // body ends on its grey legs). [0, 1]; 0 = off
   double min_field_under_base = 0.5;
+  // Beyond the paper, checked once the obstacles are known (DropPostsOnRobots): a post whose base
+  // lies above a robot's feet nearer than it, within this many px of their box sideways, is that
+  // robot's white body (or a post hidden down to the robot's top, whose base is then wrong too).
+  // >= 0; -1 = off
+  int on_robot_margin_px = 10;
   // Frames without a pose (foreign images): vertical means the image's, the length test is a
   // minimum pixel length, the top must lie above the field boundary, a crossbar must be near the
   // top at every distance, and bases closer than duplicate_distance_px are one post.
@@ -93,5 +98,10 @@ struct GoalPostResult {
 
 // Reads ctx.white_relative_mask (ctx.white_mask when it is empty), ctx.planes, ctx.field_mask, ctx.projection.
 GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& options);
+
+// After the obstacle stage (posed frames only): drops the posts that stand on a robot (see
+// GoalPostOptions::on_robot_margin_px) and recomputes eq. (3) for the rest. Returns how many went.
+int DropPostsOnRobots(std::vector<GoalPostDetection>& posts, const std::vector<ObstacleDetection>& robots,
+                      const GoalPostOptions& options);
 
 }  // namespace sv::vision

@@ -126,7 +126,11 @@ Detections Pipeline::Process(const Frame& frame) const {
   lap(out.times.goal_posts_ms);
 
   // 6. Obstacles (their distance interval needs the ground: not without a pose).
-  if (frame.has_pose) out.obstacles = DetectObstacles(ctx, config_.obstacles).obstacles;
+  if (frame.has_pose) {
+    out.obstacles = DetectObstacles(ctx, config_.obstacles).obstacles;
+    // A "post" standing on a robot is its white body: known only now that the robots are.
+    DropPostsOnRobots(out.goal_posts, out.obstacles, config_.goal_posts);
+  }
   lap(out.times.obstacles_ms);
 
   out.times.total_ms = Ms(t0, Clock::now());

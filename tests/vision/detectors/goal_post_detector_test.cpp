@@ -87,5 +87,50 @@ TEST_F(GoalMouthTest, APostLikeBarBetweenTwoPostsIsNotAPost) {
   EXPECT_EQ(Detect(off).posts.size(), 3u);
 }
 
+// DropPostsOnRobots on hand-made detections: a post at 3 m whose base is at (300, 200) px.
+GoalPostDetection PostAt(double u, double v, const Eigen::Vector2d& base_m) {
+  GoalPostDetection p;
+  p.base_px = {u, v};
+  p.top_px = {u, v - 100};
+  p.base_m = base_m;
+  p.probability = 0.5;
+  return p;
+}
+ObstacleDetection RobotAt(double x, double y, double w, double h, const Eigen::Vector2d& ego_m) {
+  ObstacleDetection r;
+  r.box_px = {x, y, w, h};
+  r.foot_px = {x + 0.5 * w, y + h};
+  r.ego_m = ego_m;
+  return r;
+}
+
+TEST(DropPostsOnRobots, APostAboveTheFeetOfANearerRobotIsItsBody) {
+  std::vector<GoalPostDetection> posts = {PostAt(300, 200, {3.0, 0.0}), PostAt(500, 200, {3.0, -2.6})};
+  const GoalPostOptions o;
+  // Feet below the first base, 2 m away, and 8 px to its left: within the margin.
+  const int dropped = DropPostsOnRobots(posts, {RobotAt(252, 250, 40, 30, {2.0, 0.3})}, o);
+  EXPECT_EQ(dropped, 1);
+  ASSERT_EQ(posts.size(), 1u);
+  EXPECT_EQ(posts[0].base_px.x(), 500);
+  EXPECT_DOUBLE_EQ(posts[0].probability, 0.75);  // eq. (3) with n = 1 now
+}
+
+TEST(DropPostsOnRobots, RobotsBehindBesideOrAboveThePostLeaveIt) {
+  const GoalPostOptions o;
+  const std::vector<ObstacleDetection> robots = {
+      RobotAt(280, 250, 40, 30, {4.0, 0.0}),   // below in the image but farther: behind the post
+      RobotAt(330, 190, 40, 30, {2.0, -0.4}),  // nearer, but 30 px to the side
+      RobotAt(280, 120, 40, 30, {2.5, 0.0}),   // its feet end above the base
+  };
+  std::vector<GoalPostDetection> posts = {PostAt(300, 200, {3.0, 0.0})};
+  EXPECT_EQ(DropPostsOnRobots(posts, robots, o), 0);
+  EXPECT_EQ(posts.size(), 1u);
+  EXPECT_DOUBLE_EQ(posts[0].probability, 0.5);  // untouched
+  // Off: nothing is dropped even where a robot is.
+  GoalPostOptions off;
+  off.on_robot_margin_px = -1;
+  EXPECT_EQ(DropPostsOnRobots(posts, {RobotAt(280, 250, 40, 30, {2.0, 0.0})}, off), 0);
+}
+
 }  // namespace
 }  // namespace sv::vision
