@@ -13,6 +13,7 @@ bool GoalPostOptions::Check(std::string* why) const {
   auto fail = [&](const char* m) { if (why) *why = m; return false; };
   if (scale < 1 || scale > 4) return fail("scale: must be in [1, 4]");
   if (on_robot_margin_px < -1) return fail("on_robot_margin_px: must be >= -1");
+  if (!(robot_height_m > 0)) return fail("robot_height_m: must be > 0");
   if (strip_px < 16 || strip_px > 4096) return fail("strip_px: must be in [16, 4096]");
   if (!(value_canny_low > 0 && value_canny_low <= value_canny_high)) return fail("value_canny_low: must be in (0, value_canny_high]");
   if (!(base_line_radius_m > 0)) return fail("base_line_radius_m: must be > 0");
@@ -543,14 +544,27 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
 }
 
 int DropPostsOnRobots(std::vector<GoalPostDetection>& posts, const std::vector<ObstacleDetection>& robots,
-                      const GoalPostOptions& o) {
+                      const Projection& proj, const GoalPostOptions& o) {
   if (o.on_robot_margin_px < 0) return 0;
-  const double m = o.on_robot_margin_px;
+  // Each robot's body in the image: from its feet straight up to robot_height_m (through the
+  // lens, so it leans as the robot does at the image's sides), as wide as its feet.
+  struct Body {
+    Segment2 axis;
+    double half_width, distance;
+    Eigen::Vector4d box;
+  };
+  std::vector<Body> bodies;
+  for (const ObstacleDetection& r : robots) {
+    const auto top = proj.EgoToPixel({r.ego_m.x(), r.ego_m.y(), o.robot_height_m});
+    const Eigen::Vector2d foot(r.box_px[0] + 0.5 * r.box_px[2], r.box_px[1] + r.box_px[3]);
+    bodies.push_back({{foot, top.value_or(Eigen::Vector2d(foot.x(), -1e6))}, 0.5 * r.box_px[2] + o.on_robot_margin_px, r.ego_m.norm(),
+                      r.box_px});
+  }
   auto on_a_robot = [&](const GoalPostDetection& p) {
-    return std::any_of(robots.begin(), robots.end(), [&](const ObstacleDetection& r) {
-      const Eigen::Vector4d& b = r.box_px;  // x, y, width, height
-      return p.base_px.x() >= b[0] - m && p.base_px.x() <= b[0] + b[2] + m && b[1] + b[3] > p.base_px.y() &&
-             r.ego_m.norm() < p.base_m.norm();
+    return std::any_of(bodies.begin(), bodies.end(), [&](const Body& b) {
+      if (b.distance >= p.base_m.norm() || p.base_px.y() >= b.axis.a.y()) return false;
+      const bool above_feet = p.base_px.x() >= b.box[0] - o.on_robot_margin_px && p.base_px.x() <= b.box[0] + b.box[2] + o.on_robot_margin_px;
+      return above_feet || DistanceToSegment(p.base_px, b.axis) <= b.half_width;
     });
   };
   const size_t before = posts.size();

@@ -72,10 +72,11 @@ struct GoalPostOptions {
   // body ends on its grey legs). [0, 1]; 0 = off
   double min_field_under_base = 0.5;
   // Beyond the paper, checked once the obstacles are known (DropPostsOnRobots): a post whose base
-  // lies above a robot's feet nearer than it, within this many px of their box sideways, is that
-  // robot's white body (or a post hidden down to the robot's top, whose base is then wrong too).
-  // >= 0; -1 = off
+  // lies on the body of a robot nearer than it (the image of the vertical from the robot's feet up
+  // to robot_height_m, as wide as its feet plus this margin) is that robot's white body, or a post
+  // hidden down to the robot's top whose base is then wrong too. >= 0; -1 = off
   int on_robot_margin_px = 10;
+  double robot_height_m = 0.9;          // > 0
   // Frames without a pose (foreign images): vertical means the image's, the length test is a
   // minimum pixel length, the top must lie above the field boundary, a crossbar must be near the
   // top at every distance, and bases closer than duplicate_distance_px are one post.
@@ -102,6 +103,6 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
 // After the obstacle stage (posed frames only): drops the posts that stand on a robot (see
 // GoalPostOptions::on_robot_margin_px) and recomputes eq. (3) for the rest. Returns how many went.
 int DropPostsOnRobots(std::vector<GoalPostDetection>& posts, const std::vector<ObstacleDetection>& robots,
-                      const GoalPostOptions& options);
+                      const Projection& projection, const GoalPostOptions& options);
 
 }  // namespace sv::vision

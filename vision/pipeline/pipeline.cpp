@@ -129,7 +129,7 @@ Detections Pipeline::Process(const Frame& frame) const {
   if (frame.has_pose) {
     out.obstacles = DetectObstacles(ctx, config_.obstacles).obstacles;
     // A "post" standing on a robot is its white body: known only now that the robots are.
-    DropPostsOnRobots(out.goal_posts, out.obstacles, config_.goal_posts);
+    DropPostsOnRobots(out.goal_posts, out.obstacles, projection, config_.goal_posts);
   }
   lap(out.times.obstacles_ms);
 

@@ -87,49 +87,76 @@ TEST_F(GoalMouthTest, APostLikeBarBetweenTwoPostsIsNotAPost) {
   EXPECT_EQ(Detect(off).posts.size(), 3u);
 }
 
-// DropPostsOnRobots on hand-made detections: a post at 3 m whose base is at (300, 200) px.
-GoalPostDetection PostAt(double u, double v, const Eigen::Vector2d& base_m) {
-  GoalPostDetection p;
-  p.base_px = {u, v};
-  p.top_px = {u, v - 100};
-  p.base_m = base_m;
-  p.probability = 0.5;
-  return p;
-}
-ObstacleDetection RobotAt(double x, double y, double w, double h, const Eigen::Vector2d& ego_m) {
-  ObstacleDetection r;
-  r.box_px = {x, y, w, h};
-  r.foot_px = {x + 0.5 * w, y + h};
-  r.ego_m = ego_m;
-  return r;
-}
+// DropPostsOnRobots on hand-made detections, placed in the image through the default camera
+// looking ahead: a post 3 m ahead and robots standing at given ego positions.
+class DropPostsOnRobotsTest : public ::testing::Test {
+ protected:
+  DropPostsOnRobotsTest() : proj_(Camera(DefaultWideAngleCamera()), Pose()) {}
+  static Eigen::Isometry3d Pose() {
+    KinematicState s;
+    s.head_pitch_rad = 0.3;
+    return EgoFromCamera(RobotDescription{}, s);
+  }
+  GoalPostDetection PostAt(const Eigen::Vector2d& base_m) const {
+    GoalPostDetection p;
+    p.base_m = base_m;
+    p.base_px = *proj_.EgoToPixel({base_m.x(), base_m.y(), 0.0});
+    p.top_px = *proj_.EgoToPixel({base_m.x(), base_m.y(), 1.2});
+    p.probability = 0.5;
+    return p;
+  }
+  // Feet 0.2 m wide on the ground, 30 px high in the image, bottom at the ground point.
+  ObstacleDetection RobotAt(const Eigen::Vector2d& ego_m) const {
+    ObstacleDetection r;
+    r.ego_m = ego_m;
+    r.foot_px = *proj_.EgoToPixel({ego_m.x(), ego_m.y(), 0.0});
+    const Eigen::Vector2d l = *proj_.EgoToPixel({ego_m.x(), ego_m.y() + 0.1, 0.0});
+    const Eigen::Vector2d r_px = *proj_.EgoToPixel({ego_m.x(), ego_m.y() - 0.1, 0.0});
+    const double w = std::abs(r_px.x() - l.x());
+    r.box_px = {r.foot_px.x() - 0.5 * w, r.foot_px.y() - 30, w, 30};
+    return r;
+  }
+  Projection proj_;
+};
 
-TEST(DropPostsOnRobots, APostAboveTheFeetOfANearerRobotIsItsBody) {
-  std::vector<GoalPostDetection> posts = {PostAt(300, 200, {3.0, 0.0}), PostAt(500, 200, {3.0, -2.6})};
-  const GoalPostOptions o;
-  // Feet below the first base, 2 m away, and 8 px to its left: within the margin.
-  const int dropped = DropPostsOnRobots(posts, {RobotAt(252, 250, 40, 30, {2.0, 0.3})}, o);
+TEST_F(DropPostsOnRobotsTest, APostStandingOnANearerRobotIsItsBody) {
+  std::vector<GoalPostDetection> posts = {PostAt({3.0, 0.0}), PostAt({3.0, -2.6})};
+  const int dropped = DropPostsOnRobots(posts, {RobotAt({2.0, 0.05})}, proj_, GoalPostOptions{});
   EXPECT_EQ(dropped, 1);
   ASSERT_EQ(posts.size(), 1u);
-  EXPECT_EQ(posts[0].base_px.x(), 500);
+  EXPECT_NEAR(posts[0].base_m.y(), -2.6, 1e-12);
   EXPECT_DOUBLE_EQ(posts[0].probability, 0.75);  // eq. (3) with n = 1 now
 }
 
-TEST(DropPostsOnRobots, RobotsBehindBesideOrAboveThePostLeaveIt) {
+TEST_F(DropPostsOnRobotsTest, TheBodyLeansWithTheLensAtTheImagesSide) {
+  // A robot to the front left: through the 150 deg lens its body leans away from its feet, so a
+  // "post" seen on its body at 0.6 m height is beside the feet's box, but on the body's axis.
+  const ObstacleDetection robot = RobotAt({1.2, 1.2});
+  const Eigen::Vector2d on_body = *proj_.EgoToPixel({1.2, 1.2, 0.6});
+  GoalPostDetection p = PostAt(*proj_.PixelToGround(on_body, 20.0));
+  p.base_px = on_body;
   const GoalPostOptions o;
+  ASSERT_GT(p.base_m.norm(), robot.ego_m.norm());
+  const bool beside_the_feet = p.base_px.x() < robot.box_px[0] - o.on_robot_margin_px ||
+                               p.base_px.x() > robot.box_px[0] + robot.box_px[2] + o.on_robot_margin_px;
+  ASSERT_TRUE(beside_the_feet) << "the scene does not lean enough to test the axis";
+  std::vector<GoalPostDetection> posts = {p};
+  EXPECT_EQ(DropPostsOnRobots(posts, {robot}, proj_, o), 1);
+}
+
+TEST_F(DropPostsOnRobotsTest, RobotsBehindOrBesideThePostLeaveIt) {
   const std::vector<ObstacleDetection> robots = {
-      RobotAt(280, 250, 40, 30, {4.0, 0.0}),   // below in the image but farther: behind the post
-      RobotAt(330, 190, 40, 30, {2.0, -0.4}),  // nearer, but 30 px to the side
-      RobotAt(280, 120, 40, 30, {2.5, 0.0}),   // its feet end above the base
+      RobotAt({4.0, 0.0}),  // in line with it but farther: behind the post
+      RobotAt({2.0, 0.8}),  // nearer, but well to the side
   };
-  std::vector<GoalPostDetection> posts = {PostAt(300, 200, {3.0, 0.0})};
-  EXPECT_EQ(DropPostsOnRobots(posts, robots, o), 0);
+  std::vector<GoalPostDetection> posts = {PostAt({3.0, 0.0})};
+  EXPECT_EQ(DropPostsOnRobots(posts, robots, proj_, GoalPostOptions{}), 0);
   EXPECT_EQ(posts.size(), 1u);
   EXPECT_DOUBLE_EQ(posts[0].probability, 0.5);  // untouched
-  // Off: nothing is dropped even where a robot is.
+  // Off: nothing is dropped even where a robot stands in front.
   GoalPostOptions off;
   off.on_robot_margin_px = -1;
-  EXPECT_EQ(DropPostsOnRobots(posts, {RobotAt(280, 250, 40, 30, {2.0, 0.0})}, off), 0);
+  EXPECT_EQ(DropPostsOnRobots(posts, {RobotAt({2.0, 0.05})}, proj_, off), 0);
 }
 
 }  // namespace
