@@ -125,15 +125,16 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
   const cv::Mat v = value(roi);
   cv::Mat edges = cv::Mat::zeros(ctx.field_mask.size(), CV_8U);
   cv::Canny(v, edges(roi), o.canny_low, o.canny_high, 3, true);
-  // Eroded into a mask of its own: the context's field mask is shared with the stages after this.
-  cv::Mat inside = ctx.field_mask(roi);
-  if (o.field_erode_px > 0) {
-    cv::Mat eroded;
-    cv::erode(inside, eroded, cv::getStructuringElement(cv::MORPH_RECT, {2 * o.field_erode_px + 1, 2 * o.field_erode_px + 1}));
-    inside = eroded;
-  }
+  // The field, eroded into field_edges itself (never into the context's field mask, which the
+  // stages after this one read), then the edges inside it.
   cv::Mat field_edges;
-  cv::bitwise_and(edges(roi), inside, field_edges);
+  if (o.field_erode_px > 0) {
+    cv::erode(ctx.field_mask(roi), field_edges,
+              cv::getStructuringElement(cv::MORPH_RECT, {2 * o.field_erode_px + 1, 2 * o.field_erode_px + 1}));
+    cv::bitwise_and(edges(roi), field_edges, field_edges);
+  } else {
+    cv::bitwise_and(edges(roi), ctx.field_mask(roi), field_edges);
+  }
   std::vector<cv::Vec4i> segments;
   cv::HoughLinesP(field_edges, segments, o.hough_rho_px, o.hough_theta_deg * M_PI / 180.0, o.hough_threshold,
                   o.hough_min_length_px, o.hough_max_gap_px);
