@@ -50,21 +50,10 @@ struct LitPixels {
 };
 std::optional<LitPixels> LitPart(const cv::Mat& labels, int label, const cv::Rect& local, const cv::Mat& value, double floor_v,
                                  bool solid) {
-  cv::Mat lit(local.size(), CV_8U);
-  for (int v = 0; v < local.height; ++v) {
-    const int* lab = labels.ptr<int>(v + local.y) + local.x;
-    const uint8_t* val = value.ptr<uint8_t>(v + local.y) + local.x;
-    uint8_t* out = lit.ptr<uint8_t>(v);
-    for (int u = 0; u < local.width; ++u) out[u] = (lab[u] == label && val[u] >= floor_v) ? 255 : 0;
-  }
+  const cv::Mat mine = labels(local) == label;
+  cv::Mat lit = mine & (value(local) >= floor_v);
   if (solid) {
-    cv::Mat deep(local.size(), CV_8U);
-    for (int v = 0; v < local.height; ++v) {
-      const int* lab = labels.ptr<int>(v + local.y) + local.x;
-      const uint8_t* val = value.ptr<uint8_t>(v + local.y) + local.x;
-      uint8_t* out = deep.ptr<uint8_t>(v);
-      for (int u = 0; u < local.width; ++u) out[u] = (lab[u] == label && val[u] < 0.5 * floor_v) ? 255 : 0;
-    }
+    cv::Mat deep = mine & (value(local) < 0.5 * floor_v);
     cv::dilate(deep, deep, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
     lit.setTo(0, deep);
     cv::morphologyEx(lit, lit, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}), {-1, -1}, 1, cv::BORDER_REPLICATE);
