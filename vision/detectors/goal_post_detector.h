@@ -38,7 +38,7 @@ struct GoalPostOptions {
   double max_vertical_angle_deg = 12;   // a vertical candidate's angle to the world vertical; (0, 45]
   double min_horizontal_angle_deg = 55; // a crossbar candidate's angle to the world vertical; [45, 90]
   MergeOptions merge{0.03, 6.0};        // Algorithm 3 in the normalized image plane (unitless, deg)
-  double min_length_ratio = 0.35;       // of the post's expected visible length (from its base distance); (0, 1]
+  double min_length_ratio = 0.3;       // of the post's expected visible length (from its base distance); (0, 1]
   double max_length_ratio = 1.35;       // of its full expected length; >= 1
   // The top must reach this fraction of goal_height_m (measured on the vertical through the base),
   // unless the image edge cuts it: a 90 cm robot's white leg column is not a 1.2 m post. [0, 1]
