@@ -16,6 +16,7 @@ bool ObstacleOptions::Check(std::string* why) const {
   if (!(min_distance_m >= 0)) return fail("min_distance_m: must be >= 0");
   if (!(max_distance_m > min_distance_m)) return fail("max_distance_m: must be > min_distance_m");
   if (!(cluster_distance_m >= 0)) return fail("cluster_distance_m: must be >= 0");
+  if (touching_feet_px < -1) return fail("touching_feet_px: must be >= -1");
   if (open_px < 0 || open_px > 15) return fail("open_px: must be in [0, 15]");
   if (!(darkness_ratio > 0 && darkness_ratio <= 1)) return fail("darkness_ratio: must be in (0, 1]");
   if (surround_min_px < 1) return fail("surround_min_px: must be >= 1");
@@ -135,6 +136,12 @@ bool BallOn(const FrameContext& ctx, const cv::Mat& white_mask, const Eigen::Vec
   const auto low = WhiteShareAbove(ctx, white_mask, ground, 0.5 * diameter_m, half_px);
   const auto high = WhiteShareAbove(ctx, white_mask, ground, 1.5 * diameter_m, half_px);
   return low && high && *low >= 0.5 && *high < 0.2;
+}
+
+// Two boxes closer than gap_px in the image, sideways and up or down.
+bool Touching(const cv::Rect& a, const cv::Rect& b, int gap_px) {
+  const cv::Rect grown(a.x - gap_px, a.y - gap_px, a.width + 2 * gap_px, a.height + 2 * gap_px);
+  return (grown & b).area() > 0;
 }
 
 }  // namespace
@@ -334,14 +341,15 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     }
     feet = std::move(lowest);
   }
-  // One robot, two feet: greedy clustering on the ground.
+  // One robot, two feet: greedy clustering on the ground, or feet that touch in the image (far
+  // away a pixel of row moves a foot's ground point by decimetres).
   std::vector<bool> used(feet.size(), false);
   for (size_t i = 0; i < feet.size(); ++i) {
     if (used[i]) continue;
     used[i] = true;
     std::vector<size_t> group{i};
     for (size_t j = i + 1; j < feet.size(); ++j)
-      if (!used[j] && (feet[j].ground - feet[i].ground).norm() < o.cluster_distance_m) {
+      if (!used[j] && ((feet[j].ground - feet[i].ground).norm() < o.cluster_distance_m || (o.touching_feet_px >= 0 && Touching(feet[i].box, feet[j].box, o.touching_feet_px)))) {
         used[j] = true;
         group.push_back(j);
       }

@@ -18,6 +18,7 @@ struct ObstacleOptions {
   double min_distance_m = 0.2;       // the paper's "predefined distance interval"; >= 0
   double max_distance_m = 5.5;       // > min_distance_m (the paper detects robots to 2 m; far feet are small but black)
   double cluster_distance_m = 0.3;   // feet closer than this are one robot; >= 0
+  int touching_feet_px = 2;          // feet whose boxes come this close in the image are one robot too; -1 = off
   int open_px = 3;                   // opening kernel against speckle in the black mask; 0 = off; [0, 15]
   // Beyond the paper: black is relative. A component counts only when it is darker than this
   // fraction of the lit field around it (cast shadows are darker grass, not black; in an unlit part

@@ -118,6 +118,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("min_distance_m", ob.min_distance_m, 0, 50, "nearest obstacle distance, m");
     v.Real("max_distance_m", ob.max_distance_m, 0.01, 50, "farthest obstacle distance, m");
     v.Real("cluster_distance_m", ob.cluster_distance_m, 0, 5, "feet closer than this are one robot, m");
+    v.Int("touching_feet_px", ob.touching_feet_px, -1, 50, "components whose boxes come this close in the image are one robot, px (-1: off)");
     v.Int("open_px", ob.open_px, 0, 15, "opening kernel against speckle in the black mask (0: off)");
     v.Real("darkness_ratio", ob.darkness_ratio, 0.01, 1, "a component's mean V over the surrounding green's, at most");
     v.Int("surround_min_px", ob.surround_min_px, 1, 1000000, "green pixels needed around a component");

@@ -209,5 +209,40 @@ TEST_F(BallAndShadowTest, AShadowWhoseOnlyBrightPixelsAreItsRimIsNotAFoot) {
   EXPECT_EQ(Detect(o).obstacles.size(), 2u);
 }
 
+// A far robot in mid-stride, one foot 0.3 m ahead of the other: on the ground the two feet are
+// further apart than cluster_distance_m, in the image their components touch.
+TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {
+  KinematicState s;
+  s.head_pitch_rad = 0.3;
+  const Projection proj(Camera(DefaultWideAngleCamera()), EgoFromCamera(RobotDescription{}, s));
+  const std::vector<test::SceneBox> boxes = {
+      {{3.30, 0.00, 0.0}, {3.44, 0.08, 0.05}, {40, 40, 40}},      // rear foot
+      {{3.66, 0.06, 0.0}, {3.80, 0.14, 0.05}, {40, 40, 40}},      // front foot, 0.36 m ahead
+      {{3.34, 0.01, 0.05}, {3.41, 0.07, 0.50}, {170, 170, 170}},  // legs
+      {{3.70, 0.07, 0.05}, {3.77, 0.13, 0.50}, {170, 170, 170}},
+      {{3.45, 0.02, 0.50}, {3.65, 0.15, 0.85}, {190, 190, 190}},  // torso
+  };
+  auto ground = [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+    if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
+    return cv::Vec3b(40, 140, 50);
+  };
+  const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
+  auto detect = [&](const ObstacleOptions& o) {
+    test::SceneFrame scene(bgr, proj);
+    FrameContext& c = scene.ctx();
+    c.field_mask = cv::Mat::zeros(bgr.size(), CV_8U);
+    for (int v = 0; v < bgr.rows; ++v)
+      for (int u = 0; u < bgr.cols; ++u)
+        if (const auto g = proj.PixelToGround({u, v}); g && ground(*g)) c.field_mask.at<uint8_t>(v, u) = 255;
+    return DetectObstacles(c, o);
+  };
+  ObstacleOptions apart;
+  apart.touching_feet_px = -1;
+  ASSERT_EQ(detect(apart).obstacles.size(), 2u) << "the scene does not separate the feet on the ground";
+  const ObstacleResult one = detect(ObstacleOptions{});
+  ASSERT_EQ(one.obstacles.size(), 1u);
+  EXPECT_NEAR(one.obstacles[0].ego_m.x(), 3.5, 0.25);
+}
+
 }  // namespace
 }  // namespace sv::vision
