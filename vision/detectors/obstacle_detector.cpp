@@ -87,54 +87,49 @@ std::optional<LitPixels> LitPart(const cv::Mat& labels, int label, const cv::Rec
   return out;
 }
 
-// Five points standing_low_m..standing_high_m above `ground`, projected into the image: does at
-// least min_standing_fraction of those in view show a body? Each looks at a row span of
-// +-half_px (between two legs the grass shows through); a body pixel is neither grass nor black
-// (black counts inside the field: a dark leg, not the unlit floor beyond it).
-bool SomethingStandsOn(const FrameContext& ctx, const Eigen::Vector2d& ground, int half_px, const ObstacleOptions& o) {
-  int seen = 0, standing = 0;
-  for (int k = 0; k < 5; ++k) {
-    const double h = o.standing_low_m + (o.standing_high_m - o.standing_low_m) * k / 4.0;
-    const auto up = ctx.projection.EgoToPixel({ground.x(), ground.y(), h});
-    if (!up) continue;
-    const int u = static_cast<int>(std::lround(up->x())), v = static_cast<int>(std::lround(up->y()));
-    if (v < 0 || v >= ctx.green_mask.rows || u < 0 || u >= ctx.green_mask.cols) continue;
-    const uint8_t* green = ctx.green_mask.ptr<uint8_t>(v);
-    const uint8_t* dark = ctx.black_mask.ptr<uint8_t>(v);
-    const uint8_t* field = ctx.field_mask.ptr<uint8_t>(v);
-    int span = 0, body = 0;
-    for (int x = std::max(0, u - half_px); x <= std::min(ctx.green_mask.cols - 1, u + half_px); ++x) {
-      ++span;
-      body += green[x] == 0 && (dark[x] == 0 || field[x] != 0);
-    }
-    ++seen;
-    standing += body >= 0.3 * span;
-  }
-  return seen == 0 || standing >= o.min_standing_fraction * seen;
-}
-
-// The share of white pixels in the row span +-half_px around the image of the point `height_m`
-// straight above `ground`; nullopt when that point is not in the image.
-std::optional<double> WhiteShareAbove(const FrameContext& ctx, const cv::Mat& white_mask, const Eigen::Vector2d& ground,
-                                      double height_m, int half_px) {
+// The share of the row span +-half_px around the image of the point `height_m` straight above
+// `ground` whose pixels pass `test(row, column)`; nullopt when that point is not in the image.
+template <typename PixelTest>
+std::optional<double> ShareAbove(const FrameContext& ctx, const Eigen::Vector2d& ground, double height_m, int half_px,
+                                 const PixelTest& test) {
   const auto up = ctx.projection.EgoToPixel({ground.x(), ground.y(), height_m});
   if (!up) return std::nullopt;
   const int u = static_cast<int>(std::lround(up->x())), v = static_cast<int>(std::lround(up->y()));
-  if (v < 0 || v >= white_mask.rows || u < 0 || u >= white_mask.cols) return std::nullopt;
-  const uint8_t* white = white_mask.ptr<uint8_t>(v);
+  const cv::Size size = ctx.green_mask.size();
+  if (v < 0 || v >= size.height || u < 0 || u >= size.width) return std::nullopt;
   int span = 0, count = 0;
-  for (int x = std::max(0, u - half_px); x <= std::min(white_mask.cols - 1, u + half_px); ++x) {
+  for (int x = std::max(0, u - half_px); x <= std::min(size.width - 1, u + half_px); ++x) {
     ++span;
-    count += white[x] != 0;
+    count += test(v, x);
   }
   return static_cast<double>(count) / span;
+}
+
+// Five points standing_low_m..standing_high_m above `ground`, projected into the image: does at
+// least min_standing_fraction of those in view show a body? Each looks at a row span of
+// +-half_px (between two legs the grass shows through) and needs 30 % body pixels: neither grass
+// nor black (black counts inside the field: a dark leg, not the unlit floor beyond it).
+bool SomethingStandsOn(const FrameContext& ctx, const Eigen::Vector2d& ground, int half_px, const ObstacleOptions& o) {
+  auto body = [&](int v, int u) {
+    return ctx.green_mask.at<uint8_t>(v, u) == 0 && (ctx.black_mask.at<uint8_t>(v, u) == 0 || ctx.field_mask.at<uint8_t>(v, u) != 0);
+  };
+  int seen = 0, standing = 0;
+  for (int k = 0; k < 5; ++k) {
+    const double h = o.standing_low_m + (o.standing_high_m - o.standing_low_m) * k / 4.0;
+    const auto share = ShareAbove(ctx, ground, h, half_px, body);
+    if (!share) continue;
+    ++seen;
+    standing += *share >= 0.3;
+  }
+  return seen == 0 || standing >= o.min_standing_fraction * seen;
 }
 
 // A ball on it: white at half the ball's height above `ground` and no longer white at one and a
 // half times it (a white leg goes on up; a ball's shadow or patch is capped by the ball).
 bool BallOn(const FrameContext& ctx, const cv::Mat& white_mask, const Eigen::Vector2d& ground, int half_px, double diameter_m) {
-  const auto low = WhiteShareAbove(ctx, white_mask, ground, 0.5 * diameter_m, half_px);
-  const auto high = WhiteShareAbove(ctx, white_mask, ground, 1.5 * diameter_m, half_px);
+  auto white = [&](int v, int u) { return white_mask.at<uint8_t>(v, u) != 0; };
+  const auto low = ShareAbove(ctx, ground, 0.5 * diameter_m, half_px, white);
+  const auto high = ShareAbove(ctx, ground, 1.5 * diameter_m, half_px, white);
   return low && high && *low >= 0.5 && *high < 0.2;
 }
 
@@ -250,7 +245,8 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       reject("no lit field around it");
       continue;
     }
-    if (inside_v / inside_n > o.darkness_ratio * (around_v / around_n)) {
+    const double grass_v = around_v / around_n;  // the lit field around it
+    if (inside_v / inside_n > o.darkness_ratio * grass_v) {
       reject("not dark enough against the field around (a shadow?)");
       continue;
     }
@@ -266,14 +262,14 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     int foot_count = count;
     cv::Rect foot_box = box;
     if (o.shadow_ratio > 0) {
-      auto lit = LitPart(labels, i, local, ctx.planes[2](roi), o.shadow_ratio * around_v / around_n, false);
+      auto lit = LitPart(labels, i, local, ctx.planes[2](roi), o.shadow_ratio * grass_v, false);
       if (!lit || lit->pixels < o.min_area_px) {
         reject("a shadow (darker than a lit black foot)");
         continue;
       }
       // The lowest point from the solid part, not from a shadow's rim (ObstacleOptions::solid_ratio).
       if (o.solid_ratio > 0) {
-        auto solid = LitPart(labels, i, local, ctx.planes[2](roi), o.solid_ratio * around_v / around_n, true);
+        auto solid = LitPart(labels, i, local, ctx.planes[2](roi), o.solid_ratio * grass_v, true);
         if (solid && solid->pixels >= o.min_area_px) {
           lit = solid;
         } else if (area >= 4 * o.min_area_px) {
@@ -348,11 +344,15 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     if (used[i]) continue;
     used[i] = true;
     std::vector<size_t> group{i};
-    for (size_t j = i + 1; j < feet.size(); ++j)
-      if (!used[j] && ((feet[j].ground - feet[i].ground).norm() < o.cluster_distance_m || (o.touching_feet_px >= 0 && Touching(feet[i].box, feet[j].box, o.touching_feet_px)))) {
+    for (size_t j = i + 1; j < feet.size(); ++j) {
+      if (used[j]) continue;
+      const bool near_on_ground = (feet[j].ground - feet[i].ground).norm() < o.cluster_distance_m;
+      const bool touching = o.touching_feet_px >= 0 && Touching(feet[i].box, feet[j].box, o.touching_feet_px);
+      if (near_on_ground || touching) {
         used[j] = true;
         group.push_back(j);
       }
+    }
     ObstacleDetection ob;
     cv::Rect box = feet[i].box;
     Eigen::Vector2d ground = Eigen::Vector2d::Zero(), px = Eigen::Vector2d::Zero();
