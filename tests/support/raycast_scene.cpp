@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vision/geometry/kinematics.h"
 #include "vision/pipeline/pipeline.h"
 
 namespace sv::test {
@@ -23,8 +24,23 @@ double RayHitsBox(const SceneBox& b, const Eigen::Vector3d& o, const Eigen::Vect
   return t0;
 }
 
+Eigen::Isometry3d HeadPose(double pitch_rad, double yaw_rad) {
+  vision::KinematicState s;
+  s.head_pitch_rad = pitch_rad;
+  s.head_yaw_rad = yaw_rad;
+  return vision::EgoFromCamera(vision::RobotDescription{}, s);
+}
+
+cv::Mat GroundMask(const vision::Projection& proj, cv::Size size, const GroundColour& ground) {
+  cv::Mat mask = cv::Mat::zeros(size, CV_8U);
+  for (int v = 0; v < size.height; ++v)
+    for (int u = 0; u < size.width; ++u)
+      if (const auto g = proj.PixelToGround({u, v}); g && ground(*g)) mask.at<uint8_t>(v, u) = 255;
+  return mask;
+}
+
 cv::Mat RayCastScene(const vision::Projection& proj, cv::Size size, const std::vector<SceneBox>& boxes,
-                     const std::function<std::optional<cv::Vec3b>(const Eigen::Vector2d&)>& ground, cv::Vec3b background) {
+                     const GroundColour& ground, cv::Vec3b background) {
   cv::Mat bgr(size, CV_8UC3, cv::Scalar(background[0], background[1], background[2]));
   const Eigen::Vector3d o = proj.camera_position_in_ego();
   for (int v = 0; v < bgr.rows; ++v)

@@ -20,13 +20,23 @@ struct SceneBox {
   cv::Vec3b bgr;
 };
 
+// The ground's colour at (x, y) in the ego frame; nullopt: no field there (the background shows).
+using GroundColour = std::function<std::optional<cv::Vec3b>(const Eigen::Vector2d&)>;
+
+// T_ego_camera of the default robot (RobotDescription{}) with these head angles.
+Eigen::Isometry3d HeadPose(double pitch_rad, double yaw_rad = 0.0);
+
+// 255 where the pixel's ray meets the ground where `ground` has a colour: the field as the scene
+// defines it, for detectors that need ctx.field_mask without the field boundary stage.
+cv::Mat GroundMask(const vision::Projection& proj, cv::Size size, const GroundColour& ground);
+
 // Nearest hit (ray parameter) of o + t d with the box; negative when none.
 double RayHitsBox(const SceneBox& box, const Eigen::Vector3d& o, const Eigen::Vector3d& d);
 
 // Renders the boxes over the ground z = 0, whose colour at (x, y) `ground` gives (nullopt: no
 // ground there, the background shows). Pixels whose ray hits nothing are `background`.
 cv::Mat RayCastScene(const vision::Projection& proj, cv::Size size, const std::vector<SceneBox>& boxes,
-                     const std::function<std::optional<cv::Vec3b>(const Eigen::Vector2d&)>& ground, cv::Vec3b background);
+                     const GroundColour& ground, cv::Vec3b background);
 
 // A rendered scene as one posed frame with the pipeline's colour masks, ready for a detector (the
 // context refers to the frame and projection held here).

@@ -15,7 +15,7 @@ namespace {
 // real field, a grey hall around. Ray cast through the 150 deg lens.
 class GoalPostDetectorTest : public ::testing::Test {
  protected:
-  explicit GoalPostDetectorTest(bool middle_bar = false) : proj_(Camera(DefaultWideAngleCamera()), Pose()) {
+  explicit GoalPostDetectorTest(bool middle_bar = false) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.35, 0.3)) {
     const cv::Vec3b white(235, 235, 235), frame(215, 215, 215);
     std::vector<test::SceneBox> boxes = {
         {{3.0, -0.35, 0.0}, {3.1, -0.25, 1.2}, white},  // left post, base centre (3.05, -0.3)
@@ -33,13 +33,6 @@ class GoalPostDetectorTest : public ::testing::Test {
       const bool line = std::abs(g.x() - 3.0) < 0.025 || std::abs(g.x() - 2.0) < 0.025;         // goal line, goal area
       return line ? cv::Vec3b(200, 215, 200) : cv::Vec3b(40, 140, 50);
     }, {150, 150, 150});
-  }
-
-  static Eigen::Isometry3d Pose() {
-    KinematicState s;
-    s.head_pitch_rad = 0.35;
-    s.head_yaw_rad = 0.3;
-    return EgoFromCamera(RobotDescription{}, s);
   }
 
   GoalPostResult Detect(const GoalPostOptions& o) {
@@ -91,12 +84,7 @@ TEST_F(GoalMouthTest, APostLikeBarBetweenTwoPostsIsNotAPost) {
 // looking ahead: a post 3 m ahead and robots standing at given ego positions.
 class DropPostsOnRobotsTest : public ::testing::Test {
  protected:
-  DropPostsOnRobotsTest() : proj_(Camera(DefaultWideAngleCamera()), Pose()) {}
-  static Eigen::Isometry3d Pose() {
-    KinematicState s;
-    s.head_pitch_rad = 0.3;
-    return EgoFromCamera(RobotDescription{}, s);
-  }
+  DropPostsOnRobotsTest() : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.3)) {}
   GoalPostDetection PostAt(const Eigen::Vector2d& base_m) const {
     GoalPostDetection p;
     p.base_m = base_m;

@@ -1,7 +1,5 @@
 #include "vision/detectors/obstacle_detector.h"
 
-#include <functional>
-
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -12,46 +10,43 @@
 namespace sv::vision {
 namespace {
 
+// The robot 2 m ahead in the scenes below: lit black feet, grey legs, a torso.
+std::vector<test::SceneBox> RobotTwoMetresAhead() {
+  return {
+      {{1.95, 0.20, 0.0}, {2.09, 0.28, 0.05}, {40, 40, 40}},     // left foot (lit black)
+      {{1.95, 0.32, 0.0}, {2.09, 0.40, 0.05}, {40, 40, 40}},     // right foot
+      {{1.99, 0.21, 0.05}, {2.06, 0.27, 0.50}, {170, 170, 170}},  // left leg
+      {{1.99, 0.33, 0.05}, {2.06, 0.39, 0.50}, {170, 170, 170}},  // right leg
+      {{2.00, 0.24, 0.50}, {2.08, 0.36, 0.85}, {190, 190, 190}},  // torso
+  };
+}
+
+// The obstacle detector on a ray-cast scene whose field is where `ground` has a colour.
+ObstacleResult DetectIn(const cv::Mat& bgr, const Projection& proj, const test::GroundColour& ground, const ObstacleOptions& o) {
+  test::SceneFrame scene(bgr, proj);
+  scene.ctx().field_mask = test::GroundMask(proj, bgr.size(), ground);
+  return DetectObstacles(scene.ctx(), o);
+}
+
 // A hand-made scene seen from the default robot looking down at the field: lit green grass, a
 // robot 2 m ahead (black feet, grey legs above them) and a flat black patch on the grass to its
 // right with nothing standing on it: lit black (a ball's dark patch) or pitch dark (a cast shadow).
 class ObstacleDetectorTest : public ::testing::Test {
  protected:
-  explicit ObstacleDetectorTest(uint8_t patch_value = 35) : proj_(Camera(DefaultWideAngleCamera()), Pose()) {
-    const std::vector<test::SceneBox> boxes = {
-        {{1.95, 0.20, 0.0}, {2.09, 0.28, 0.05}, {40, 40, 40}},     // left foot (lit black)
-        {{1.95, 0.32, 0.0}, {2.09, 0.40, 0.05}, {40, 40, 40}},     // right foot
-        {{1.99, 0.21, 0.05}, {2.06, 0.27, 0.50}, {170, 170, 170}},  // left leg
-        {{1.99, 0.33, 0.05}, {2.06, 0.39, 0.50}, {170, 170, 170}},  // right leg
-        {{2.00, 0.24, 0.50}, {2.08, 0.36, 0.85}, {190, 190, 190}},  // torso
-    };
-    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [&](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+  explicit ObstacleDetectorTest(uint8_t patch_value = 35) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6)) {
+    ground_ = [patch_value](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
       if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
       const bool patch = g.x() > 1.9 && g.x() < 2.05 && g.y() > -0.45 && g.y() < -0.3;
       return patch ? cv::Vec3b(patch_value, patch_value, patch_value) : cv::Vec3b(40, 140, 50);
-    }, {110, 110, 110});
+    };
+    bgr_ = test::RayCastScene(proj_, {640, 480}, RobotTwoMetresAhead(), ground_, {110, 110, 110});
   }
 
-  static Eigen::Isometry3d Pose() {
-    KinematicState s;
-    s.head_pitch_rad = 0.6;
-    return EgoFromCamera(RobotDescription{}, s);
-  }
-
-  ObstacleResult Detect(const ObstacleOptions& o) {
-    scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
-    FrameContext& c = scene_->ctx();
-    // The whole ground in view is field.
-    c.field_mask = cv::Mat::zeros(bgr_.size(), CV_8U);
-    for (int v = 0; v < bgr_.rows; ++v)
-      for (int u = 0; u < bgr_.cols; ++u)
-        if (const auto g = proj_.PixelToGround({u, v}); g && std::abs(g->x()) < 6 && std::abs(g->y()) < 4) c.field_mask.at<uint8_t>(v, u) = 255;
-    return DetectObstacles(c, o);
-  }
+  ObstacleResult Detect(const ObstacleOptions& o) const { return DetectIn(bgr_, proj_, ground_, o); }
 
   Projection proj_;
+  test::GroundColour ground_;
   cv::Mat bgr_;
-  std::unique_ptr<test::SceneFrame> scene_;
 };
 
 TEST_F(ObstacleDetectorTest, FindsTheRobotAtItsFeetAndRejectsTheFlatPatch) {
@@ -114,23 +109,11 @@ TEST_F(ShadowPatchTest, APitchDarkPatchIsAShadowNotAFoot) {
 // then as bright as a lit foot.
 class BallAndShadowTest : public ::testing::Test {
  protected:
-  BallAndShadowTest() : proj_(Camera(DefaultWideAngleCamera()), Pose()) {}
-
-  static Eigen::Isometry3d Pose() {
-    KinematicState s;
-    s.head_pitch_rad = 0.6;
-    return EgoFromCamera(RobotDescription{}, s);
-  }
+  BallAndShadowTest() : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6)) {}
 
   // The robot's feet at x 1.95..2.09; with `shadow`, a pitch-dark shadow from x 1.6 up to them.
   void Render(bool ball, bool shadow, bool dark_patch = false) {
-    std::vector<test::SceneBox> boxes = {
-        {{1.95, 0.20, 0.0}, {2.09, 0.28, 0.05}, {40, 40, 40}},
-        {{1.95, 0.32, 0.0}, {2.09, 0.40, 0.05}, {40, 40, 40}},
-        {{1.99, 0.21, 0.05}, {2.06, 0.27, 0.50}, {170, 170, 170}},
-        {{1.99, 0.33, 0.05}, {2.06, 0.39, 0.50}, {170, 170, 170}},
-        {{2.00, 0.24, 0.50}, {2.08, 0.36, 0.85}, {190, 190, 190}},
-    };
+    std::vector<test::SceneBox> boxes = RobotTwoMetresAhead();
     if (ball) boxes.push_back({{2.0, -0.7, 0.0}, {2.2, -0.5, 0.2}, {225, 225, 225}});
     ground_ = [ball, shadow, dark_patch](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
       if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
@@ -144,15 +127,7 @@ class BallAndShadowTest : public ::testing::Test {
     if (shadow || dark_patch) cv::GaussianBlur(bgr_, bgr_, {5, 5}, 1.0);
   }
 
-  ObstacleResult Detect(const ObstacleOptions& o) {
-    scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
-    FrameContext& c = scene_->ctx();
-    c.field_mask = cv::Mat::zeros(bgr_.size(), CV_8U);
-    for (int v = 0; v < bgr_.rows; ++v)
-      for (int u = 0; u < bgr_.cols; ++u)
-        if (const auto g = proj_.PixelToGround({u, v}); g && ground_(*g)) c.field_mask.at<uint8_t>(v, u) = 255;
-    return DetectObstacles(c, o);
-  }
+  ObstacleResult Detect(const ObstacleOptions& o) const { return DetectIn(bgr_, proj_, ground_, o); }
 
   static bool HasRejection(const ObstacleResult& r, const std::string& reason) {
     return std::any_of(r.rejected.begin(), r.rejected.end(),
@@ -161,8 +136,7 @@ class BallAndShadowTest : public ::testing::Test {
 
   Projection proj_;
   cv::Mat bgr_;
-  std::function<std::optional<cv::Vec3b>(const Eigen::Vector2d&)> ground_;
-  std::unique_ptr<test::SceneFrame> scene_;
+  test::GroundColour ground_;
 };
 
 TEST_F(BallAndShadowTest, ABallsShadowAtTheFieldEdgeIsNotARobot) {
@@ -212,9 +186,7 @@ TEST_F(BallAndShadowTest, AShadowWhoseOnlyBrightPixelsAreItsRimIsNotAFoot) {
 // A far robot in mid-stride, one foot 0.3 m ahead of the other: on the ground the two feet are
 // further apart than cluster_distance_m, in the image their components touch.
 TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {
-  KinematicState s;
-  s.head_pitch_rad = 0.3;
-  const Projection proj(Camera(DefaultWideAngleCamera()), EgoFromCamera(RobotDescription{}, s));
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.3));
   const std::vector<test::SceneBox> boxes = {
       {{3.30, 0.00, 0.0}, {3.44, 0.08, 0.05}, {40, 40, 40}},      // rear foot
       {{3.66, 0.06, 0.0}, {3.80, 0.14, 0.05}, {40, 40, 40}},      // front foot, 0.36 m ahead
@@ -227,15 +199,7 @@ TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {
     return cv::Vec3b(40, 140, 50);
   };
   const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
-  auto detect = [&](const ObstacleOptions& o) {
-    test::SceneFrame scene(bgr, proj);
-    FrameContext& c = scene.ctx();
-    c.field_mask = cv::Mat::zeros(bgr.size(), CV_8U);
-    for (int v = 0; v < bgr.rows; ++v)
-      for (int u = 0; u < bgr.cols; ++u)
-        if (const auto g = proj.PixelToGround({u, v}); g && ground(*g)) c.field_mask.at<uint8_t>(v, u) = 255;
-    return DetectObstacles(c, o);
-  };
+  auto detect = [&](const ObstacleOptions& o) { return DetectIn(bgr, proj, ground, o); };
   ObstacleOptions apart;
   apart.touching_feet_px = -1;
   ASSERT_EQ(detect(apart).obstacles.size(), 2u) << "the scene does not separate the feet on the ground";
