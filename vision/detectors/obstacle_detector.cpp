@@ -133,6 +133,52 @@ bool BallOn(const FrameContext& ctx, const cv::Mat& white_mask, const Eigen::Vec
   return low && high && *low >= 0.5 && *high < 0.2;
 }
 
+// A ball's dark patch (on its rim, or with another patch above it, where BallOn sees no white):
+// the component is at most half a ball across, and the white within 2 px of its box, with it,
+// fills a box about as tall as a ball standing at the component's lowest row ([0.6, 1.5] of it)
+// and about as wide ([0.6, 1.6]). A foot's white is the robot's leg and body, which reaches far
+// higher (or on to the edge of the window searched), or there is none (dark legs).
+bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::Rect& box, double diameter_m) {
+  const cv::Rect image(0, 0, white_mask.cols, white_mask.rows);
+  // The ball can be at most this large: a ball standing at the component's lowest row.
+  const auto g = ctx.projection.PixelToGround({box.x + 0.5 * box.width, box.y + box.height - 1.0}, 50.0);
+  if (!g) return false;
+  const auto top = ctx.projection.EgoToPixel({g->x(), g->y(), diameter_m});
+  if (!top) return false;
+  const double ball_px = box.y + box.height - top->y();
+  if (ball_px < 6) return false;  // too small to tell a ball from anything else
+  // A patch is a small part of its ball; a foot as large as a ball is no patch.
+  if (box.width > 0.5 * ball_px || box.height > 0.5 * ball_px) return false;
+  const int reach = static_cast<int>(std::ceil(1.5 * ball_px));
+  const cv::Rect window = cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach) & image;
+  cv::Mat labels, stats, centroids;
+  const cv::Mat white = white_mask(window);
+  const int n = cv::connectedComponentsWithStats(white, labels, stats, centroids, 8, CV_32S);
+  // The white components within 2 px of the dark one's box.
+  cv::Rect blob;
+  bool any = false;
+  const cv::Rect near = (cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & window) - window.tl();
+  std::vector<bool> seen(n, false);
+  for (int v = near.y; v < near.y + near.height; ++v) {
+    const int* row = labels.ptr<int>(v);
+    for (int u = near.x; u < near.x + near.width; ++u) {
+      const int l = row[u];
+      if (l == 0 || seen[l]) continue;
+      seen[l] = true;
+      const cv::Rect r(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP), stats.at<int>(l, cv::CC_STAT_WIDTH),
+                       stats.at<int>(l, cv::CC_STAT_HEIGHT));
+      // White that reaches the window's edge is larger than any ball (a line, a robot, a wall).
+      if (r.x == 0 || r.y == 0 || r.x + r.width == window.width || r.y + r.height == window.height) return false;
+      blob = any ? (blob | (r + window.tl())) : r + window.tl();
+      any = true;
+    }
+  }
+  if (!any) return false;
+  blob |= box;
+  const double height_ratio = blob.height / ball_px, aspect = static_cast<double>(blob.width) / blob.height;
+  return height_ratio >= 0.6 && height_ratio <= 1.5 && aspect >= 0.6 && aspect <= 1.6;
+}
+
 // Two boxes closer than gap_px in the image, sideways and up or down.
 bool Touching(const cv::Rect& a, const cv::Rect& b, int gap_px) {
   const cv::Rect grown(a.x - gap_px, a.y - gap_px, a.width + 2 * gap_px, a.height + 2 * gap_px);
@@ -304,6 +350,10 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       }
       if (middle && o.ball_diameter_m > 0 && BallOn(ctx, white_mask, *middle, std::max(1, foot_box.width / 4), o.ball_diameter_m)) {
         reject("a ball stands on it (its shadow or patches)");
+        continue;
+      }
+      if (o.ball_diameter_m > 0 && PatchOfABall(ctx, white_mask, foot_box, o.ball_diameter_m)) {
+        reject("a dark patch of a ball");
         continue;
       }
     }

@@ -47,7 +47,9 @@ struct ObstacleOptions {
   double min_standing_fraction = 0.4;  // [0, 1]
   // Beyond the paper: a ball's shadow and its dark patches are black too. A component with white
   // across the middle of its columns at half the ball's height above it, and no white at one and
-  // a half times that height, is capped by a ball, not a white leg. 0 = off.
+  // a half times that height, is capped by a ball, not a white leg; a component at most half a
+  // ball across whose touching white forms a ball-sized, ball-shaped blob is one of its patches
+  // (PatchOfABall in the .cpp). 0 = off (both).
   double ball_diameter_m = 0.2;      // [0, standing_low_m)
   BodyMaskOptions body;
   bool Check(std::string* why = nullptr) const;

@@ -183,6 +183,37 @@ TEST_F(BallAndShadowTest, AShadowWhoseOnlyBrightPixelsAreItsRimIsNotAFoot) {
   EXPECT_EQ(Detect(o).obstacles.size(), 2u);
 }
 
+// The robot 2 m ahead and a white ball 1.5 m ahead with dark patches on the face the camera
+// sees: one on its lower left rim (grass beside and under it) and one across its middle right
+// above the first, so the column over the rim patch is dark at the ball's half height and BallOn
+// does not see the ball there. (The standing check is off: nothing stands on the patch, and the
+// rule under test is to reject it on its own.)
+TEST(BallPatches, ADarkPatchOnABallsRimIsNotARobot) {
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
+  std::vector<test::SceneBox> boxes = RobotTwoMetresAhead();
+  boxes.push_back({{1.50, -0.30, 0.0}, {1.70, -0.10, 0.2}, {225, 225, 225}});  // the ball
+  boxes.push_back({{1.49, -0.16, 0.01}, {1.50, -0.10, 0.07}, {35, 35, 35}});   // rim patch (left is +y)
+  boxes.push_back({{1.49, -0.24, 0.08}, {1.50, -0.12, 0.15}, {35, 35, 35}});   // middle patch
+  auto ground = [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+    if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
+    return cv::Vec3b(40, 140, 50);
+  };
+  const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
+  ObstacleOptions o;
+  o.min_standing_fraction = 0;
+  const ObstacleResult r = DetectIn(bgr, proj, ground, o);
+  ASSERT_EQ(r.obstacles.size(), 1u);  // the robot: its white legs reach far above a ball's height
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
+                          [](const ObstacleResult::Rejection& j) { return j.reason == "a dark patch of a ball"; }));
+  // Without the ball rules the rim patch is a robot at the ball.
+  o.ball_diameter_m = 0;
+  const ObstacleResult r_off = DetectIn(bgr, proj, ground, o);
+  ASSERT_EQ(r_off.obstacles.size(), 2u);
+  EXPECT_TRUE(std::any_of(r_off.obstacles.begin(), r_off.obstacles.end(),
+                          [](const ObstacleDetection& d) { return std::abs(d.ego_m.y() + 0.13) < 0.1 && d.ego_m.x() < 1.8; }));
+}
+
 // A far robot in mid-stride, one foot 0.3 m ahead of the other: on the ground the two feet are
 // further apart than cluster_distance_m, in the image their components touch.
 TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {
