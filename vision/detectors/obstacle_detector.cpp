@@ -133,31 +133,14 @@ bool BallOn(const FrameContext& ctx, const cv::Mat& white_mask, const Eigen::Vec
   return low && high && *low >= 0.5 && *high < 0.2;
 }
 
-// A ball's dark patch (on its rim, or with another patch above it, where BallOn sees no white):
-// the component is at most half a ball across, and the white within 2 px of its box, with it,
-// fills a box about as tall as a ball standing at the component's lowest row ([0.6, 1.5] of it)
-// and about as wide ([0.6, 1.6]). A foot's white is the robot's leg and body, which reaches far
-// higher (or on to the edge of the window searched), or there is none (dark legs).
-bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::Rect& box, double diameter_m) {
-  const cv::Rect image(0, 0, white_mask.cols, white_mask.rows);
-  // The ball can be at most this large: a ball standing at the component's lowest row.
-  const auto g = ctx.projection.PixelToGround({box.x + 0.5 * box.width, box.y + box.height - 1.0}, 50.0);
-  if (!g) return false;
-  const auto top = ctx.projection.EgoToPixel({g->x(), g->y(), diameter_m});
-  if (!top) return false;
-  const double ball_px = box.y + box.height - top->y();
-  if (ball_px < 6) return false;  // too small to tell a ball from anything else
-  // A patch is a small part of its ball; a foot as large as a ball is no patch.
-  if (box.width > 0.5 * ball_px || box.height > 0.5 * ball_px) return false;
-  const int reach = static_cast<int>(std::ceil(1.5 * ball_px));
-  const cv::Rect window = cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach) & image;
+// The bounding box of `box` and the white components of `white` (a window of the image whose
+// top-left is `origin`) within 2 px of it; nullopt when there is no such white, or when it reaches
+// the window's edge (larger than any ball: a line, a robot, a wall).
+std::optional<cv::Rect> WhiteAround(const cv::Mat& white, const cv::Point& origin, const cv::Rect& box) {
   cv::Mat labels, stats, centroids;
-  const cv::Mat white = white_mask(window);
   const int n = cv::connectedComponentsWithStats(white, labels, stats, centroids, 8, CV_32S);
-  // The white components within 2 px of the dark one's box.
-  cv::Rect blob;
-  bool any = false;
-  const cv::Rect near = (cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & window) - window.tl();
+  const cv::Rect near = (cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) - origin) & cv::Rect(0, 0, white.cols, white.rows);
+  std::optional<cv::Rect> blob;
   std::vector<bool> seen(n, false);
   for (int v = near.y; v < near.y + near.height; ++v) {
     const int* row = labels.ptr<int>(v);
@@ -167,16 +150,53 @@ bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::
       seen[l] = true;
       const cv::Rect r(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP), stats.at<int>(l, cv::CC_STAT_WIDTH),
                        stats.at<int>(l, cv::CC_STAT_HEIGHT));
-      // White that reaches the window's edge is larger than any ball (a line, a robot, a wall).
-      if (r.x == 0 || r.y == 0 || r.x + r.width == window.width || r.y + r.height == window.height) return false;
-      blob = any ? (blob | (r + window.tl())) : r + window.tl();
-      any = true;
+      if (r.x == 0 || r.y == 0 || r.x + r.width == white.cols || r.y + r.height == white.rows) return std::nullopt;
+      blob = blob ? (*blob | (r + origin)) : r + origin;
     }
   }
-  if (!any) return false;
-  blob |= box;
-  const double height_ratio = blob.height / ball_px, aspect = static_cast<double>(blob.width) / blob.height;
-  return height_ratio >= 0.6 && height_ratio <= 1.5 && aspect >= 0.6 && aspect <= 1.6;
+  if (blob) *blob |= box;
+  return blob;
+}
+
+// A ball's dark patch (on its rim, or with another patch above it, where BallOn sees no white):
+// the component is at most half a ball across, and the white within 2 px of it, with it, fills a
+// box about as tall as the silhouette of a ball standing at the component's lowest row ([0.6, 1.5]
+// of it) and about as wide ([0.6, 1.6]). The white is taken as it is and, when that reaches too
+// far, opened 3x3 (a net's thin mesh behind the ball joins it to the rest of the image; in dim
+// light the ball's own white is too speckled to survive the opening). A foot's white is the
+// robot's leg and body, which reaches far higher, or there is none (dark legs).
+bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::Rect& box, double diameter_m) {
+  const auto g = ctx.projection.PixelToGround({box.x + 0.5 * box.width, box.y + box.height - 1.0}, 50.0);
+  if (!g) return false;
+  // The silhouette's diameter, across the view ray through the ball's centre (seen from close
+  // above, a vertical diameter is foreshortened, the silhouette is not).
+  const Eigen::Vector3d centre(g->x(), g->y(), 0.5 * diameter_m);
+  const Eigen::Vector3d ray = centre - ctx.projection.camera_position_in_ego();
+  const Eigen::Vector3d across = ray.cross(Eigen::Vector3d::UnitZ()).normalized() * (0.5 * diameter_m);
+  const auto left = ctx.projection.EgoToPixel(centre + across), right = ctx.projection.EgoToPixel(centre - across);
+  if (!left || !right) return false;
+  const double ball_px = (*left - *right).norm();
+  if (ball_px < 6) return false;  // too small to tell a ball from anything else
+  if (box.width > 0.5 * ball_px || box.height > 0.5 * ball_px) return false;  // a foot as large as a ball
+  const int reach = static_cast<int>(std::ceil(1.5 * ball_px));
+  const cv::Rect window =
+      cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach) & cv::Rect(0, 0, white_mask.cols, white_mask.rows);
+  auto ball_shaped = [&](const std::optional<cv::Rect>& blob) {
+    if (!blob) return false;
+    const double height_ratio = blob->height / ball_px, aspect = static_cast<double>(blob->width) / blob->height;
+    // The patch lies inside the ball's silhouette, so the ball extends past it by at least the
+    // rest of its width across and of its height up and down (half a ball, as a patch is at most
+    // half): a foot's leg rises from it and is hardly wider.
+    const double across = blob->width - box.width, along = blob->height - box.height;
+    return height_ratio >= 0.6 && height_ratio <= 1.5 && aspect >= 0.6 && aspect <= 1.6 && across >= 0.4 * ball_px &&
+           along >= 0.4 * ball_px;
+  };
+  const auto raw = WhiteAround(white_mask(window), window.tl(), box);
+  if (ball_shaped(raw)) return true;
+  if (raw) return false;  // the white stayed near: it just has no ball's shape
+  cv::Mat opened;
+  cv::morphologyEx(white_mask(window), opened, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+  return ball_shaped(WhiteAround(opened, window.tl(), box));
 }
 
 // Two boxes closer than gap_px in the image, sideways and up or down.

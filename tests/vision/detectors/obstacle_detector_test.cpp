@@ -21,6 +21,12 @@ std::vector<test::SceneBox> RobotTwoMetresAhead() {
   };
 }
 
+// Lit green grass, 12 x 8 m.
+std::optional<cv::Vec3b> PlainField(const Eigen::Vector2d& g) {
+  if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
+  return cv::Vec3b(40, 140, 50);
+}
+
 // The obstacle detector on a ray-cast scene whose field is where `ground` has a colour.
 ObstacleResult DetectIn(const cv::Mat& bgr, const Projection& proj, const test::GroundColour& ground, const ObstacleOptions& o) {
   test::SceneFrame scene(bgr, proj);
@@ -194,10 +200,7 @@ TEST(BallPatches, ADarkPatchOnABallsRimIsNotARobot) {
   boxes.push_back({{1.50, -0.30, 0.0}, {1.70, -0.10, 0.2}, {225, 225, 225}});  // the ball
   boxes.push_back({{1.49, -0.16, 0.01}, {1.50, -0.10, 0.07}, {35, 35, 35}});   // rim patch (left is +y)
   boxes.push_back({{1.49, -0.24, 0.08}, {1.50, -0.12, 0.15}, {35, 35, 35}});   // middle patch
-  auto ground = [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
-    if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
-    return cv::Vec3b(40, 140, 50);
-  };
+  const test::GroundColour ground = PlainField;
   const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
   ObstacleOptions o;
   o.min_standing_fraction = 0;
@@ -214,6 +217,30 @@ TEST(BallPatches, ADarkPatchOnABallsRimIsNotARobot) {
                           [](const ObstacleDetection& d) { return std::abs(d.ego_m.y() + 0.13) < 0.1 && d.ego_m.x() < 1.8; }));
 }
 
+// A ball close in front of the robot, seen steeply from above (its silhouette is taller in the
+// image than its vertical diameter), with two such patches, and a thin white pole just behind it
+// whose image joins the ball's white to the top of the image (a goal net's mesh does that): the
+// white is opened before its shape is judged.
+TEST(BallPatches, APatchOfANearBallInFrontOfThinWhiteIsNotARobot) {
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
+  const std::vector<test::SceneBox> boxes = {
+      {{0.60, -0.10, 0.0}, {0.80, 0.10, 0.2}, {225, 225, 225}},   // the ball
+      {{0.59, 0.05, 0.0}, {0.60, 0.10, 0.05}, {35, 35, 35}},      // rim patch
+      {{0.59, -0.04, 0.09}, {0.60, 0.08, 0.15}, {35, 35, 35}},    // middle patch
+      {{1.00, 0.00, 0.0}, {1.004, 0.004, 2.5}, {235, 235, 235}},  // the pole
+  };
+  const test::GroundColour ground = PlainField;
+  const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
+  ObstacleOptions o;
+  o.min_standing_fraction = 0;
+  const ObstacleResult r = DetectIn(bgr, proj, ground, o);
+  EXPECT_TRUE(r.obstacles.empty());
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
+                          [](const ObstacleResult::Rejection& j) { return j.reason == "a dark patch of a ball"; }));
+  o.ball_diameter_m = 0;
+  EXPECT_EQ(DetectIn(bgr, proj, ground, o).obstacles.size(), 1u);
+}
+
 // A far robot in mid-stride, one foot 0.3 m ahead of the other: on the ground the two feet are
 // further apart than cluster_distance_m, in the image their components touch.
 TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {
@@ -225,10 +252,7 @@ TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {
       {{3.70, 0.07, 0.05}, {3.77, 0.13, 0.50}, {170, 170, 170}},
       {{3.45, 0.02, 0.50}, {3.65, 0.15, 0.85}, {190, 190, 190}},  // torso
   };
-  auto ground = [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
-    if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
-    return cv::Vec3b(40, 140, 50);
-  };
+  const test::GroundColour ground = PlainField;
   const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
   auto detect = [&](const ObstacleOptions& o) { return DetectIn(bgr, proj, ground, o); };
   ObstacleOptions apart;
