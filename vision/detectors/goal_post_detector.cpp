@@ -14,6 +14,7 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (scale < 1 || scale > 4) return fail("scale: must be in [1, 4]");
   if (on_robot_margin_px < -1) return fail("on_robot_margin_px: must be >= -1");
   if (!(robot_height_m > 0)) return fail("robot_height_m: must be > 0");
+  if (!(robot_half_width_m >= 0)) return fail("robot_half_width_m: must be >= 0");
   if (strip_px < 16 || strip_px > 4096) return fail("strip_px: must be in [16, 4096]");
   if (!(value_canny_low > 0 && value_canny_low <= value_canny_high)) return fail("value_canny_low: must be in (0, value_canny_high]");
   if (!(base_line_radius_m > 0)) return fail("base_line_radius_m: must be > 0");
@@ -557,8 +558,15 @@ int DropPostsOnRobots(std::vector<GoalPostDetection>& posts, const std::vector<O
   for (const ObstacleDetection& r : robots) {
     const auto top = proj.EgoToPixel({r.ego_m.x(), r.ego_m.y(), o.robot_height_m});
     const Eigen::Vector2d foot(r.box_px[0] + 0.5 * r.box_px[2], r.box_px[1] + r.box_px[3]);
-    bodies.push_back({{foot, top.value_or(Eigen::Vector2d(foot.x(), -1e6))}, 0.5 * r.box_px[2] + o.on_robot_margin_px, r.ego_m.norm(),
-                      r.box_px});
+    // As wide as its feet plus the margin, or as its shoulders and arms (robot_half_width_m each
+    // side, at half its height), whichever is wider.
+    double half_width = 0.5 * r.box_px[2] + o.on_robot_margin_px;
+    const double d = std::max(0.3, r.ego_m.norm());
+    const Eigen::Vector2d side = Eigen::Vector2d(-r.ego_m.y(), r.ego_m.x()) / d * o.robot_half_width_m;
+    const auto a = proj.EgoToPixel({r.ego_m.x() + side.x(), r.ego_m.y() + side.y(), 0.5 * o.robot_height_m});
+    const auto b = proj.EgoToPixel({r.ego_m.x() - side.x(), r.ego_m.y() - side.y(), 0.5 * o.robot_height_m});
+    if (a && b) half_width = std::max(half_width, 0.5 * (*a - *b).norm());
+    bodies.push_back({{foot, top.value_or(Eigen::Vector2d(foot.x(), -1e6))}, half_width, r.ego_m.norm(), r.box_px});
   }
   auto on_a_robot = [&](const GoalPostDetection& p) {
     return std::any_of(bodies.begin(), bodies.end(), [&](const Body& b) {

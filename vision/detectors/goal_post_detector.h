@@ -73,10 +73,12 @@ struct GoalPostOptions {
   double min_field_under_base = 0.5;
   // Beyond the paper, checked once the obstacles are known (DropPostsOnRobots): a post whose base
   // lies on the body of a robot nearer than it (the image of the vertical from the robot's feet up
-  // to robot_height_m, as wide as its feet plus this margin) is that robot's white body, or a post
+  // to robot_height_m, as wide as its feet plus this margin or as its arms, robot_half_width_m to
+  // each side, whichever is wider) is that robot's white body, or a post
   // hidden down to the robot's top whose base is then wrong too. >= 0; -1 = off
   int on_robot_margin_px = 10;
   double robot_height_m = 0.9;          // > 0
+  double robot_half_width_m = 0.2;      // the body's half width at shoulders and arms (wider than the feet); >= 0
   // Frames without a pose (foreign images): vertical means the image's, the length test is a
   // minimum pixel length, the top must lie above the field boundary, a crossbar must be near the
   // top at every distance, and bases closer than duplicate_distance_px are one post.

@@ -132,6 +132,23 @@ TEST_F(DropPostsOnRobotsTest, TheBodyLeansWithTheLensAtTheImagesSide) {
   EXPECT_EQ(DropPostsOnRobots(posts, {robot}, proj_, o), 1);
 }
 
+TEST_F(DropPostsOnRobotsTest, ARobotsArmsReachPastItsFeet) {
+  // A "post" seen on the robot's arm, 0.17 m beside its body's axis at 0.5 m height: outside the
+  // feet's box and margin, inside the arms' width.
+  const ObstacleDetection robot = RobotAt({1.5, 0.0});
+  const Eigen::Vector2d on_arm = *proj_.EgoToPixel({1.5, 0.17, 0.5});
+  GoalPostDetection p = PostAt(*proj_.PixelToGround(on_arm, 20.0));
+  p.base_px = on_arm;
+  GoalPostOptions o;
+  ASSERT_GT(p.base_m.norm(), robot.ego_m.norm());
+  ASSERT_LT(on_arm.x(), robot.box_px[0] - o.on_robot_margin_px) << "the arm point is not beside the feet";
+  std::vector<GoalPostDetection> posts = {p};
+  EXPECT_EQ(DropPostsOnRobots(posts, {robot}, proj_, o), 1);
+  o.robot_half_width_m = 0;  // the feet's width alone
+  posts = {p};
+  EXPECT_EQ(DropPostsOnRobots(posts, {robot}, proj_, o), 0);
+}
+
 TEST_F(DropPostsOnRobotsTest, RobotsBehindOrBesideThePostLeaveIt) {
   const std::vector<ObstacleDetection> robots = {
       RobotAt({4.0, 0.0}),  // in line with it but farther: behind the post
