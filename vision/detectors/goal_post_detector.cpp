@@ -15,6 +15,8 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (on_robot_margin_px < -1) return fail("on_robot_margin_px: must be >= -1");
   if (!(robot_height_m > 0)) return fail("robot_height_m: must be > 0");
   if (!(robot_half_width_m >= 0)) return fail("robot_half_width_m: must be >= 0");
+  if (!(min_bar_fraction >= 0 && min_bar_fraction <= 1)) return fail("min_bar_fraction: must be in [0, 1]");
+  if (bar_contrast < 0 || bar_contrast > 255) return fail("bar_contrast: must be in [0, 255]");
   if (strip_px < 16 || strip_px > 4096) return fail("strip_px: must be in [16, 4096]");
   if (!(value_canny_low > 0 && value_canny_low <= value_canny_high)) return fail("value_canny_low: must be in (0, value_canny_high]");
   if (!(base_line_radius_m > 0)) return fail("base_line_radius_m: must be > 0");
@@ -104,10 +106,11 @@ bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, int r, const Goal
 
 // Walks from a candidate's lower end further down its line while the post continues: white in the
 // mask, or unsaturated and at least as bright as 70 % of the candidate itself (a post's foot in
-// shadow drops out of the white range first; grass is saturated), across gaps up to max_gap px, +-1 px sideways. Hough often finds only
-// the upper part of a post, and the base is what the rejections and the ego position need.
+// shadow drops out of the white range first; grass is saturated), across gaps up to max_gap px, +-1 px sideways, at most max_steps px.
+// Hough often finds only the upper part of a post, and the base is what the rejections and the ego
+// position need. With the ends swapped it walks up from the top instead.
 Eigen::Vector2d ExtendDown(const cv::Mat& white, const cv::Mat& value, const cv::Mat& saturation, const Eigen::Vector2d& bottom,
-                           const Eigen::Vector2d& top, int max_gap, int max_saturation) {
+                           const Eigen::Vector2d& top, int max_gap, int max_saturation, int max_steps = 400) {
   const Eigen::Vector2d d = bottom - top;
   const double n = d.norm();
   if (n < 1e-9) return bottom;
@@ -125,7 +128,7 @@ Eigen::Vector2d ExtendDown(const cv::Mat& white, const cv::Mat& value, const cv:
   const int bright = static_cast<int>(0.7 * along[along.size() / 2]);
   Eigen::Vector2d last = bottom;
   int gap = 0;
-  for (int k = 1; k < 400 && gap <= max_gap; ++k) {
+  for (int k = 1; k < max_steps && gap <= max_gap; ++k) {
     const Eigen::Vector2d q = bottom + k * step;
     if (!inside(q)) break;
     const int u = cvRound(q.x()), v = cvRound(q.y());
@@ -142,6 +145,52 @@ Eigen::Vector2d ExtendDown(const cv::Mat& white, const cv::Mat& value, const cv:
     }
   }
   return last;
+}
+
+// The width in the image of a post standing at base_m: across the view ray, through the lens (at
+// the image's edge the 150 deg lens shows it much narrower than fx * diameter / distance).
+double PostWidthPx(const Projection& proj, const Eigen::Vector2d& base_m, double diameter_m) {
+  const double distance = base_m.norm();
+  double width_px = proj.camera().model().fx() * diameter_m / std::max(0.3, distance);
+  if (distance > 1e-6) {
+    const Eigen::Vector3d base3(base_m.x(), base_m.y(), 0.0);
+    const Eigen::Vector3d side = Eigen::Vector3d(-base_m.y(), base_m.x(), 0.0) / distance * (0.5 * diameter_m);
+    const auto l = proj.EgoToPixel(base3 - side), r = proj.EgoToPixel(base3 + side);
+    if (l && r) width_px = std::max(1.0, (*l - *r).norm());
+  }
+  return width_px;
+}
+
+// The share of ten points along base..top where the image across the candidate shows a bright bar
+// as wide as the post: some centre within +-width of the line whose V, there and at +-(width/2 - 1),
+// is at least `contrast` above V at +-(width/2 + 2) on both sides. A net's thin grey back frame, a
+// board's edge (bright on one side only) and a robot's torso (far wider) are no such bar.
+double BarFraction(const cv::Mat& value, const Camera& cam, const Eigen::Vector2d& base_px, const Eigen::Vector2d& top_px,
+                   double width_px, int contrast) {
+  const Eigen::Vector2d along = top_px - base_px;
+  if (along.norm() < 1e-9) return 0.0;
+  const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized();
+  auto v_at = [&](const Eigen::Vector2d& q) -> int {
+    const int u = cvRound(q.x()), v = cvRound(q.y());
+    return u < 0 || v < 0 || u >= value.cols || v >= value.rows ? -1 : value.at<uint8_t>(v, u);
+  };
+  const double inner = std::max(0.0, 0.5 * width_px - 1.0), outer = 0.5 * width_px + 2.0;
+  int seen = 0, bars = 0;
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::Vector2d q = base_px + along * ((k + 0.5) / 10.0);
+    if (!cam.model().InImage(q)) continue;
+    ++seen;
+    bool bar = false;
+    for (double c = -width_px; c <= width_px && !bar; c += 1.0) {
+      const Eigen::Vector2d m = q + c * across;
+      const int in_l = v_at(m - inner * across), in_r = v_at(m + inner * across), mid = v_at(m);
+      const int out_l = v_at(m - outer * across), out_r = v_at(m + outer * across);
+      if (in_l < 0 || in_r < 0 || out_l < 0 || out_r < 0) continue;
+      bar = std::min({in_l, in_r, mid}) - std::max(out_l, out_r) >= contrast;
+    }
+    bars += bar;
+  }
+  return seen > 0 ? static_cast<double>(bars) / seen : 0.0;
 }
 
 // Does a painted line cross the ground ring around a post's base? Two or more ring points clearly
@@ -324,9 +373,9 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     // The bottom is the end whose ray points lower (without a pose: lower in the image).
     const bool a_lower = posed ? proj.NormalizedToRay(s.a)->z() < proj.NormalizedToRay(s.b)->z() : s.a.y() > s.b.y();
     Eigen::Vector2d bottom_n = a_lower ? s.a : s.b;
-    const Eigen::Vector2d top_n = a_lower ? s.b : s.a;
+    Eigen::Vector2d top_n = a_lower ? s.b : s.a;
     auto base_px = cam.NormalizedToPixel(bottom_n);
-    const auto top_px = cam.NormalizedToPixel(top_n);
+    auto top_px = cam.NormalizedToPixel(top_n);
     if (!base_px || !top_px) continue;
     if (o.base_search_gap_px > 0) {
       base_px = ExtendDown(white_mask, ctx.planes[2], ctx.planes[1], *base_px, *top_px, o.base_search_gap_px,
@@ -339,7 +388,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       reject("base outside the field");
       continue;
     }
-    const double length_n = s.Length();
+    double length_n = s.Length();
     Eigen::Vector2d base_m(0.0, 0.0);
     if (posed) {
       const auto base = proj.NormalizedToPlane(bottom_n, 0.0, o.max_distance_m + 1.0);
@@ -357,6 +406,22 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       const Eigen::Vector3d base3(base_m.x(), base_m.y(), 0.0);
       const auto top_expected_n = proj.EgoToNormalized(base3 + Eigen::Vector3d(0, 0, o.goal_height_m));
       if (!top_expected_n) continue;
+      // Hough often finds only part of a post (its top against a white wall, its middle crossed by
+      // the net): walk on up it, at most to the top of a post standing at this base.
+      if (o.extend_up) {
+        if (const auto top_expected_px = cam.NormalizedToPixel(*top_expected_n)) {
+          const int steps = static_cast<int>((*top_expected_px - *base_px).norm() - (*top_px - *base_px).norm());
+          if (steps > 0) {
+            const Eigen::Vector2d up_px =
+                ExtendDown(white_mask, ctx.planes[2], ctx.planes[1], *top_px, *base_px, o.base_search_gap_px, o.extend_max_saturation, steps);
+            if (const auto n = cam.PixelToNormalized(up_px)) {
+              top_px = up_px;
+              top_n = *n;
+            }
+          }
+        }
+        length_n = (top_n - bottom_n).norm();
+      }
       const double full_n = (*top_expected_n - bottom_n).norm();
       double visible_n = 0.0;
       for (int k = 1; k <= 24; ++k) {
@@ -391,14 +456,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
         reject("top below the horizon");
         continue;
       }
-      // The post's width in the image at its base: across the ray, through the lens (at the image
-      // edge the 150 deg lens shows it much narrower than fx * diameter / distance).
-      double width_px = cam.model().fx() * o.post_diameter_m / std::max(0.3, distance);
-      if (distance > 1e-6) {
-        const Eigen::Vector3d side = Eigen::Vector3d(-base_m.y(), base_m.x(), 0.0) / distance * (0.5 * o.post_diameter_m);
-        const auto l = proj.EgoToPixel(base3 - side), r = proj.EgoToPixel(base3 + side);
-        if (l && r) width_px = std::max(1.0, (*l - *r).norm());
-      }
+      const double width_px = PostWidthPx(proj, base_m, o.post_diameter_m);
       // The segment may run along one side of the post: the ring is centred on the middle of the
       // white run across the post's bottom row.
       bool line_at_base = !o.require_line_at_base;
@@ -482,6 +540,12 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     }
     if (changes > o.max_hue_changes) {
       reject("hue not homogeneous (a white robot?)");
+      continue;
+    }
+    if (posed && o.min_bar_fraction > 0 &&
+        BarFraction(ctx.planes[2], cam, *base_px, *top_px, PostWidthPx(proj, base_m, o.post_diameter_m), o.bar_contrast) <
+            o.min_bar_fraction) {
+      reject("not a bright bar as wide as a post");
       continue;
     }
     Post p;

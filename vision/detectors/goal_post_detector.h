@@ -51,6 +51,9 @@ struct GoalPostOptions {
   double crossbar_search_ratio = 0.12;  // crossbar endpoint within this fraction of the post's pixel length of its top
   int base_field_margin_px = 8;         // the base may be this far outside the field mask; [0, 50]
   int base_search_gap_px = 3;           // extend a candidate down the post across gaps up to this (0: off); [0, 50]
+  // Beyond the paper (with a pose): extend it up the post as well, at most to the top of a post
+  // standing at its base; the length, height, hue and bar tests see the extended candidate.
+  bool extend_up = true;
   int extend_max_saturation = 80;       // ...through white pixels, or unsaturated ones this bright at most S; [0, 255]
   int hue_points = 10;                  // points of the hue-homogeneity check; [1, 50]
   int hue_window_px = 3;                // half-size of the window around each (at most; it follows the post's width); [1, 10]
@@ -59,11 +62,18 @@ struct GoalPostOptions {
   int hue_value_min = 60;               // ... if at least this bright (dark pixels' hue is noise); [0, 255]
   double hue_coloured_fraction = 0.3;   // a window with more coloured pixels than this is a "change"; (0, 1]
   int max_hue_changes = 3;              // candidates with more changing points are rejected; >= 0
+  // Beyond the paper (with a pose): a post is a bright bar as wide as a post at its distance.
+  // At least this share of ten points along the candidate must show one (V inside it bar_contrast
+  // above V just outside on both sides); a net's thin grey back frame, a board's edge and a
+  // robot's torso do not. [0, 1]; 0 = off
+  double min_bar_fraction = 0.3;
+  int bar_contrast = 10;                // V levels; [0, 255]
   double duplicate_distance_m = 0.3;    // posts whose bases are closer are one post (the longer kept); >= 0
   // Beyond the paper: the net's back frame stands goal_depth (0.6 m) behind each post. Of two posts
   // this far apart on the ground, the one farther from the robot is the frame (the robot is on the
-  // field, in front of the goal). [0, back_frame_max_m], and back_frame_max_m >= that
-  double back_frame_min_m = 0.4, back_frame_max_m = 0.85;
+  // field, in front of the goal). The window allows for the frame's base, hidden behind the net's
+  // ground bar, being found 0.3 m off. [0, back_frame_max_m], and back_frame_max_m >= that
+  double back_frame_min_m = 0.4, back_frame_max_m = 0.95;
   // Beyond the paper: with two posts about goal_width_m apart (within 25 %), a third post between
   // them (and within back_frame_max_m + 0.5 m of the line joining them) is the net or the back
   // frame.

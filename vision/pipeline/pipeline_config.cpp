@@ -93,6 +93,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("crossbar_search_ratio", g.crossbar_search_ratio, 0.01, 5, "crossbar search radius, fraction of the post's pixel length");
     v.Int("base_field_margin_px", g.base_field_margin_px, 0, 50, "the base may be this far outside the field mask, px");
     v.Int("base_search_gap_px", g.base_search_gap_px, 0, 50, "extend candidates down the post across gaps up to this, px (0: off)");
+    v.Bool("extend_up", g.extend_up, "also extend candidates up the post, at most to a post's top (with a pose)");
     v.Int("extend_max_saturation", g.extend_max_saturation, 0, 255, "...through white, or unsaturated bright pixels up to this S");
     v.Int("hue_points", g.hue_points, 1, 50, "points of the hue-homogeneity check (paper: 10)");
     v.Int("hue_window_px", g.hue_window_px, 1, 10, "half-size of the window around each point (at most), px");
@@ -101,6 +102,8 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Int("hue_value_min", g.hue_value_min, 0, 255, "... if at least this bright (dark pixels' hue is noise)");
     v.Real("hue_coloured_fraction", g.hue_coloured_fraction, 0.001, 1, "a window with more coloured pixels than this changes hue");
     v.Int("max_hue_changes", g.max_hue_changes, 0, 50, "candidates with more changing points are rejected");
+    v.Real("min_bar_fraction", g.min_bar_fraction, 0, 1, "share of ten points along a post showing a bright bar as wide as a post, at least (0: off)");
+    v.Int("bar_contrast", g.bar_contrast, 0, 255, "V inside that bar over V just outside it, at least");
     v.Real("duplicate_distance_m", g.duplicate_distance_m, 0, 5, "posts with closer bases are one post, m");
     v.Real("back_frame_min_m", g.back_frame_min_m, 0, 5, "two posts this far apart or more (up to back_frame_max_m): the farther is the net frame, m");
     v.Real("back_frame_max_m", g.back_frame_max_m, 0, 5, "see back_frame_min_m, m");

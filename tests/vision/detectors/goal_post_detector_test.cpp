@@ -15,7 +15,13 @@ namespace {
 // real field, a grey hall around. Ray cast through the 150 deg lens.
 class GoalPostDetectorTest : public ::testing::Test {
  protected:
-  explicit GoalPostDetectorTest(bool middle_bar = false) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.35, 0.3)) {
+  enum class Extra {
+    kNone,
+    kMiddleBar,  // a post-like white bar in the goal's mouth
+    kThinBar,    // a thin light-grey bar there (a back frame's size and colour)
+    kWallBehind  // a white wall behind most of the post at (3.05, 2.3), standing on the floor 6 m away
+  };
+  explicit GoalPostDetectorTest(Extra extra = Extra::kNone) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.35, 0.3)) {
     const cv::Vec3b white(235, 235, 235), frame(215, 215, 215);
     std::vector<test::SceneBox> boxes = {
         {{3.0, -0.35, 0.0}, {3.1, -0.25, 1.2}, white},  // left post, base centre (3.05, -0.3)
@@ -27,7 +33,9 @@ class GoalPostDetectorTest : public ::testing::Test {
       boxes.push_back({{3.1, y - 0.02, 1.08}, {3.66, y + 0.02, 1.12}, frame});    // top side bar
     }
     boxes.push_back({{3.62, -0.32, 1.08}, {3.66, 2.32, 1.12}, frame});  // back top bar
-    if (middle_bar) boxes.push_back({{3.0, 0.95, 0.0}, {3.1, 1.05, 1.2}, white});  // a post-like bar in the mouth
+    if (extra == Extra::kMiddleBar) boxes.push_back({{3.0, 0.95, 0.0}, {3.1, 1.05, 1.2}, white});
+    if (extra == Extra::kThinBar) boxes.push_back({{3.03, 0.98, 0.0}, {3.07, 1.02, 1.1}, frame});
+    if (extra == Extra::kWallBehind) boxes.push_back({{6.0, 3.9, 0.0}, {6.1, 5.4, 2.5}, white});
     bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
       if (g.x() < -2 || g.x() > 4.0 || std::abs(g.y() - 1.0) > 4.0) return cv::Vec3b(120, 120, 120);  // hall floor
       const bool line = std::abs(g.x() - 3.0) < 0.025 || std::abs(g.x() - 2.0) < 0.025;         // goal line, goal area
@@ -62,7 +70,7 @@ TEST_F(GoalPostDetectorTest, FindsBothPostsAtTheirBasesAndNothingElse) {
 
 class GoalMouthTest : public GoalPostDetectorTest {
  protected:
-  GoalMouthTest() : GoalPostDetectorTest(true) {}
+  GoalMouthTest() : GoalPostDetectorTest(Extra::kMiddleBar) {}
 };
 
 TEST_F(GoalMouthTest, APostLikeBarBetweenTwoPostsIsNotAPost) {
@@ -78,6 +86,45 @@ TEST_F(GoalMouthTest, APostLikeBarBetweenTwoPostsIsNotAPost) {
   GoalPostOptions off;
   off.goal_mouth_rule = false;
   EXPECT_EQ(Detect(off).posts.size(), 3u);
+}
+
+class ThinBarTest : public GoalPostDetectorTest {
+ protected:
+  ThinBarTest() : GoalPostDetectorTest(Extra::kThinBar) {}
+};
+
+TEST_F(ThinBarTest, AThinGreyBarIsNotAPost) {
+  // A bar as thin and as grey as the net's back frame, standing on the goal line under the
+  // crossbar: with the goal-mouth rule off, only the bar test tells it from a post.
+  GoalPostOptions o;
+  o.goal_mouth_rule = false;
+  const GoalPostResult r = Detect(o);
+  EXPECT_EQ(r.posts.size(), 2u);
+  for (const auto& p : r.posts) EXPECT_GT(std::abs(p.base_m.y() - 1.0), 0.5) << p.base_m.transpose();
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
+    return j.reason == "not a bright bar as wide as a post";
+  }));
+  o.min_bar_fraction = 0;
+  EXPECT_EQ(Detect(o).posts.size(), 3u);
+}
+
+class WallBehindTest : public GoalPostDetectorTest {
+ protected:
+  WallBehindTest() : GoalPostDetectorTest(Extra::kWallBehind) {}
+};
+
+TEST_F(WallBehindTest, APostWhoseUpperPartMeetsAWhiteWallIsFoundWhole) {
+  // In front of the wall the post leaves no edge in the white mask or in V: Hough finds its lowest
+  // quarter only, too short for its distance, and the candidate is extended up the post to its top.
+  const GoalPostResult r = Detect(GoalPostOptions{});
+  const Eigen::Vector2d post(3.05, 2.3);
+  auto found = [&](const GoalPostResult& x) {
+    return std::any_of(x.posts.begin(), x.posts.end(), [&](const GoalPostDetection& p) { return (p.base_m - post).norm() < 0.3; });
+  };
+  EXPECT_TRUE(found(r));
+  GoalPostOptions o;
+  o.extend_up = false;
+  EXPECT_FALSE(found(Detect(o)));
 }
 
 // DropPostsOnRobots on hand-made detections, placed in the image through the default camera
