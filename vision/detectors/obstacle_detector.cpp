@@ -161,7 +161,8 @@ std::optional<cv::Rect> WhiteAround(const cv::Mat& white, const cv::Point& origi
 // A ball's dark patch (on its rim, or with another patch above it, where BallOn sees no white):
 // the component is at most half a ball across, and the white within 2 px of it, with it, fills a
 // box about as tall as the silhouette of a ball standing at the component's lowest row ([0.6, 1.5]
-// of it) and about as wide ([0.6, 1.6]). The white is taken as it is and, when that reaches too
+// of it) and about as wide ([0.6, 1.6]), reaching past the component by 0.4 of a ball across and
+// up and down. The white is taken as it is and, when that reaches too
 // far, opened 3x3 (a net's thin mesh behind the ball joins it to the rest of the image; in dim
 // light the ball's own white is too speckled to survive the opening). A foot's white is the
 // robot's leg and body, which reaches far higher, or there is none (dark legs).
@@ -172,7 +173,9 @@ bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::
   // above, a vertical diameter is foreshortened, the silhouette is not).
   const Eigen::Vector3d centre(g->x(), g->y(), 0.5 * diameter_m);
   const Eigen::Vector3d ray = centre - ctx.projection.camera_position_in_ego();
-  const Eigen::Vector3d across = ray.cross(Eigen::Vector3d::UnitZ()).normalized() * (0.5 * diameter_m);
+  const Eigen::Vector3d side = ray.cross(Eigen::Vector3d::UnitZ());
+  if (side.norm() < 1e-9) return false;  // straight below the camera: inside the own body's mask
+  const Eigen::Vector3d across = side.normalized() * (0.5 * diameter_m);
   const auto left = ctx.projection.EgoToPixel(centre + across), right = ctx.projection.EgoToPixel(centre - across);
   if (!left || !right) return false;
   const double ball_px = (*left - *right).norm();
