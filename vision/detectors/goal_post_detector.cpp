@@ -390,6 +390,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     }
     double length_n = s.Length();
     Eigen::Vector2d base_m(0.0, 0.0);
+    double width_px = 0.0;  // the post's width in the image at its base (with a pose)
     if (posed) {
       const auto base = proj.NormalizedToPlane(bottom_n, 0.0, o.max_distance_m + 1.0);
       if (!base) {
@@ -456,7 +457,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
         reject("top below the horizon");
         continue;
       }
-      const double width_px = PostWidthPx(proj, base_m, o.post_diameter_m);
+      width_px = PostWidthPx(proj, base_m, o.post_diameter_m);
       // The segment may run along one side of the post: the ring is centred on the middle of the
       // white run across the post's bottom row.
       bool line_at_base = !o.require_line_at_base;
@@ -528,9 +529,10 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     // post's expected width in the image (without a pose: the configured window).
     int window = o.hue_window_px, shift = o.hue_window_px;
     if (posed) {
-      const double width_px = cam.model().fx() * o.post_diameter_m / std::max(0.3, base_m.norm());
-      window = std::clamp(static_cast<int>(0.3 * width_px), 1, o.hue_window_px);
-      shift = std::clamp(static_cast<int>(std::lround(0.5 * width_px)), 1, 3 * o.hue_window_px);
+      // (Still fx * diameter / distance, not width_px through the lens: that would change detections.)
+      const double pinhole_width_px = cam.model().fx() * o.post_diameter_m / std::max(0.3, base_m.norm());
+      window = std::clamp(static_cast<int>(0.3 * pinhole_width_px), 1, o.hue_window_px);
+      shift = std::clamp(static_cast<int>(std::lround(0.5 * pinhole_width_px)), 1, 3 * o.hue_window_px);
     }
     int changes = 0;
     for (int k = 0; k < o.hue_points; ++k) {
@@ -542,9 +544,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       reject("hue not homogeneous (a white robot?)");
       continue;
     }
-    if (posed && o.min_bar_fraction > 0 &&
-        BarFraction(ctx.planes[2], cam, *base_px, *top_px, PostWidthPx(proj, base_m, o.post_diameter_m), o.bar_contrast) <
-            o.min_bar_fraction) {
+    if (posed && o.min_bar_fraction > 0 && BarFraction(ctx.planes[2], cam, *base_px, *top_px, width_px, o.bar_contrast) < o.min_bar_fraction) {
       reject("not a bright bar as wide as a post");
       continue;
     }
@@ -612,7 +612,7 @@ int DropPostsOnRobots(std::vector<GoalPostDetection>& posts, const std::vector<O
                       const Projection& proj, const GoalPostOptions& o) {
   if (o.on_robot_margin_px < 0) return 0;
   // Each robot's body in the image: from its feet straight up to robot_height_m (through the
-  // lens, so it leans as the robot does at the image's sides), as wide as its feet.
+  // lens, so it leans as the robot does at the image's sides), as wide as its feet or its arms.
   struct Body {
     Segment2 axis;
     double half_width, distance;
