@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/core/frame_heap.h"
+#include "vision/detectors/probabilistic_hough.h"
 #include "vision/io/recording.h"
 #include "vision/pipeline/frame_context.h"
 #include "vision/pipeline/pipeline.h"
@@ -84,6 +85,44 @@ void BM_Floor(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Floor)->Unit(benchmark::kMillisecond);
+
+// The Hough transform alone on the floor's edges: OpenCV's, and ours (the same segments).
+const std::vector<cv::Mat>& FloorEdges() {
+  static const std::vector<cv::Mat> edges = [] {
+    const Data& d = Frames();
+    std::vector<cv::Mat> out;
+    for (const Frame& f : d.frames) {
+      cv::Mat hsv, v, e;
+      cv::cvtColor(f.bgr, hsv, cv::COLOR_BGR2HSV);
+      cv::extractChannel(hsv, v, 2);
+      cv::Canny(v, e, d.config.field_lines.canny_low, d.config.field_lines.canny_high, 3, true);
+      out.push_back(e);
+    }
+    return out;
+  }();
+  return edges;
+}
+
+template <bool kOurs>
+void BM_Hough(benchmark::State& state) {
+  const FieldLineOptions& o = Frames().config.field_lines;
+  const std::vector<cv::Mat>& edges = FloorEdges();
+  size_t i = 0;
+  for (auto _ : state) {
+    std::vector<cv::Vec4i> segments;
+    const cv::Mat& e = edges[i++ % edges.size()];
+    if (kOurs) {
+      ProbabilisticHough(e, segments, o.hough_rho_px, o.hough_theta_deg * M_PI / 180.0, o.hough_threshold, o.hough_min_length_px,
+                         o.hough_max_gap_px);
+    } else {
+      cv::HoughLinesP(e, segments, o.hough_rho_px, o.hough_theta_deg * M_PI / 180.0, o.hough_threshold, o.hough_min_length_px,
+                      o.hough_max_gap_px);
+    }
+    benchmark::DoNotOptimize(segments);
+  }
+}
+BENCHMARK(BM_Hough<false>)->Name("BM_HoughOpenCv")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Hough<true>)->Name("BM_HoughOurs")->Unit(benchmark::kMillisecond);
 
 void BM_HsvAndMasks(benchmark::State& state) {
   const Data& d = Frames();

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detectors/paper_probabilities.h"
+#include "vision/detectors/probabilistic_hough.h"
 
 namespace sv::vision {
 
@@ -136,7 +137,7 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
     cv::bitwise_and(edges(roi), ctx.field_mask(roi), field_edges);
   }
   std::vector<cv::Vec4i> segments;
-  cv::HoughLinesP(field_edges, segments, o.hough_rho_px, o.hough_theta_deg * M_PI / 180.0, o.hough_threshold,
+  ProbabilisticHough(field_edges, segments, o.hough_rho_px, o.hough_theta_deg * M_PI / 180.0, o.hough_threshold,
                   o.hough_min_length_px, o.hough_max_gap_px);
   for (cv::Vec4i& s : segments) s += cv::Vec4i(roi.x, roi.y, roi.x, roi.y);
   out.hough_segments = static_cast<int>(segments.size());

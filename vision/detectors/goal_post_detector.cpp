@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detectors/paper_probabilities.h"
+#include "vision/detectors/probabilistic_hough.h"
 
 namespace sv::vision {
 
@@ -319,7 +320,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     for (int x0 = 0; x0 < edges.cols; x0 += strip) {
       const cv::Rect band = cv::Rect(x0 - overlap, 0, strip + 2 * overlap, edges.rows) & cv::Rect(0, 0, edges.cols, edges.rows);
       std::vector<cv::Vec4i> found;
-      cv::HoughLinesP(edges(band), found, 1.0, M_PI / 180.0, static_cast<int>(o.hough_threshold), o.hough_min_length_px / k,
+      ProbabilisticHough(edges(band), found, 1.0, M_PI / 180.0, static_cast<int>(o.hough_threshold), o.hough_min_length_px / k,
                       o.hough_max_gap_px / k);
       for (cv::Vec4i s : found) {
         for (int i = 0; i < 4; i += 2) {

@@ -29,6 +29,21 @@ Segment2 MergeTwo(const Segment2& x, const Segment2& y) {
   return {p + lo * dir, p + hi * dir};
 }
 
+namespace {
+
+// Whether the segments' bounding boxes are more than d apart along x or y: then so are the
+// segments (a cheap test that spares most pairs the exact distance).
+bool FartherApartThan(const Segment2& x, const Segment2& y, double d) {
+  for (int k = 0; k < 2; ++k) {
+    const double x_lo = std::min(x.a[k], x.b[k]), x_hi = std::max(x.a[k], x.b[k]);
+    const double y_lo = std::min(y.a[k], y.b[k]), y_hi = std::max(y.a[k], y.b[k]);
+    if (y_lo - x_hi > d || x_lo - y_hi > d) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::vector<Segment2> MergeAll(const std::vector<Segment2>& segments, const MergeOptions& options,
                                std::vector<std::vector<int>>* sources) {
   std::string why;
@@ -53,8 +68,9 @@ std::vector<Segment2> MergeAll(const std::vector<Segment2>& segments, const Merg
       bool merged = false;
       for (size_t j = i + 1; j < m.size(); ++j) {
         if (used[j]) continue;
-        if (MinDistance(m[i].s, m[j].s) < options.max_distance && AngleDiffDeg(m[i].s, m[j].s) < options.max_angle_deg) {
-          Item q{MergeTwo(m[i].s, m[j].s), m[i].from};
+        if (!FartherApartThan(m[i].s, m[j].s, options.max_distance) && MinDistance(m[i].s, m[j].s) < options.max_distance &&
+            AngleDiffDeg(m[i].s, m[j].s) < options.max_angle_deg) {
+          Item q{MergeTwo(m[i].s, m[j].s), std::move(m[i].from)};
           q.from.insert(q.from.end(), m[j].from.begin(), m[j].from.end());
           n.push_back(std::move(q));
           used[j] = true;

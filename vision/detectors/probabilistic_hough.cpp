@@ -1,0 +1,187 @@
+#include "vision/detectors/probabilistic_hough.h"
+
+#include <cmath>
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#define SV_HOUGH_SSE2 1
+#endif
+
+namespace sv::vision {
+namespace {
+
+constexpr int kShift = 16;  // fixed-point fraction bits of the walk along a found line
+
+// Angles in [0, pi): one per theta step, without the one that would repeat angle 0 at pi.
+int AngleCount(double theta) {
+  int n = static_cast<int>(std::floor(CV_PI / theta)) + 1;
+  if (n > 1 && std::fabs(CV_PI - (n - 1) * theta) < theta / 2) --n;
+  return n;
+}
+
+// The angle tables, padded to a multiple of four, and the accumulator's geometry.
+struct Tables {
+  int angles = 0, padded = 0;
+  int rho_count = 0, rho_offset = 0;     // accumulator columns; column of rho 0
+  std::vector<float> cos_t, sin_t;       // cos and sin of each angle over the rho step (float, as OpenCV's)
+  std::vector<int> row_start;            // angle index * rho_count + rho_offset
+};
+
+Tables MakeTables(int width, int height, float rho, float theta) {
+  Tables t;
+  const float inverse_rho = 1.0f / rho;
+  t.angles = AngleCount(theta);
+  t.padded = (t.angles + 3) / 4 * 4;
+  // |x cos + y sin| never exceeds the diagonal; two columns spare for the rounding.
+  const int reach = static_cast<int>(std::ceil(std::hypot(width, height) * inverse_rho)) + 2;
+  t.rho_count = 2 * reach + 1;
+  t.rho_offset = reach;
+  t.cos_t.assign(static_cast<size_t>(t.padded), 0.0f);
+  t.sin_t.assign(static_cast<size_t>(t.padded), 0.0f);
+  t.row_start.assign(static_cast<size_t>(t.padded), t.rho_offset);
+  for (int n = 0; n < t.angles; ++n) {
+    t.cos_t[static_cast<size_t>(n)] = static_cast<float>(std::cos(static_cast<double>(n) * theta) * inverse_rho);
+    t.sin_t[static_cast<size_t>(n)] = static_cast<float>(std::sin(static_cast<double>(n) * theta) * inverse_rho);
+    t.row_start[static_cast<size_t>(n)] = n * t.rho_count + t.rho_offset;
+  }
+  return t;
+}
+
+// The accumulator cell of every angle for point (x, y): round(x cos + y sin) in float, rounding
+// half to even (cvRound's and the SSE conversion's mode).
+void CellsOf(const Tables& t, int x, int y, int* cells) {
+#ifdef SV_HOUGH_SSE2
+  const __m128 fx = _mm_set1_ps(static_cast<float>(x)), fy = _mm_set1_ps(static_cast<float>(y));
+  for (int n = 0; n < t.padded; n += 4) {
+    const __m128 r = _mm_add_ps(_mm_mul_ps(fx, _mm_loadu_ps(&t.cos_t[static_cast<size_t>(n)])),
+                                _mm_mul_ps(fy, _mm_loadu_ps(&t.sin_t[static_cast<size_t>(n)])));
+    const __m128i start = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&t.row_start[static_cast<size_t>(n)]));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(cells + n), _mm_add_epi32(_mm_cvtps_epi32(r), start));
+  }
+#else
+  const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+  for (int n = 0; n < t.padded; ++n) {
+    const float r = fx * t.cos_t[static_cast<size_t>(n)] + fy * t.sin_t[static_cast<size_t>(n)];
+    cells[n] = static_cast<int>(std::nearbyint(r)) + t.row_start[static_cast<size_t>(n)];
+  }
+#endif
+}
+
+// Counts stay within +-(number of points): 16 bits suffice for all but huge edge images.
+template <typename Count>
+void Run(const cv::Mat& edges, float rho, float theta, int threshold, int min_length, int max_gap,
+         std::vector<cv::Vec4i>& segments) {
+  const int width = edges.cols, height = edges.rows;
+  const Tables t = MakeTables(width, height, rho, theta);
+  std::vector<Count> accumulator(static_cast<size_t>(t.angles) * static_cast<size_t>(t.rho_count), Count{0});
+  std::vector<int> cells(static_cast<size_t>(t.padded));
+  std::vector<Count> votes(static_cast<size_t>(t.angles));
+
+  // Every edge point, row by row; `live` marks those not yet taken by a segment.
+  cv::Mat live(height, width, CV_8U);
+  std::vector<cv::Point> points;
+  for (int y = 0; y < height; ++y) {
+    const uint8_t* in = edges.ptr<uint8_t>(y);
+    uint8_t* l = live.ptr<uint8_t>(y);
+    for (int x = 0; x < width; ++x) {
+      l[x] = in[x] != 0;
+      if (in[x] != 0) points.emplace_back(x, y);
+    }
+  }
+  uint8_t* const live0 = live.ptr<uint8_t>();
+  auto is_live = [&](int x, int y) -> uint8_t& { return live0[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)]; };
+
+  cv::RNG rng(std::numeric_limits<uint64_t>::max());
+  for (int remaining = static_cast<int>(points.size()); remaining > 0; --remaining) {
+    // Take a random point out of the pool.
+    const int pick = rng.uniform(0, remaining);
+    const cv::Point p = points[static_cast<size_t>(pick)];
+    points[static_cast<size_t>(pick)] = points[static_cast<size_t>(remaining - 1)];
+    if (!is_live(p.x, p.y)) continue;
+
+    // Vote, and find the angle with the most votes (the first of equals).
+    // (The increments are independent, the maximum a reduction the compiler vectorises; a running
+    // "best so far" would chain every angle's compare to the previous one's.)
+    CellsOf(t, p.x, p.y, cells.data());
+    for (int n = 0; n < t.angles; ++n) votes[static_cast<size_t>(n)] = ++accumulator[static_cast<size_t>(cells[static_cast<size_t>(n)])];
+    Count best = votes[0];
+    for (int n = 1; n < t.angles; ++n) best = std::max(best, votes[static_cast<size_t>(n)]);
+    if (best < threshold) continue;
+    int best_angle = 0;
+    while (votes[static_cast<size_t>(best_angle)] != best) ++best_angle;
+
+    // Walk from the point both ways along that line (fixed point, one pixel per step along the
+    // major axis) to the last live pixel before a gap longer than max_gap or the image's edge.
+    const float a = -t.sin_t[static_cast<size_t>(best_angle)], b = t.cos_t[static_cast<size_t>(best_angle)];
+    const bool x_major = std::fabs(a) > std::fabs(b);
+    int x0 = p.x, y0 = p.y, dx0 = 0, dy0 = 0;
+    if (x_major) {
+      dx0 = a > 0 ? 1 : -1;
+      dy0 = cvRound(b * static_cast<float>(1 << kShift) / std::fabs(a));
+      y0 = (y0 << kShift) + (1 << (kShift - 1));
+    } else {
+      dy0 = b > 0 ? 1 : -1;
+      dx0 = cvRound(a * static_cast<float>(1 << kShift) / std::fabs(b));
+      x0 = (x0 << kShift) + (1 << (kShift - 1));
+    }
+    auto pixel = [&](int x, int y) { return x_major ? cv::Point(x, y >> kShift) : cv::Point(x >> kShift, y); };
+    cv::Point end[2] = {p, p};
+    for (int k = 0; k < 2; ++k) {
+      const int dx = k == 0 ? dx0 : -dx0, dy = k == 0 ? dy0 : -dy0;
+      int gap = 0;
+      for (int x = x0, y = y0;; x += dx, y += dy) {
+        const cv::Point q = pixel(x, y);
+        if (q.x < 0 || q.x >= width || q.y < 0 || q.y >= height) break;
+        if (is_live(q.x, q.y)) {
+          gap = 0;
+          end[k] = q;
+        } else if (++gap > max_gap) {
+          break;
+        }
+      }
+    }
+    const bool long_enough = std::abs(end[1].x - end[0].x) >= min_length || std::abs(end[1].y - end[0].y) >= min_length;
+
+    // Take the walked pixels out of the pool; a segment's pixels also take back their votes (every
+    // live pixel on the walk, as OpenCV does, including ones not yet drawn).
+    for (int k = 0; k < 2; ++k) {
+      const int dx = k == 0 ? dx0 : -dx0, dy = k == 0 ? dy0 : -dy0;
+      for (int x = x0, y = y0;; x += dx, y += dy) {
+        const cv::Point q = pixel(x, y);
+        if (q.x < 0 || q.x >= width || q.y < 0 || q.y >= height) break;  // never reached: the walk ends at end[k]
+        uint8_t& alive = is_live(q.x, q.y);
+        if (alive) {
+          if (long_enough) {
+            CellsOf(t, q.x, q.y, cells.data());
+            for (int n = 0; n < t.angles; ++n) --accumulator[static_cast<size_t>(cells[static_cast<size_t>(n)])];
+          }
+          alive = 0;
+        }
+        if (q == end[k]) break;
+      }
+    }
+    if (long_enough) segments.emplace_back(end[0].x, end[0].y, end[1].x, end[1].y);
+  }
+}
+
+}  // namespace
+
+void ProbabilisticHough(const cv::Mat& edges, std::vector<cv::Vec4i>& segments, double rho, double theta, int threshold,
+                        double min_length, double max_gap) {
+  CV_Assert(edges.type() == CV_8UC1 && rho > 0 && theta > 0);
+  segments.clear();
+  if (edges.empty()) return;
+  // OpenCV takes rho and theta as float, the lengths rounded to pixels.
+  const float rho_f = static_cast<float>(rho), theta_f = static_cast<float>(theta);
+  const int length = cvRound(min_length), gap = cvRound(max_gap);
+  if (cv::countNonZero(edges) < std::numeric_limits<int16_t>::max()) {
+    Run<int16_t>(edges, rho_f, theta_f, threshold, length, gap, segments);
+  } else {
+    Run<int32_t>(edges, rho_f, theta_f, threshold, length, gap, segments);
+  }
+}
+
+}  // namespace sv::vision
