@@ -25,6 +25,8 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (!(post_diameter_m > 0)) return fail("post_diameter_m: must be > 0");
   if (!(back_frame_min_m >= 0 && back_frame_min_m <= back_frame_max_m)) return fail("back_frame_min_m: must be in [0, back_frame_max_m]");
   if (base_line_contrast < 0 || base_line_contrast > 255) return fail("base_line_contrast: must be in [0, 255]");
+  if (!(base_on_found_line_m >= 0 && base_on_found_line_m <= 1)) return fail("base_on_found_line_m: must be in [0, 1]");
+  if (found_line_contrast < 0 || found_line_contrast > 255) return fail("found_line_contrast: must be in [0, 255]");
   if (!(hough_threshold >= 1)) return fail("hough_threshold: must be >= 1");
   if (!(hough_min_length_px > 0)) return fail("hough_min_length_px: must be > 0");
   if (!(hough_max_gap_px >= 0)) return fail("hough_max_gap_px: must be >= 0");
@@ -194,9 +196,10 @@ double BarFraction(const cv::Mat& value, const Camera& cam, const Eigen::Vector2
   return seen > 0 ? static_cast<double>(bars) / seen : 0.0;
 }
 
-// Does a painted line cross the ground ring around a post's base? Two or more ring points clearly
-// brighter than the ring's median (the line crosses the ring twice, beside the post).
-bool LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px,
+// How clearly a painted line crosses the ground ring around a post's base: the second brightest
+// ring point's V over the ring's median (the line crosses the ring twice, beside the post); -1 when
+// too little of the ring is field.
+int LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px,
                 const Eigen::Vector2d& top_px, double width_px, const GoalPostOptions& o) {
   const Segment2 axis{base_px, top_px};
   // Far away the ring shrinks to a few pixels: keep it at least 6 px across the ground's image.
@@ -212,11 +215,12 @@ bool LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Ei
     if (ctx.green_mask.at<uint8_t>(p) == 0 && ctx.white_mask.at<uint8_t>(p) == 0) continue;  // not field (a foot, a shadow)
     values.push_back(ctx.planes[2].at<uint8_t>(p));
   }
-  if (values.size() < 8) return false;
+  if (values.size() < 8) return -1;
   std::vector<int> sorted = values;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
   const int median = sorted[sorted.size() / 2];
-  return std::count_if(values.begin(), values.end(), [&](int v) { return v >= median + o.base_line_contrast; }) >= 2;
+  std::nth_element(sorted.begin(), sorted.end() - 2, sorted.end());
+  return sorted[sorted.size() - 2] - median;
 }
 
 // Is a crossbar endpoint near where the top of a post standing at base3 would be?
@@ -474,7 +478,12 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
             centre_m = *g;
           }
         }
-        line_at_base = LineAtBase(ctx, centre_m, centre_px, *top_px + (centre_px - *base_px), width_px, o);
+        // A painted line crosses the ring clearly, or faintly where the field-line stage found one.
+        const int contrast = LineAtBase(ctx, centre_m, centre_px, *top_px + (centre_px - *base_px), width_px, o);
+        line_at_base = contrast >= o.base_line_contrast ||
+                       (contrast >= o.found_line_contrast &&
+                        std::any_of(ctx.field_lines_m.begin(), ctx.field_lines_m.end(),
+                                    [&](const Segment2& l) { return DistanceToSegment(centre_m, l) < o.base_on_found_line_m; }));
       }
       if (!line_at_base) {
         reject("no field line at the base (a net frame?)");

@@ -32,6 +32,11 @@ struct GoalPostOptions {
   bool require_line_at_base = true;
   double base_line_radius_m = 0.12;     // > 0
   int base_line_contrast = 12;          // V levels; [0, 255]
+  // In poor light the goal line is too faint for that on a ring of single pixels, yet long enough
+  // for the field-line stage: where one of its lines (ctx.field_lines_m) passes within
+  // base_on_found_line_m of the base, found_line_contrast suffices. [0, 1] m (0 = off); [0, 255]
+  double base_on_found_line_m = 0.2;
+  int found_line_contrast = 6;
   double hough_threshold = 12;          // votes (at 1/scale); >= 1
   double hough_min_length_px = 14;      // full-resolution px; > 0
   double hough_max_gap_px = 4;          // full-resolution px; >= 0

@@ -1,12 +1,14 @@
 #pragma once
 // The shared per-frame state the detectors read (DESIGN.md, "Data flow of one frame"): the frame,
 // its projection, the HSV image converted once, and the colour masks. The pipeline fills the field
-// boundary's outputs in after that stage; every detector sees the context as const.
+// boundary's (and the field lines') outputs in after that stage; every detector sees the context
+// as const.
 #include <array>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
 
+#include "vision/detectors/segment_geometry.h"
 #include "vision/geometry/projection.h"
 #include "vision/io/frame.h"
 
@@ -31,6 +33,9 @@ struct FrameContext {
   // Set by the field boundary stage:
   cv::Mat field_mask;                    // CV_8U 0/255 inside the field boundary polygon
   std::vector<cv::Point> field_polygon;  // the polygon, image pixels
+
+  // Set by the field-line stage (posed frames): the merged lines on the ground, ego metres.
+  std::vector<Segment2> field_lines_m;
 };
 
 }  // namespace sv::vision

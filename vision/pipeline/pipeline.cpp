@@ -91,6 +91,7 @@ Detections Pipeline::Process(const Frame& frame) const {
 
   // 3. Field lines (on the ground: not without a pose).
   FieldLineResult lines = frame.has_pose ? DetectFieldLines(ctx, config_.field_lines) : FieldLineResult{};
+  for (const LineDetection& l : lines.lines) ctx.field_lines_m.push_back({l.a_m, l.b_m});
   lap(out.times.lines_ms);
 
   // 4. Centre circle: Algorithm 1 over the short merged lines, eq. (2).

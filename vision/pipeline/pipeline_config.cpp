@@ -76,6 +76,8 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Bool("require_line_at_base", g.require_line_at_base, "a post's base stands on a painted line (beyond the paper)");
     v.Real("base_line_radius_m", g.base_line_radius_m, 0.01, 1, "ring around the base searched for that line, m");
     v.Int("base_line_contrast", g.base_line_contrast, 0, 255, "the line's V over the ring's median, at least");
+    v.Real("base_on_found_line_m", g.base_on_found_line_m, 0, 1, "a found field line this close to the base, m (0: off)...");
+    v.Int("found_line_contrast", g.found_line_contrast, 0, 255, "...lets this much contrast on the ring do");
     v.Real("hough_threshold", g.hough_threshold, 1, 1000, "HoughLinesP accumulator votes (at 1/scale)");
     v.Real("hough_min_length_px", g.hough_min_length_px, 1, 2000, "shortest Hough segment, full-resolution px");
     v.Real("hough_max_gap_px", g.hough_max_gap_px, 0, 100, "largest gap bridged within a segment, px");

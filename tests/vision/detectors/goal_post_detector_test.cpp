@@ -19,7 +19,8 @@ class GoalPostDetectorTest : public ::testing::Test {
     kNone,
     kMiddleBar,  // a post-like white bar in the goal's mouth
     kThinBar,    // a thin light-grey bar there (a back frame's size and colour)
-    kWallBehind  // a white wall behind most of the post at (3.05, 2.3), standing on the floor 6 m away
+    kWallBehind,  // a white wall behind most of the post at (3.05, 2.3), standing on the floor 6 m away
+    kFaintLine    // the goal line barely brighter than the grass (as in poor light)
   };
   explicit GoalPostDetectorTest(Extra extra = Extra::kNone) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.35, 0.3)) {
     const cv::Vec3b white(235, 235, 235), frame(215, 215, 215);
@@ -36,16 +37,19 @@ class GoalPostDetectorTest : public ::testing::Test {
     if (extra == Extra::kMiddleBar) boxes.push_back({{3.0, 0.95, 0.0}, {3.1, 1.05, 1.2}, white});
     if (extra == Extra::kThinBar) boxes.push_back({{3.03, 0.98, 0.0}, {3.07, 1.02, 1.1}, frame});
     if (extra == Extra::kWallBehind) boxes.push_back({{6.0, 3.9, 0.0}, {6.1, 5.4, 2.5}, white});
-    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+    const cv::Vec3b goal_line = extra == Extra::kFaintLine ? cv::Vec3b(48, 148, 58) : cv::Vec3b(200, 215, 200);
+    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [goal_line](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
       if (g.x() < -2 || g.x() > 4.0 || std::abs(g.y() - 1.0) > 4.0) return cv::Vec3b(120, 120, 120);  // hall floor
-      const bool line = std::abs(g.x() - 3.0) < 0.025 || std::abs(g.x() - 2.0) < 0.025;         // goal line, goal area
-      return line ? cv::Vec3b(200, 215, 200) : cv::Vec3b(40, 140, 50);
+      if (std::abs(g.x() - 3.0) < 0.025) return goal_line;
+      return std::abs(g.x() - 2.0) < 0.025 ? cv::Vec3b(200, 215, 200) : cv::Vec3b(40, 140, 50);  // goal area line
     }, {150, 150, 150});
   }
 
-  GoalPostResult Detect(const GoalPostOptions& o) {
+  // `found_lines`: what the field-line stage would have left in the context (ego metres).
+  GoalPostResult Detect(const GoalPostOptions& o, const std::vector<Segment2>& found_lines = {}) {
     scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
     PrepareField(scene_->ctx(), PipelineConfig{});
+    scene_->ctx().field_lines_m = found_lines;
     return DetectGoalPosts(scene_->ctx(), o);
   }
 
@@ -125,6 +129,29 @@ TEST_F(WallBehindTest, APostWhoseUpperPartMeetsAWhiteWallIsFoundWhole) {
   GoalPostOptions o;
   o.extend_up = false;
   EXPECT_FALSE(found(Detect(o)));
+}
+
+class FaintLineTest : public GoalPostDetectorTest {
+ protected:
+  FaintLineTest() : GoalPostDetectorTest(Extra::kFaintLine) {}
+};
+
+TEST_F(FaintLineTest, AFaintGoalLineCountsWhereTheFieldLineStageFoundIt) {
+  // 8 V levels over the grass: too little for the ring alone (base_line_contrast 12).
+  const GoalPostResult alone = Detect(GoalPostOptions{});
+  EXPECT_TRUE(alone.posts.empty());
+  EXPECT_TRUE(std::any_of(alone.rejected.begin(), alone.rejected.end(), [](const GoalPostResult::Rejection& j) {
+    return j.reason == "no field line at the base (a net frame?)";
+  }));
+  // The goal line as the field-line stage reports it, interrupted by the posts: both found.
+  const std::vector<Segment2> goal_line = {{{3.0, -2.0}, {3.0, -0.4}}, {{3.0, -0.2}, {3.0, 2.2}}, {{3.0, 2.4}, {3.0, 4.0}}};
+  EXPECT_EQ(Detect(GoalPostOptions{}, goal_line).posts.size(), 2u);
+  // A found line 0.4 m away (the back frames stand 0.6 m behind the goal line) does not count...
+  EXPECT_TRUE(Detect(GoalPostOptions{}, {{{2.6, -2.0}, {2.6, 4.0}}}).posts.empty());
+  // ...nor does a found line with the rule off.
+  GoalPostOptions off;
+  off.base_on_found_line_m = 0;
+  EXPECT_TRUE(Detect(off, goal_line).posts.empty());
 }
 
 // DropPostsOnRobots on hand-made detections, placed in the image through the default camera
