@@ -80,7 +80,7 @@ double AngleToVertical(const Segment2& s, const Eigen::Vector3d& up_in_camera) {
 bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, int r, const GoalPostOptions& o) {
   const cv::Mat& sat = ctx.planes[1];
   int coloured = 0, total = 0, lit = 0;
-  double sat_sum = 0;
+  double b_sum = 0, g_sum = 0, r_sum = 0;
   int h_min = 255, h_max = -1;
   for (int dv = -r; dv <= r; ++dv)
     for (int du = -r; du <= r; ++du) {
@@ -90,8 +90,11 @@ bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, int r, const Goal
       // Colour needs light: in dark pixels S and H are noise.
       if (ctx.planes[2].at<uint8_t>(v, u) < o.hue_value_min) continue;
       ++lit;
+      const cv::Vec3b& bgr = ctx.frame.bgr.at<cv::Vec3b>(v, u);
+      b_sum += bgr[0];
+      g_sum += bgr[1];
+      r_sum += bgr[2];
       const int s_uv = sat.at<uint8_t>(v, u);
-      sat_sum += s_uv;
       // Sensor noise saturates single pixels of a grey post in dim light: a hue counts only on
       // clearly coloured pixels, and the window's mean saturation decides the rest.
       if (s_uv < 2 * o.hue_saturation_min) continue;
@@ -103,7 +106,11 @@ bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, int r, const Goal
   if (total == 0 || lit == 0) return false;
   // A white post is unsaturated throughout; coloured parts (a robot's joints, markers, cables)
   // raise the mean saturation, or show strongly coloured pixels of one hue or several.
-  return sat_sum / lit >= o.hue_saturation_min || coloured > o.hue_coloured_fraction * total ||
+  // The window's mean colour, not its pixels' mean saturation: in dim light sensor noise gives a
+  // grey pixel a high S, but it averages out over the window, and a coloured part's colour does not.
+  const double hi = std::max({b_sum, g_sum, r_sum}), lo = std::min({b_sum, g_sum, r_sum});
+  const double mean_saturation = hi > 0 ? 255.0 * (hi - lo) / hi : 0.0;
+  return mean_saturation >= o.hue_saturation_min || coloured > o.hue_coloured_fraction * total ||
          (coloured >= 2 && h_max - h_min > 20);
 }
 

@@ -63,7 +63,7 @@ struct GoalPostOptions {
   int hue_points = 10;                  // points of the hue-homogeneity check; [1, 50]
   int hue_window_px = 3;                // half-size of the window around each (at most; it follows the post's width); [1, 10]
   double post_diameter_m = 0.1;         // for the expected width of a post in the image; > 0
-  int hue_saturation_min = 60;          // pixels this saturated count as coloured; [0, 255]
+  int hue_saturation_min = 70;          // pixels this saturated count as coloured; [0, 255]
   int hue_value_min = 60;               // ... if at least this bright (dark pixels' hue is noise); [0, 255]
   double hue_coloured_fraction = 0.3;   // a window with more coloured pixels than this is a "change"; (0, 1]
   int max_hue_changes = 3;              // candidates with more changing points are rejected; >= 0
