@@ -72,7 +72,7 @@ struct GoalPostOptions {
   // above V just outside on both sides); a net's thin grey back frame, a board's edge and a
   // robot's torso do not. [0, 1]; 0 = off
   double min_bar_fraction = 0.3;
-  int bar_contrast = 10;                // V levels; [0, 255]
+  int bar_contrast = 14;                // V levels; [0, 255]
   double duplicate_distance_m = 0.3;    // posts whose bases are closer are one post (the longer kept); >= 0
   // Beyond the paper: the net's back frame stands goal_depth (0.6 m) behind each post. Of two posts
   // this far apart on the ground, the one farther from the robot is the frame (the robot is on the
