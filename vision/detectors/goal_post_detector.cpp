@@ -77,43 +77,6 @@ double AngleToVertical(const Segment2& s, const Eigen::Vector3d& up_in_camera) {
   return AngleDiffDeg(s, Segment2{Eigen::Vector2d::Zero(), w});
 }
 
-bool HueChangesAt(const FrameContext& ctx, const cv::Point& p, int r, const GoalPostOptions& o) {
-  const cv::Mat& sat = ctx.planes[1];
-  int coloured = 0, total = 0, lit = 0;
-  double b_sum = 0, g_sum = 0, r_sum = 0;
-  int h_min = 255, h_max = -1;
-  for (int dv = -r; dv <= r; ++dv)
-    for (int du = -r; du <= r; ++du) {
-      const int u = p.x + du, v = p.y + dv;
-      if (u < 0 || v < 0 || u >= sat.cols || v >= sat.rows) continue;
-      ++total;
-      // Colour needs light: in dark pixels S and H are noise.
-      if (ctx.planes[2].at<uint8_t>(v, u) < o.hue_value_min) continue;
-      ++lit;
-      const cv::Vec3b& bgr = ctx.frame.bgr.at<cv::Vec3b>(v, u);
-      b_sum += bgr[0];
-      g_sum += bgr[1];
-      r_sum += bgr[2];
-      const int s_uv = sat.at<uint8_t>(v, u);
-      // Sensor noise saturates single pixels of a grey post in dim light: a hue counts only on
-      // clearly coloured pixels, and the window's mean saturation decides the rest.
-      if (s_uv < 2 * o.hue_saturation_min) continue;
-      ++coloured;
-      const int h = ctx.planes[0].at<uint8_t>(v, u);
-      h_min = std::min(h_min, h);
-      h_max = std::max(h_max, h);
-    }
-  if (total == 0 || lit == 0) return false;
-  // A white post is unsaturated throughout; coloured parts (a robot's joints, markers, cables)
-  // raise the mean saturation, or show strongly coloured pixels of one hue or several.
-  // The window's mean colour, not its pixels' mean saturation: in dim light sensor noise gives a
-  // grey pixel a high S, but it averages out over the window, and a coloured part's colour does not.
-  const double hi = std::max({b_sum, g_sum, r_sum}), lo = std::min({b_sum, g_sum, r_sum});
-  const double mean_saturation = hi > 0 ? 255.0 * (hi - lo) / hi : 0.0;
-  return mean_saturation >= o.hue_saturation_min || coloured > o.hue_coloured_fraction * total ||
-         (coloured >= 2 && h_max - h_min > 20);
-}
-
 // Walks from a candidate's lower end further down its line while the post continues: white in the
 // mask, or unsaturated and at least as bright as 70 % of the candidate itself (a post's foot in
 // shadow drops out of the white range first; grass is saturated), across gaps up to max_gap px, +-1 px sideways, at most max_steps px.
@@ -274,6 +237,44 @@ cv::Point IntoThePost(const cv::Mat& white, cv::Point p, int shift, int r) {
 }
 
 }  // namespace
+
+bool WindowShowsColour(const cv::Mat& bgr_image, const std::array<cv::Mat, 3>& hsv_planes, const cv::Point& p, int r,
+                       const GoalPostOptions& o) {
+  const cv::Mat& sat = hsv_planes[1];
+  int coloured = 0, total = 0, lit = 0;
+  double b_sum = 0, g_sum = 0, r_sum = 0;
+  int h_min = 255, h_max = -1;
+  for (int dv = -r; dv <= r; ++dv)
+    for (int du = -r; du <= r; ++du) {
+      const int u = p.x + du, v = p.y + dv;
+      if (u < 0 || v < 0 || u >= sat.cols || v >= sat.rows) continue;
+      ++total;
+      // Colour needs light: in dark pixels S and H are noise.
+      if (hsv_planes[2].at<uint8_t>(v, u) < o.hue_value_min) continue;
+      ++lit;
+      const cv::Vec3b& bgr = bgr_image.at<cv::Vec3b>(v, u);
+      b_sum += bgr[0];
+      g_sum += bgr[1];
+      r_sum += bgr[2];
+      const int s_uv = sat.at<uint8_t>(v, u);
+      // Sensor noise saturates single pixels of a grey post in dim light: a hue counts only on
+      // clearly coloured pixels, and the window's mean saturation decides the rest.
+      if (s_uv < 2 * o.hue_saturation_min) continue;
+      ++coloured;
+      const int h = hsv_planes[0].at<uint8_t>(v, u);
+      h_min = std::min(h_min, h);
+      h_max = std::max(h_max, h);
+    }
+  if (total == 0 || lit == 0) return false;
+  // A white post is unsaturated throughout; coloured parts (a robot's joints, markers, cables)
+  // raise the mean saturation, or show strongly coloured pixels of one hue or several.
+  // The window's mean colour, not its pixels' mean saturation: in dim light sensor noise gives a
+  // grey pixel a high S, but it averages out over the window, and a coloured part's colour does not.
+  const double hi = std::max({b_sum, g_sum, r_sum}), lo = std::min({b_sum, g_sum, r_sum});
+  const double mean_saturation = hi > 0 ? 255.0 * (hi - lo) / hi : 0.0;
+  return mean_saturation >= o.hue_saturation_min || coloured > o.hue_coloured_fraction * total ||
+         (coloured >= 2 && h_max - h_min > 20);
+}
 
 GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o) {
   GoalPostResult out;
@@ -555,7 +556,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     for (int k = 0; k < o.hue_points; ++k) {
       const Eigen::Vector2d q = bottom_n + (top_n - bottom_n) * ((k + 0.5) / o.hue_points);
       const auto q_px = cam.NormalizedToPixel(q);
-      if (q_px && cam.model().InImage(*q_px) && HueChangesAt(ctx, IntoThePost(white_mask, cv::Point(cvRound(q_px->x()), cvRound(q_px->y())), shift, window + shift), window, o)) ++changes;
+      if (q_px && cam.model().InImage(*q_px) && WindowShowsColour(ctx.frame.bgr, ctx.planes, IntoThePost(white_mask, cv::Point(cvRound(q_px->x()), cvRound(q_px->y())), shift, window + shift), window, o)) ++changes;
     }
     if (changes > o.max_hue_changes) {
       reject("hue not homogeneous (a white robot?)");

@@ -63,7 +63,7 @@ struct GoalPostOptions {
   int hue_points = 10;                  // points of the hue-homogeneity check; [1, 50]
   int hue_window_px = 3;                // half-size of the window around each (at most; it follows the post's width); [1, 10]
   double post_diameter_m = 0.1;         // for the expected width of a post in the image; > 0
-  int hue_saturation_min = 70;          // pixels this saturated count as coloured; [0, 255]
+  int hue_saturation_min = 70;          // a window's mean colour this saturated, or pixels twice this, are coloured; [0, 255]
   int hue_value_min = 60;               // ... if at least this bright (dark pixels' hue is noise); [0, 255]
   double hue_coloured_fraction = 0.3;   // a window with more coloured pixels than this is a "change"; (0, 1]
   int max_hue_changes = 3;              // candidates with more changing points are rejected; >= 0
@@ -113,6 +113,15 @@ struct GoalPostResult {
   };
   std::vector<Rejection> rejected;
 };
+
+// The paper's hue-homogeneity test at one point: does the (2r+1)^2 window around p show colour (a
+// white robot's coloured parts) rather than a white post? Yes when the window's mean colour is at
+// least hue_saturation_min saturated (the mean colour, so that sensor noise, which saturates
+// single grey pixels in dim light, averages out), when more than hue_coloured_fraction of it is
+// strongly coloured (S >= 2 hue_saturation_min), or when two strongly coloured pixels differ in
+// hue by more than 20. Pixels darker than hue_value_min do not count. bgr CV_8UC3, planes its HSV.
+bool WindowShowsColour(const cv::Mat& bgr, const std::array<cv::Mat, 3>& hsv_planes, const cv::Point& p, int r,
+                       const GoalPostOptions& options);
 
 // Reads ctx.white_relative_mask (ctx.white_mask when it is empty), ctx.planes, ctx.field_mask, ctx.projection.
 GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& options);

@@ -154,6 +154,56 @@ TEST_F(FaintLineTest, AFaintGoalLineCountsWhereTheFieldLineStageFoundIt) {
   EXPECT_TRUE(Detect(off, goal_line).posts.empty());
 }
 
+// The hue-homogeneity test on hand-made 7x7 windows (r = 3).
+class WindowShowsColourTest : public ::testing::Test {
+ protected:
+  bool Colour(const cv::Mat& bgr) {
+    cv::Mat hsv;
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+    cv::split(hsv, planes_);
+    return WindowShowsColour(bgr, planes_, {3, 3}, 3, GoalPostOptions{});
+  }
+  std::array<cv::Mat, 3> planes_;
+};
+
+TEST_F(WindowShowsColourTest, ANoisyGreyPostInTintedDimLightIsNotColoured) {
+  // A white post under poor, tinted light (S 56 in the mean colour) with per-channel sensor noise
+  // (sigma 16), in 200 windows of independent noise.
+  int coloured = 0, pixels_saturated = 0;
+  for (int seed = 1; seed <= 200; ++seed) {
+    cv::Mat noise(7, 7, CV_16SC3), bgr;
+    cv::RNG rng(static_cast<uint64_t>(seed));
+    rng.fill(noise, cv::RNG::NORMAL, 0, 16);
+    cv::Mat grey(7, 7, CV_16SC3, cv::Scalar(100, 112, 128));
+    cv::Mat(grey + noise).convertTo(bgr, CV_8UC3);
+    coloured += Colour(bgr);
+    // What the test of the pixels' mean saturation (before the mean colour) saw.
+    pixels_saturated += cv::mean(planes_[1])[0] >= GoalPostOptions{}.hue_saturation_min;
+  }
+  EXPECT_GE(pixels_saturated, 60);  // the noise makes the pixels "coloured" in a third of them or more
+  EXPECT_LE(coloured, 10);          // the mean colour in 5 % at most (two noisy pixels of different hue)
+}
+
+TEST_F(WindowShowsColourTest, ARobotsColouredPartIsColoured) {
+  cv::Mat bgr(7, 7, CV_8UC3, cv::Scalar(200, 40, 200));  // magenta, S 204
+  EXPECT_TRUE(Colour(bgr));
+  // A white body with a coloured marker over 40 % of the window: more than hue_coloured_fraction.
+  bgr.setTo(cv::Scalar(230, 230, 230));
+  bgr(cv::Rect(0, 0, 7, 3)).setTo(cv::Scalar(40, 200, 220));  // yellow, S 209
+  EXPECT_TRUE(Colour(bgr));
+  // Two small markers of different hues, 2 of 49 pixels each.
+  bgr.setTo(cv::Scalar(230, 230, 230));
+  bgr(cv::Rect(0, 0, 2, 1)).setTo(cv::Scalar(220, 60, 40));  // blue
+  bgr(cv::Rect(5, 6, 2, 1)).setTo(cv::Scalar(40, 60, 220));  // red
+  EXPECT_TRUE(Colour(bgr));
+  // Dark pixels' hue is noise: a dark coloured window does not count.
+  bgr.setTo(cv::Scalar(50, 10, 50));
+  EXPECT_FALSE(Colour(bgr));
+  // And plain white is no colour.
+  bgr.setTo(cv::Scalar(235, 235, 235));
+  EXPECT_FALSE(Colour(bgr));
+}
+
 // DropPostsOnRobots on hand-made detections, placed in the image through the default camera
 // looking ahead: a post 3 m ahead and robots standing at given ego positions.
 class DropPostsOnRobotsTest : public ::testing::Test {
