@@ -258,7 +258,7 @@ bool WindowShowsColour(const cv::Mat& bgr_image, const std::array<cv::Mat, 3>& h
       r_sum += bgr[2];
       const int s_uv = sat.at<uint8_t>(v, u);
       // Sensor noise saturates single pixels of a grey post in dim light: a hue counts only on
-      // clearly coloured pixels, and the window's mean saturation decides the rest.
+      // clearly coloured pixels, and the window's mean colour decides the rest.
       if (s_uv < 2 * o.hue_saturation_min) continue;
       ++coloured;
       const int h = hsv_planes[0].at<uint8_t>(v, u);
@@ -267,9 +267,8 @@ bool WindowShowsColour(const cv::Mat& bgr_image, const std::array<cv::Mat, 3>& h
     }
   if (total == 0 || lit == 0) return false;
   // A white post is unsaturated throughout; coloured parts (a robot's joints, markers, cables)
-  // raise the mean saturation, or show strongly coloured pixels of one hue or several.
-  // The window's mean colour, not its pixels' mean saturation: in dim light sensor noise gives a
-  // grey pixel a high S, but it averages out over the window, and a coloured part's colour does not.
+  // saturate the window's mean colour (noise averages out of it), or show strongly coloured
+  // pixels of one hue or several.
   const double hi = std::max({b_sum, g_sum, r_sum}), lo = std::min({b_sum, g_sum, r_sum});
   const double mean_saturation = hi > 0 ? 255.0 * (hi - lo) / hi : 0.0;
   return mean_saturation >= o.hue_saturation_min || coloured > o.hue_coloured_fraction * total ||

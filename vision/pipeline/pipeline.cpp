@@ -97,10 +97,10 @@ Detections Pipeline::Process(const Frame& frame) const {
   // 4. Centre circle: Algorithm 1 over the short merged lines, eq. (2).
   std::vector<Segment2> short_lines;
   std::vector<const LineDetection*> short_sources;
-  for (const LineDetection& l : lines.lines)
-    if (l.length_m() < config_.centre_circle.max_segment_length_m) {
-      short_lines.push_back({l.a_m, l.b_m});
-      short_sources.push_back(&l);
+  for (size_t i = 0; i < lines.lines.size(); ++i)
+    if (lines.lines[i].length_m() < config_.centre_circle.max_segment_length_m) {
+      short_lines.push_back(ctx.field_lines_m[i]);
+      short_sources.push_back(&lines.lines[i]);
     }
   if (const auto fit = DetectCircle(short_lines, config_.centre_circle.fit)) {
     CircleDetection c;

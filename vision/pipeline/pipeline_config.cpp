@@ -100,7 +100,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Int("hue_points", g.hue_points, 1, 50, "points of the hue-homogeneity check (paper: 10)");
     v.Int("hue_window_px", g.hue_window_px, 1, 10, "half-size of the window around each point (at most), px");
     v.Real("post_diameter_m", g.post_diameter_m, 0.001, 1, "post diameter, for its expected width in the image, m");
-    v.Int("hue_saturation_min", g.hue_saturation_min, 0, 255, "pixels at least this saturated count as coloured");
+    v.Int("hue_saturation_min", g.hue_saturation_min, 0, 255, "a window whose mean colour is this saturated, or whose pixels are twice this, shows colour");
     v.Int("hue_value_min", g.hue_value_min, 0, 255, "... if at least this bright (dark pixels' hue is noise)");
     v.Real("hue_coloured_fraction", g.hue_coloured_fraction, 0.001, 1, "a window with more coloured pixels than this changes hue");
     v.Int("max_hue_changes", g.max_hue_changes, 0, 50, "candidates with more changing points are rejected");
