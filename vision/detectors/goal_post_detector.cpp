@@ -54,6 +54,10 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (!(duplicate_distance_px >= 0)) return fail("duplicate_distance_px: must be >= 0");
   if (base_search_gap_px < 0 || base_search_gap_px > 50) return fail("base_search_gap_px: must be in [0, 50]");
   if (extend_max_saturation < 0 || extend_max_saturation > 255) return fail("extend_max_saturation: must be in [0, 255]");
+  if (crossbar_local_contrast < 0 || crossbar_local_contrast > 255) return fail("crossbar_local_contrast: must be in [0, 255]");
+  if (crossbar_local_window_px < 3 || crossbar_local_window_px > 1001) return fail("crossbar_local_window_px: must be in [3, 1001]");
+  if (crossbar_local_max_saturation < 0 || crossbar_local_max_saturation > 255) return fail("crossbar_local_max_saturation: must be in [0, 255]");
+  if (crossbar_local_min_value < 0 || crossbar_local_min_value > 255) return fail("crossbar_local_min_value: must be in [0, 255]");
   return true;
 }
 
@@ -299,47 +303,61 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     }
     roi = cv::Rect(f.x - 8, 0, f.width + 16, bottom) & image;
   }
-  std::vector<cv::Vec4i> segments;
+  // Candidates: Hough segments (in the normalized plane) of the white mask and, for crossbars
+  // only, of the locally bright mask; both at 1/scale resolution over roi.
+  std::vector<cv::Vec4i> segments, crossbar_segments;
   if (roi.area() > 0) {
     const int k = o.scale;
-    cv::Mat white;
+    const cv::Size small(std::max(1, roi.width / k), std::max(1, roi.height / k));
+    cv::Mat white, value, value_edges;
     if (k > 1) {
-      cv::resize(white_mask(roi), white, cv::Size(std::max(1, roi.width / k), std::max(1, roi.height / k)), 0, 0, cv::INTER_AREA);
+      cv::resize(white_mask(roi), white, small, 0, 0, cv::INTER_AREA);
       cv::threshold(white, white, 127, 255, cv::THRESH_BINARY);
+      cv::resize(ctx.planes[2](roi), value, small, 0, 0, cv::INTER_AREA);
     } else {
       white = white_mask(roi);
+      value = ctx.planes[2](roi);
     }
-    cv::Mat edges;
-    cv::Canny(white, edges, 50, 150, 3);
-    if (o.value_edges) {
-      // A white post in front of a white wall leaves no edge in the white mask, but a step in
-      // brightness: add the V channel's edges that lie on or next to white pixels.
-      cv::Mat value, value_edges, near_white;
-      if (k > 1) {
-        cv::resize(ctx.planes[2](roi), value, white.size(), 0, 0, cv::INTER_AREA);
-      } else {
-        value = ctx.planes[2](roi);
+    // A white post in front of a white wall leaves no edge in the white mask, but a step in
+    // brightness: the V channel's edges that lie on or next to the mask's pixels count too.
+    if (o.value_edges) cv::Canny(value, value_edges, o.value_canny_low, o.value_canny_high, 3, true);
+    auto hough = [&](const cv::Mat& mask, std::vector<cv::Vec4i>& found_px) {
+      cv::Mat edges;
+      cv::Canny(mask, edges, 50, 150, 3);
+      if (o.value_edges) {
+        cv::Mat near_mask, on_mask;
+        cv::dilate(mask, near_mask, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+        cv::bitwise_and(value_edges, near_mask, on_mask);
+        edges |= on_mask;
       }
-      cv::Canny(value, value_edges, o.value_canny_low, o.value_canny_high, 3, true);
-      cv::dilate(white, near_white, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-      cv::bitwise_and(value_edges, near_white, value_edges);
-      edges |= value_edges;
-    }
-    // Hough per vertical strip: in one global accumulator every edge pixel of a column votes for
-    // that column's vertical, and a short thin post loses its pixels to walks started elsewhere.
-    const int strip = std::max(16, o.strip_px / k), overlap = std::max(4, 12 / k);
-    for (int x0 = 0; x0 < edges.cols; x0 += strip) {
-      const cv::Rect band = cv::Rect(x0 - overlap, 0, strip + 2 * overlap, edges.rows) & cv::Rect(0, 0, edges.cols, edges.rows);
-      std::vector<cv::Vec4i> found;
-      ProbabilisticHough(edges(band), found, 1.0, M_PI / 180.0, static_cast<int>(o.hough_threshold), o.hough_min_length_px / k,
-                      o.hough_max_gap_px / k);
-      for (cv::Vec4i s : found) {
-        for (int i = 0; i < 4; i += 2) {
-          s[i] = (s[i] + band.x) * k + k / 2 + roi.x;
-          s[i + 1] = s[i + 1] * k + k / 2 + roi.y;
+      // Hough per vertical strip: in one global accumulator every edge pixel of a column votes for
+      // that column's vertical, and a short thin post loses its pixels to walks started elsewhere.
+      const int strip = std::max(16, o.strip_px / k), overlap = std::max(4, 12 / k);
+      for (int x0 = 0; x0 < edges.cols; x0 += strip) {
+        const cv::Rect band = cv::Rect(x0 - overlap, 0, strip + 2 * overlap, edges.rows) & cv::Rect(0, 0, edges.cols, edges.rows);
+        std::vector<cv::Vec4i> found;
+        ProbabilisticHough(edges(band), found, 1.0, M_PI / 180.0, static_cast<int>(o.hough_threshold), o.hough_min_length_px / k,
+                           o.hough_max_gap_px / k);
+        for (cv::Vec4i s : found) {
+          for (int i = 0; i < 4; i += 2) {
+            s[i] = (s[i] + band.x) * k + k / 2 + roi.x;
+            s[i + 1] = s[i + 1] * k + k / 2 + roi.y;
+          }
+          found_px.push_back(s);
         }
-        segments.push_back(s);
       }
+    };
+    hough(white, segments);
+    if (o.crossbar_local_contrast > 0 && ctx.frame.has_pose) {
+      cv::Mat saturation, mean, above, local;
+      if (k > 1) cv::resize(ctx.planes[1](roi), saturation, small, 0, 0, cv::INTER_AREA);
+      else saturation = ctx.planes[1](roi);
+      const int window = std::max(3, (o.crossbar_local_window_px / k) | 1);
+      cv::blur(value, mean, cv::Size(window, window));
+      cv::subtract(value, mean, above, cv::noArray(), CV_16S);
+      local = (above >= o.crossbar_local_contrast) & (saturation <= o.crossbar_local_max_saturation) &
+              (value >= o.crossbar_local_min_value);
+      hough(local, crossbar_segments);
     }
   }
   const bool posed = ctx.frame.has_pose;
@@ -356,6 +374,11 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     const double angle = AngleToVertical(n, up);
     if (angle <= o.max_vertical_angle_deg) vertical.push_back(n);
     else if (angle >= o.min_horizontal_angle_deg) horizontal.push_back(n);
+  }
+  for (const cv::Vec4i& s : crossbar_segments) {
+    const auto a = cam.PixelToNormalized({s[0], s[1]});
+    const auto b = cam.PixelToNormalized({s[2], s[3]});
+    if (a && b && AngleToVertical(Segment2{*a, *b}, up) >= o.min_horizontal_angle_deg) horizontal.push_back({*a, *b});
   }
   vertical = MergeAll(vertical, o.merge);
   horizontal = MergeAll(horizontal, o.merge);
@@ -651,6 +674,11 @@ int DropPostsOnRobots(std::vector<GoalPostDetection>& posts, const std::vector<O
   }
   auto on_a_robot = [&](const GoalPostDetection& p) {
     return std::any_of(bodies.begin(), bodies.end(), [&](const Body& b) {
+      // A base in the robot's own box (its feet), whatever the distances, is the end of its leg.
+      const double m = o.on_robot_margin_px;
+      if (p.base_px.x() >= b.box[0] - m && p.base_px.x() <= b.box[0] + b.box[2] + m && p.base_px.y() >= b.box[1] - m &&
+          p.base_px.y() <= b.box[1] + b.box[3] + m)
+        return true;
       if (b.distance >= p.base_m.norm() || p.base_px.y() >= b.axis.a.y()) return false;
       const bool above_feet = p.base_px.x() >= b.box[0] - o.on_robot_margin_px && p.base_px.x() <= b.box[0] + b.box[2] + o.on_robot_margin_px;
       return above_feet || DistanceToSegment(p.base_px, b.axis) <= b.half_width;

@@ -37,6 +37,18 @@ struct GoalPostOptions {
   // base_on_found_line_m of the base, found_line_contrast suffices. [0, 1] m (0 = off); [0, 255]
   double base_on_found_line_m = 0.2;
   int found_line_contrast = 6;
+  // Beyond the paper: crossbar candidates also come from the pixels brighter, by
+  // crossbar_local_contrast, than the mean V of the crossbar_local_window_px square around them,
+  // unsaturated (S <= crossbar_local_max_saturation) and not dark (V >= crossbar_local_min_value).
+  // In dim light or a dark corner of the image a crossbar is grey, below the white range, and in
+  // poor light a grey wall behind it is as "white" as it is; against its surroundings it is bright.
+  // These segments only ever serve as crossbars (the crossbar rules), never as posts, and only
+  // with a pose (where the crossbar must end at the expected top; without one the looser
+  // "near the top" test took the real images' clutter for crossbars). 0 = off.
+  int crossbar_local_contrast = 10;         // V levels; [0, 255]
+  int crossbar_local_window_px = 61;        // full-resolution px; [3, 1001]
+  int crossbar_local_max_saturation = 70;   // [0, 255]
+  int crossbar_local_min_value = 40;        // [0, 255]
   double hough_threshold = 12;          // votes (at 1/scale); >= 1
   double hough_min_length_px = 14;      // full-resolution px; > 0
   double hough_max_gap_px = 4;          // full-resolution px; >= 0
@@ -77,8 +89,9 @@ struct GoalPostOptions {
   // Beyond the paper: the net's back frame stands goal_depth (0.6 m) behind each post. Of two posts
   // this far apart on the ground, the one farther from the robot is the frame (the robot is on the
   // field, in front of the goal). The window allows for the frame's base, hidden behind the net's
-  // ground bar, being found 0.3 m off. [0, back_frame_max_m], and back_frame_max_m >= that
-  double back_frame_min_m = 0.4, back_frame_max_m = 0.95;
+  // ground bar, being found 0.3 m off. The window starts where duplicates end (two finds of one
+  // post 0.3-0.4 m apart were otherwise both kept). [0, back_frame_max_m], and back_frame_max_m >= that
+  double back_frame_min_m = 0.3, back_frame_max_m = 0.95;
   // Beyond the paper: with two posts about goal_width_m apart (within 25 %), a third post between
   // them (and within back_frame_max_m + 0.5 m of the line joining them) is the net or the back
   // frame.
@@ -90,7 +103,9 @@ struct GoalPostOptions {
   // lies on the body of a robot nearer than it (the image of the vertical from the robot's feet up
   // to robot_height_m, as wide as its feet plus this margin or as its arms, robot_half_width_m to
   // each side, whichever is wider) is that robot's white body, or a post
-  // hidden down to the robot's top whose base is then wrong too. >= 0; -1 = off
+  // hidden down to the robot's top whose base is then wrong too; a post whose base lies in the
+  // robot's box (its black feet) widened by the margin, whatever their distances, is its white
+  // leg. >= 0; -1 = off
   int on_robot_margin_px = 10;
   double robot_height_m = 0.9;          // > 0
   double robot_half_width_m = 0.2;      // the body's half width at shoulders and arms (wider than the feet); >= 0

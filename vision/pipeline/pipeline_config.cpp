@@ -97,6 +97,10 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Int("base_search_gap_px", g.base_search_gap_px, 0, 50, "extend candidates down the post across gaps up to this, px (0: off)");
     v.Bool("extend_up", g.extend_up, "also extend candidates up the post, at most to a post's top (with a pose)");
     v.Int("extend_max_saturation", g.extend_max_saturation, 0, 255, "...through white, or unsaturated bright pixels up to this S");
+    v.Int("crossbar_local_contrast", g.crossbar_local_contrast, 0, 255, "crossbars also from pixels this much brighter than their window's mean V (0 = off)");
+    v.Int("crossbar_local_window_px", g.crossbar_local_window_px, 3, 1001, "that window's side, full-resolution px");
+    v.Int("crossbar_local_max_saturation", g.crossbar_local_max_saturation, 0, 255, "...and at most this saturated");
+    v.Int("crossbar_local_min_value", g.crossbar_local_min_value, 0, 255, "...and at least this bright (V)");
     v.Int("hue_points", g.hue_points, 1, 50, "points of the hue-homogeneity check (paper: 10)");
     v.Int("hue_window_px", g.hue_window_px, 1, 10, "half-size of the window around each point (at most), px");
     v.Real("post_diameter_m", g.post_diameter_m, 0.001, 1, "post diameter, for its expected width in the image, m");

@@ -20,14 +20,15 @@ class GoalPostDetectorTest : public ::testing::Test {
     kMiddleBar,  // a post-like white bar in the goal's mouth
     kThinBar,    // a thin light-grey bar there (a back frame's size and colour)
     kWallBehind,  // a white wall behind most of the post at (3.05, 2.3), standing on the floor 6 m away
-    kFaintLine    // the goal line barely brighter than the grass (as in poor light)
+    kFaintLine,   // the goal line barely brighter than the grass (as in poor light)
+    kDimCrossbar  // a dark hall, and the crossbar grey (V 110: below the white range)
   };
   explicit GoalPostDetectorTest(Extra extra = Extra::kNone) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.35, 0.3)) {
     const cv::Vec3b white(235, 235, 235), frame(215, 215, 215);
     std::vector<test::SceneBox> boxes = {
         {{3.0, -0.35, 0.0}, {3.1, -0.25, 1.2}, white},  // left post, base centre (3.05, -0.3)
         {{3.0, 2.25, 0.0}, {3.1, 2.35, 1.2}, white},    // right post, base centre (3.05, 2.3)
-        {{3.0, -0.35, 1.1}, {3.1, 2.35, 1.2}, white},   // crossbar
+        {{3.0, -0.35, 1.1}, {3.1, 2.35, 1.2}, extra == Extra::kDimCrossbar ? cv::Vec3b(110, 110, 110) : white},  // crossbar
     };
     for (const double y : {-0.3, 2.3}) {
       boxes.push_back({{3.62, y - 0.02, 0.0}, {3.66, y + 0.02, 1.1}, frame});     // back frame vertical
@@ -38,11 +39,12 @@ class GoalPostDetectorTest : public ::testing::Test {
     if (extra == Extra::kThinBar) boxes.push_back({{3.03, 0.98, 0.0}, {3.07, 1.02, 1.1}, frame});
     if (extra == Extra::kWallBehind) boxes.push_back({{6.0, 3.9, 0.0}, {6.1, 5.4, 2.5}, white});
     const cv::Vec3b goal_line = extra == Extra::kFaintLine ? cv::Vec3b(48, 148, 58) : cv::Vec3b(200, 215, 200);
-    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [goal_line](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
-      if (g.x() < -2 || g.x() > 4.0 || std::abs(g.y() - 1.0) > 4.0) return cv::Vec3b(120, 120, 120);  // hall floor
+    const cv::Vec3b hall_floor = extra == Extra::kDimCrossbar ? cv::Vec3b(50, 50, 50) : cv::Vec3b(120, 120, 120);
+    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [goal_line, hall_floor](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+      if (g.x() < -2 || g.x() > 4.0 || std::abs(g.y() - 1.0) > 4.0) return hall_floor;
       if (std::abs(g.x() - 3.0) < 0.025) return goal_line;
       return std::abs(g.x() - 2.0) < 0.025 ? cv::Vec3b(200, 215, 200) : cv::Vec3b(40, 140, 50);  // goal area line
-    }, {150, 150, 150});
+    }, extra == Extra::kDimCrossbar ? cv::Vec3b(60, 60, 60) : cv::Vec3b(150, 150, 150));
   }
 
   // `found_lines`: what the field-line stage would have left in the context (ego metres).
@@ -78,16 +80,24 @@ class GoalMouthTest : public GoalPostDetectorTest {
 };
 
 TEST_F(GoalMouthTest, APostLikeBarBetweenTwoPostsIsNotAPost) {
-  // A white bar on the goal line under the crossbar passes every test a post passes; between two
-  // posts a goal's width apart it can only be part of the goal.
+  // By default the bar fails the crossbar rule already: the crossbar is found whole and ends over
+  // the two real posts, not over the bar.
   GoalPostResult r = Detect(GoalPostOptions{});
+  ASSERT_EQ(r.posts.size(), 2u);
+  for (const auto& p : r.posts) EXPECT_GT(std::abs(p.base_m.y() - 1.0), 0.5) << p.base_m.transpose();
+  // With no crossbar asked for (as within crossbar_distance_m), a white bar on the goal line under
+  // the crossbar passes every test a post passes; between two posts a goal's width apart it can
+  // only be part of the goal.
+  GoalPostOptions no_crossbar;
+  no_crossbar.crossbar_distance_m = 10.0;
+  r = Detect(no_crossbar);
   ASSERT_EQ(r.posts.size(), 2u);
   for (const auto& p : r.posts) EXPECT_GT(std::abs(p.base_m.y() - 1.0), 0.5) << p.base_m.transpose();
   const bool mouth = std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
     return j.reason.find("mouth") != std::string::npos;
   });
   EXPECT_TRUE(mouth);
-  GoalPostOptions off;
+  GoalPostOptions off = no_crossbar;
   off.goal_mouth_rule = false;
   EXPECT_EQ(Detect(off).posts.size(), 3u);
 }
@@ -99,9 +109,11 @@ class ThinBarTest : public GoalPostDetectorTest {
 
 TEST_F(ThinBarTest, AThinGreyBarIsNotAPost) {
   // A bar as thin and as grey as the net's back frame, standing on the goal line under the
-  // crossbar: with the goal-mouth rule off, only the bar test tells it from a post.
+  // crossbar: with the goal-mouth rule off and no crossbar asked for, only the bar test tells it
+  // from a post.
   GoalPostOptions o;
   o.goal_mouth_rule = false;
+  o.crossbar_distance_m = 10.0;
   const GoalPostResult r = Detect(o);
   EXPECT_EQ(r.posts.size(), 2u);
   for (const auto& p : r.posts) EXPECT_GT(std::abs(p.base_m.y() - 1.0), 0.5) << p.base_m.transpose();
@@ -152,6 +164,30 @@ TEST_F(FaintLineTest, AFaintGoalLineCountsWhereTheFieldLineStageFoundIt) {
   GoalPostOptions off;
   off.base_on_found_line_m = 0;
   EXPECT_TRUE(Detect(off, goal_line).posts.empty());
+}
+
+class DimCrossbarTest : public GoalPostDetectorTest {
+ protected:
+  DimCrossbarTest() : GoalPostDetectorTest(Extra::kDimCrossbar) {}
+};
+
+TEST_F(DimCrossbarTest, AGreyCrossbarInADarkHallIsFoundByItsLocalBrightness) {
+  // The crossbar (V 110) is below the white range: the white mask has no crossbar. The near post
+  // (image left) is white only up to the crossbar's underside, its candidate's top is too low for
+  // a post, and only a crossbar found at its top rescues it.
+  const Eigen::Vector2d post(3.05, 2.3);
+  auto found = [&](const GoalPostResult& x) {
+    return std::any_of(x.posts.begin(), x.posts.end(), [&](const GoalPostDetection& p) { return (p.base_m - post).norm() < 0.3; });
+  };
+  GoalPostOptions global_only;
+  global_only.crossbar_local_contrast = 0;
+  const GoalPostResult without = Detect(global_only);
+  EXPECT_FALSE(found(without));
+  // Against the dark hall (V 60) the crossbar is bright: found, and the post with it.
+  const GoalPostResult with = Detect(GoalPostOptions{});
+  EXPECT_TRUE(found(with));
+  // Those segments serve as crossbars only, never as posts.
+  EXPECT_EQ(with.vertical_candidates, without.vertical_candidates);
 }
 
 // The hue-homogeneity test on hand-made 7x7 windows (r = 3).
@@ -271,6 +307,22 @@ TEST_F(DropPostsOnRobotsTest, ARobotsArmsReachPastItsFeet) {
   o.robot_half_width_m = 0;  // the feet's width alone
   posts = {p};
   EXPECT_EQ(DropPostsOnRobots(posts, {robot}, proj_, o), 0);
+}
+
+TEST_F(DropPostsOnRobotsTest, APostEndingInARobotsFeetIsItsLeg) {
+  // A white robot's leg found as a post: its base is where the robot stands, at the bottom of
+  // the feet's box, and its distance no more than the robot's: not on "a nearer robot", yet its leg.
+  const ObstacleDetection robot = RobotAt({3.0, 0.0});
+  GoalPostDetection leg = PostAt({2.95, 0.0});
+  leg.base_px = robot.foot_px;
+  ASSERT_LT(leg.base_m.norm(), robot.ego_m.norm());
+  std::vector<GoalPostDetection> posts = {leg, PostAt({3.0, -2.6})};
+  EXPECT_EQ(DropPostsOnRobots(posts, {robot}, proj_, GoalPostOptions{}), 1);
+  ASSERT_EQ(posts.size(), 1u);
+  EXPECT_NEAR(posts[0].base_m.y(), -2.6, 1e-12);
+  // A robot standing farther, its feet elsewhere in the image, leaves the post.
+  posts = {PostAt({3.0, 0.0})};
+  EXPECT_EQ(DropPostsOnRobots(posts, {RobotAt({4.5, 1.0})}, proj_, GoalPostOptions{}), 0);
 }
 
 TEST_F(DropPostsOnRobotsTest, RobotsBehindOrBesideThePostLeaveIt) {
