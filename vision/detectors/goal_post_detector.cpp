@@ -321,13 +321,14 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     // A white post in front of a white wall leaves no edge in the white mask, but a step in
     // brightness: the V channel's edges that lie on or next to the mask's pixels count too.
     if (o.value_edges) cv::Canny(value, value_edges, o.value_canny_low, o.value_canny_high, 3, true);
+    // (mask: the top rows of the region, all or some.)
     auto hough = [&](const cv::Mat& mask, std::vector<cv::Vec4i>& found_px) {
       cv::Mat edges;
       cv::Canny(mask, edges, 50, 150, 3);
       if (o.value_edges) {
         cv::Mat near_mask, on_mask;
         cv::dilate(mask, near_mask, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-        cv::bitwise_and(value_edges, near_mask, on_mask);
+        cv::bitwise_and(value_edges.rowRange(0, mask.rows), near_mask, on_mask);
         edges |= on_mask;
       }
       // Hough per vertical strip: in one global accumulator every edge pixel of a column votes for
@@ -348,16 +349,35 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       }
     };
     hough(white, segments);
-    if (o.crossbar_local_contrast > 0 && ctx.frame.has_pose) {
-      cv::Mat saturation, mean, above, local;
+    // With the camera lower than the crossbar, every crossbar is above the horizon: search only
+    // down to the horizon's lowest point over the region (plus a margin); none when it is above
+    // the image.
+    int rows = small.height;
+    const Eigen::Vector3d eye = proj.camera_position_in_ego();
+    if (ctx.frame.has_pose && eye.z() < o.goal_height_m) {
+      double lowest = -1e9;
+      bool seen = false;
+      for (int a = 0; a < 72; ++a) {
+        const double t = 2 * M_PI * a / 72;
+        const auto px = proj.EgoToPixel({eye.x() + 1000.0 * std::cos(t), eye.y() + 1000.0 * std::sin(t), eye.z()});
+        if (!px || px->x() < roi.x || px->x() >= roi.x + roi.width) continue;
+        seen = true;
+        lowest = std::max(lowest, px->y());
+      }
+      if (seen) rows = std::clamp(static_cast<int>(std::ceil((lowest + 8.0 - roi.y) / k)), 0, small.height);
+    }
+    if (o.crossbar_local_contrast > 0 && ctx.frame.has_pose && rows > 0) {
+      const int window = std::max(3, (o.crossbar_local_window_px / k) | 1);
+      // The mean needs the window's half below the last row searched.
+      const int margin_rows = std::min(small.height, rows + window / 2 + 1);
+      cv::Mat band_value = value.rowRange(0, margin_rows), saturation, mean, above, local;
       if (k > 1) cv::resize(ctx.planes[1](roi), saturation, small, 0, 0, cv::INTER_AREA);
       else saturation = ctx.planes[1](roi);
-      const int window = std::max(3, (o.crossbar_local_window_px / k) | 1);
-      cv::blur(value, mean, cv::Size(window, window));
-      cv::subtract(value, mean, above, cv::noArray(), CV_16S);
-      local = (above >= o.crossbar_local_contrast) & (saturation <= o.crossbar_local_max_saturation) &
-              (value >= o.crossbar_local_min_value);
-      hough(local, crossbar_segments);
+      cv::blur(band_value, mean, cv::Size(window, window));
+      cv::subtract(band_value, mean, above, cv::noArray(), CV_16S);
+      local = (above >= o.crossbar_local_contrast) & (saturation.rowRange(0, margin_rows) <= o.crossbar_local_max_saturation) &
+              (band_value >= o.crossbar_local_min_value);
+      hough(local.rowRange(0, rows), crossbar_segments);
     }
   }
   const bool posed = ctx.frame.has_pose;

@@ -44,7 +44,8 @@ struct GoalPostOptions {
   // poor light a grey wall behind it is as "white" as it is; against its surroundings it is bright.
   // These segments only ever serve as crossbars (the crossbar rules), never as posts, and only
   // with a pose (where the crossbar must end at the expected top; without one the looser
-  // "near the top" test took the real images' clutter for crossbars). 0 = off.
+  // "near the top" test took the real images' clutter for crossbars). With the camera lower than
+  // the crossbar only the rows down to the horizon are searched (a crossbar is above it). 0 = off.
   int crossbar_local_contrast = 10;         // V levels; [0, 255]
   int crossbar_local_window_px = 61;        // full-resolution px; [3, 1001]
   int crossbar_local_max_saturation = 70;   // [0, 255]
