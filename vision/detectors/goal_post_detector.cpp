@@ -55,6 +55,8 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (base_search_gap_px < 0 || base_search_gap_px > 50) return fail("base_search_gap_px: must be in [0, 50]");
   if (extend_max_saturation < 0 || extend_max_saturation > 255) return fail("extend_max_saturation: must be in [0, 255]");
   if (crossbar_local_contrast < 0 || crossbar_local_contrast > 255) return fail("crossbar_local_contrast: must be in [0, 255]");
+  if (grass_on_axis_px < 0 || grass_on_axis_px > 50) return fail("grass_on_axis_px: must be in [0, 50]");
+  if (grass_half_width_px < 0 || grass_half_width_px > 20) return fail("grass_half_width_px: must be in [0, 20]");
   if (crossbar_local_window_px < 3 || crossbar_local_window_px > 1001) return fail("crossbar_local_window_px: must be in [3, 1001]");
   if (crossbar_local_max_saturation < 0 || crossbar_local_max_saturation > 255) return fail("crossbar_local_max_saturation: must be in [0, 255]");
   if (crossbar_local_min_value < 0 || crossbar_local_min_value > 255) return fail("crossbar_local_min_value: must be in [0, 255]");
@@ -279,6 +281,30 @@ bool WindowShowsColour(const cv::Mat& bgr_image, const std::array<cv::Mat, 3>& h
          (coloured >= 2 && h_max - h_min > 20);
 }
 
+std::optional<Eigen::Vector2d> EndAtGrass(const cv::Mat& green, const Eigen::Vector2d& top, const Eigen::Vector2d& base, int run,
+                                          int half_width) {
+  const Eigen::Vector2d d = base - top;
+  const double length = d.norm();
+  if (length <= 1.0) return std::nullopt;
+  const Eigen::Vector2d step = d / length;
+  int grass = 0;
+  for (int t = 0; t <= static_cast<int>(length); ++t) {
+    const Eigen::Vector2d q = top + t * step;
+    const int u = cvRound(q.x()), v = cvRound(q.y());
+    bool all_grass = u >= half_width && v >= 0 && u < green.cols - half_width && v < green.rows;
+    if (all_grass) {
+      const uint8_t* g = green.ptr<uint8_t>(v);
+      for (int du = -half_width; du <= half_width && all_grass; ++du) all_grass = g[u + du] != 0;
+    }
+    grass = all_grass ? grass + 1 : 0;
+    if (grass >= run) {
+      const Eigen::Vector2d end = top + (t - run) * step;
+      return (end - top).norm() > 4.0 ? std::optional<Eigen::Vector2d>(end) : std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
 GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o) {
   GoalPostResult out;
   const cv::Mat& white_mask = ctx.white_relative_mask.empty() ? ctx.white_mask : ctx.white_relative_mask;
@@ -436,6 +462,12 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       base_px = ExtendDown(white_mask, ctx.planes[2], ctx.planes[1], *base_px, *top_px, o.base_search_gap_px,
                            o.extend_max_saturation);
       if (const auto n = cam.PixelToNormalized(*base_px)) bottom_n = *n;
+    }
+    if (o.grass_on_axis_px > 0) {
+      if (const auto cut = EndAtGrass(ctx.green_mask, *top_px, *base_px, o.grass_on_axis_px, o.grass_half_width_px)) {
+        base_px = *cut;
+        if (const auto n = cam.PixelToNormalized(*base_px)) bottom_n = *n;
+      }
     }
     auto reject = [&](const char* why) { out.rejected.push_back({*base_px, *top_px, why}); };
     // Base inside the field.

@@ -9,6 +9,7 @@
 // are far from upright in the image, so segments are compared with the direction to the vertical
 // vanishing point in the undistorted plane, and merged there, where world lines are straight.
 // Without a pose the rules fall back to image space (see GoalPostOptions).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,15 @@ struct GoalPostOptions {
   double crossbar_search_ratio = 0.12;  // crossbar endpoint within this fraction of the post's pixel length of its top
   int base_field_margin_px = 8;         // the base may be this far outside the field mask; [0, 50]
   int base_search_gap_px = 3;           // extend a candidate down the post across gaps up to this (0: off); [0, 50]
+  // Beyond the paper: a post ends where its axis meets grass. Walking down the (extended) candidate,
+  // the first run of grass_on_axis_px rows that are grass across +-grass_half_width_px of the axis
+  // puts the base just above it: a candidate at 4-5 m that ran on down the goal line and the next
+  // line, across the grass between them, is cut back to the post. The window is wider than the
+  // axis because a candidate is straight and a post seen through the 150 deg lens is curved: near
+  // the image's side its lower end leaves a candidate's line for the grass beside it.
+  // [0, 50] px (0 = off); [0, 20] px
+  int grass_on_axis_px = 3;
+  int grass_half_width_px = 3;
   // Beyond the paper (with a pose): extend it up the post as well, at most to the top of a post
   // standing at its base; the length, height, hue and bar tests see the extended candidate.
   bool extend_up = true;
@@ -138,6 +148,14 @@ struct GoalPostResult {
 // hue by more than 20. Pixels darker than hue_value_min do not count. bgr CV_8UC3, planes its HSV.
 bool WindowShowsColour(const cv::Mat& bgr, const std::array<cv::Mat, 3>& hsv_planes, const cv::Point& p, int r,
                        const GoalPostOptions& options);
+
+// Where a post seen from `top` to `base` (pixels) meets grass (`green`: CV_8UC1, non-zero = grass):
+// walking from top to base, the first run of `run` points at which the row is grass from
+// half_width px left to half_width px right of the line ends the post just above the run (nothing green stands in front of a post's middle; past
+// such a run a candidate ran on down a painted line on the ground). nullopt when there is no such
+// run, or when it starts within 4 px of the top.
+std::optional<Eigen::Vector2d> EndAtGrass(const cv::Mat& green, const Eigen::Vector2d& top, const Eigen::Vector2d& base, int run,
+                                          int half_width);
 
 // Reads ctx.white_relative_mask (ctx.white_mask when it is empty), ctx.planes, ctx.field_mask, ctx.projection.
 GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& options);

@@ -97,6 +97,8 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Int("base_search_gap_px", g.base_search_gap_px, 0, 50, "extend candidates down the post across gaps up to this, px (0: off)");
     v.Bool("extend_up", g.extend_up, "also extend candidates up the post, at most to a post's top (with a pose)");
     v.Int("extend_max_saturation", g.extend_max_saturation, 0, 255, "...through white, or unsaturated bright pixels up to this S");
+    v.Int("grass_on_axis_px", g.grass_on_axis_px, 0, 50, "a run of this many grass px on a candidate's axis ends the post above it (0 = off)");
+    v.Int("grass_half_width_px", g.grass_half_width_px, 0, 20, "...grass across this many px each side of the axis");
     v.Int("crossbar_local_contrast", g.crossbar_local_contrast, 0, 255, "crossbars also from pixels this much brighter than their window's mean V (0 = off)");
     v.Int("crossbar_local_window_px", g.crossbar_local_window_px, 3, 1001, "that window's side, full-resolution px");
     v.Int("crossbar_local_max_saturation", g.crossbar_local_max_saturation, 0, 255, "...and at most this saturated");

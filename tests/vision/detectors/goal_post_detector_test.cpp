@@ -190,6 +190,33 @@ TEST_F(DimCrossbarTest, AGreyCrossbarInADarkHallIsFoundByItsLocalBrightness) {
   EXPECT_EQ(with.vertical_candidates, without.vertical_candidates);
 }
 
+// EndAtGrass on hand-made grass masks: a vertical candidate from (20, 0) down to (20, 59).
+TEST(EndAtGrassTest, APostEndsAboveTheFirstRunOfGrassOnItsAxis) {
+  const Eigen::Vector2d top(20, 0), base(20, 59);
+  cv::Mat green(60, 40, CV_8UC1, cv::Scalar(0));
+  EXPECT_FALSE(EndAtGrass(green, top, base, 3, 3).has_value());  // no grass: the base stays
+  // Grass across the axis on rows 30..34 (the gap between the goal line and the next line), a
+  // painted line below it: the post ends on row 29.
+  green.rowRange(30, 35).setTo(255);
+  const auto end = EndAtGrass(green, top, base, 3, 3);
+  ASSERT_TRUE(end.has_value());
+  EXPECT_NEAR(end->y(), 29.0, 1e-9);
+  EXPECT_NEAR(end->x(), 20.0, 1e-9);
+  // A run shorter than asked for is noise.
+  EXPECT_FALSE(EndAtGrass(green, top, base, 6, 3).has_value());
+  // The post curves away from the straight candidate (as through the lens at the image's side):
+  // rows 30..59 are grass on the axis and 2 px left of it, the post still 3 px right of it. With
+  // the axis and its neighbours only, the post would end; with +-3 px it does not.
+  green.setTo(0);
+  green(cv::Rect(18, 30, 5, 30)).setTo(255);
+  EXPECT_TRUE(EndAtGrass(green, top, base, 3, 1).has_value());
+  EXPECT_FALSE(EndAtGrass(green, top, base, 3, 3).has_value());
+  // Grass right under the top (within 4 px) is no post at all, not a shorter one.
+  green.setTo(0);
+  green.rowRange(2, 8).setTo(255);
+  EXPECT_FALSE(EndAtGrass(green, top, base, 3, 3).has_value());
+}
+
 // The hue-homogeneity test on hand-made 7x7 windows (r = 3).
 class WindowShowsColourTest : public ::testing::Test {
  protected:
