@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -347,7 +348,8 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     // A white post in front of a white wall leaves no edge in the white mask, but a step in
     // brightness: the V channel's edges that lie on or next to the mask's pixels count too.
     if (o.value_edges) cv::Canny(value, value_edges, o.value_canny_low, o.value_canny_high, 3, true);
-    // (mask: the top rows of the region, all or some.)
+    // Hough over a mask at 1/scale whose rows are the region's first mask.rows rows (all of them,
+    // or the band above the horizon); segments come back in full-resolution image pixels.
     auto hough = [&](const cv::Mat& mask, std::vector<cv::Vec4i>& found_px) {
       cv::Mat edges;
       cv::Canny(mask, edges, 50, 150, 3);
@@ -378,21 +380,24 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     // With the camera lower than the crossbar, every crossbar is above the horizon: search only
     // down to the horizon's lowest point over the region (plus a margin); none when it is above
     // the image.
-    int rows = small.height;
-    const Eigen::Vector3d eye = proj.camera_position_in_ego();
-    if (ctx.frame.has_pose && eye.z() < o.goal_height_m) {
-      double lowest = -1e9;
-      bool seen = false;
-      for (int a = 0; a < 72; ++a) {
-        const double t = 2 * M_PI * a / 72;
-        const auto px = proj.EgoToPixel({eye.x() + 1000.0 * std::cos(t), eye.y() + 1000.0 * std::sin(t), eye.z()});
-        if (!px || px->x() < roi.x || px->x() >= roi.x + roi.width) continue;
-        seen = true;
-        lowest = std::max(lowest, px->y());
+    int rows = 0;
+    if (o.crossbar_local_contrast > 0 && ctx.frame.has_pose) {
+      rows = small.height;
+      const Eigen::Vector3d eye = proj.camera_position_in_ego();
+      if (eye.z() < o.goal_height_m) {
+        double lowest = -1e9;
+        bool seen = false;
+        for (int a = 0; a < 72; ++a) {
+          const double t = 2 * M_PI * a / 72;
+          const auto px = proj.EgoToPixel({eye.x() + 1000.0 * std::cos(t), eye.y() + 1000.0 * std::sin(t), eye.z()});
+          if (!px || px->x() < roi.x || px->x() >= roi.x + roi.width) continue;
+          seen = true;
+          lowest = std::max(lowest, px->y());
+        }
+        if (seen) rows = std::clamp(static_cast<int>(std::ceil((lowest + 8.0 - roi.y) / k)), 0, small.height);
       }
-      if (seen) rows = std::clamp(static_cast<int>(std::ceil((lowest + 8.0 - roi.y) / k)), 0, small.height);
     }
-    if (o.crossbar_local_contrast > 0 && ctx.frame.has_pose && rows > 0) {
+    if (rows > 0) {
       const int window = std::max(3, (o.crossbar_local_window_px / k) | 1);
       // The mean needs the window's half below the last row searched.
       const int margin_rows = std::min(small.height, rows + window / 2 + 1);
@@ -412,20 +417,21 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
                                    : Eigen::Vector3d(0.0, -1.0, 0.0);
 
   std::vector<Segment2> vertical, horizontal;
+  auto normalized = [&](const cv::Vec4i& s) -> std::optional<Segment2> {
+    const auto a = cam.PixelToNormalized({s[0], s[1]});
+    const auto b = cam.PixelToNormalized({s[2], s[3]});
+    if (!a || !b) return std::nullopt;
+    return Segment2{*a, *b};
+  };
   for (const cv::Vec4i& s : segments) {
-    const auto a = cam.PixelToNormalized({s[0], s[1]});
-    const auto b = cam.PixelToNormalized({s[2], s[3]});
-    if (!a || !b) continue;
-    const Segment2 n{*a, *b};
-    const double angle = AngleToVertical(n, up);
-    if (angle <= o.max_vertical_angle_deg) vertical.push_back(n);
-    else if (angle >= o.min_horizontal_angle_deg) horizontal.push_back(n);
+    const auto n = normalized(s);
+    if (!n) continue;
+    const double angle = AngleToVertical(*n, up);
+    if (angle <= o.max_vertical_angle_deg) vertical.push_back(*n);
+    else if (angle >= o.min_horizontal_angle_deg) horizontal.push_back(*n);
   }
-  for (const cv::Vec4i& s : crossbar_segments) {
-    const auto a = cam.PixelToNormalized({s[0], s[1]});
-    const auto b = cam.PixelToNormalized({s[2], s[3]});
-    if (a && b && AngleToVertical(Segment2{*a, *b}, up) >= o.min_horizontal_angle_deg) horizontal.push_back({*a, *b});
-  }
+  for (const cv::Vec4i& s : crossbar_segments)
+    if (const auto n = normalized(s); n && AngleToVertical(*n, up) >= o.min_horizontal_angle_deg) horizontal.push_back(*n);
   vertical = MergeAll(vertical, o.merge);
   horizontal = MergeAll(horizontal, o.merge);
   out.vertical_candidates = static_cast<int>(vertical.size());
@@ -726,14 +732,12 @@ int DropPostsOnRobots(std::vector<GoalPostDetection>& posts, const std::vector<O
   }
   auto on_a_robot = [&](const GoalPostDetection& p) {
     return std::any_of(bodies.begin(), bodies.end(), [&](const Body& b) {
-      // A base in the robot's own box (its feet), whatever the distances, is the end of its leg.
       const double m = o.on_robot_margin_px;
-      if (p.base_px.x() >= b.box[0] - m && p.base_px.x() <= b.box[0] + b.box[2] + m && p.base_px.y() >= b.box[1] - m &&
-          p.base_px.y() <= b.box[1] + b.box[3] + m)
-        return true;
+      const bool in_feet_columns = p.base_px.x() >= b.box[0] - m && p.base_px.x() <= b.box[0] + b.box[2] + m;
+      // A base in the robot's own box (its feet), whatever the distances, is the end of its leg.
+      if (in_feet_columns && p.base_px.y() >= b.box[1] - m && p.base_px.y() <= b.box[1] + b.box[3] + m) return true;
       if (b.distance >= p.base_m.norm() || p.base_px.y() >= b.axis.a.y()) return false;
-      const bool above_feet = p.base_px.x() >= b.box[0] - o.on_robot_margin_px && p.base_px.x() <= b.box[0] + b.box[2] + o.on_robot_margin_px;
-      return above_feet || DistanceToSegment(p.base_px, b.axis) <= b.half_width;
+      return in_feet_columns || DistanceToSegment(p.base_px, b.axis) <= b.half_width;
     });
   };
   const size_t before = posts.size();

@@ -151,9 +151,10 @@ bool WindowShowsColour(const cv::Mat& bgr, const std::array<cv::Mat, 3>& hsv_pla
 
 // Where a post seen from `top` to `base` (pixels) meets grass (`green`: CV_8UC1, non-zero = grass):
 // walking from top to base, the first run of `run` points at which the row is grass from
-// half_width px left to half_width px right of the line ends the post just above the run (nothing green stands in front of a post's middle; past
-// such a run a candidate ran on down a painted line on the ground). nullopt when there is no such
-// run, or when it starts within 4 px of the top.
+// half_width px left to half_width px right of the line ends the post just above the run
+// (nothing green stands in front of a post's middle; past such a run a candidate ran on down a
+// painted line on the ground). nullopt when there is no such run, or when it starts within 4 px
+// of the top.
 std::optional<Eigen::Vector2d> EndAtGrass(const cv::Mat& green, const Eigen::Vector2d& top, const Eigen::Vector2d& base, int run,
                                           int half_width);
 
