@@ -26,6 +26,8 @@ bool ObstacleOptions::Check(std::string* why) const {
   if (!(standing_low_m > 0 && standing_low_m <= standing_high_m)) return fail("standing_low_m: must be in (0, standing_high_m]");
   if (!(shadow_ratio >= 0 && shadow_ratio < 1)) return fail("shadow_ratio: must be in [0, 1)");
   if (!(solid_ratio >= 0 && solid_ratio <= shadow_ratio)) return fail("solid_ratio: must be in [0, shadow_ratio]");
+  if (!(dark_hall_share >= 0 && dark_hall_share <= 1)) return fail("dark_hall_share: must be in [0, 1]");
+  if (dark_hall_v < 1 || dark_hall_v > 255) return fail("dark_hall_v: must be in [1, 255]");
   if (!(ball_diameter_m >= 0 && ball_diameter_m < standing_low_m)) return fail("ball_diameter_m: must be in [0, standing_low_m)");
   if (!(min_standing_fraction >= 0 && min_standing_fraction <= 1)) return fail("min_standing_fraction: must be in [0, 1]");
   std::string w;
@@ -190,9 +192,9 @@ bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::
     // The patch lies inside the ball's silhouette, so the ball extends past it by at least the
     // rest of its width across and of its height up and down (half a ball, as a patch is at most
     // half): a foot's leg rises from it and is hardly wider.
-    const double across = blob->width - box.width, along = blob->height - box.height;
-    return height_ratio >= 0.6 && height_ratio <= 1.5 && aspect >= 0.6 && aspect <= 1.6 && across >= 0.4 * ball_px &&
-           along >= 0.4 * ball_px;
+    const double past_across = blob->width - box.width, past_along = blob->height - box.height;
+    return height_ratio >= 0.6 && height_ratio <= 1.5 && aspect >= 0.6 && aspect <= 1.6 && past_across >= 0.4 * ball_px &&
+           past_along >= 0.4 * ball_px;
   };
   const auto raw = WhiteAround(white_mask(window), window.tl(), box);
   if (ball_shaped(raw)) return true;
@@ -200,6 +202,21 @@ bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::
   cv::Mat opened;
   cv::morphologyEx(white_mask(window), opened, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
   return ball_shaped(WhiteAround(opened, window.tl(), box));
+}
+
+// The share of the pixels that are not grass (every 4th row and column) darker than V dark_v.
+double UnlitShare(const FrameContext& ctx, int dark_v) {
+  int unlit = 0, other = 0;
+  for (int v = 0; v < ctx.green_mask.rows; v += 4) {
+    const uint8_t* green = ctx.green_mask.ptr<uint8_t>(v);
+    const uint8_t* value = ctx.planes[2].ptr<uint8_t>(v);
+    for (int u = 0; u < ctx.green_mask.cols; u += 4) {
+      if (green[u]) continue;
+      ++other;
+      unlit += value[u] < dark_v;
+    }
+  }
+  return other > 0 ? static_cast<double>(unlit) / other : 0.0;
 }
 
 // Two boxes closer than gap_px in the image, sideways and up or down.
@@ -220,6 +237,13 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
   out.body_mask = BodyMask(ctx.projection, o.body);
   // White as the goal posts see it: relative to the field in dim light (a ball there is grey).
   const cv::Mat& white_mask = ctx.white_relative_mask.empty() ? ctx.white_mask : ctx.white_relative_mask;
+  // The shadow rules only in a dark hall (ObstacleOptions::dark_hall_share).
+  if (o.shadow_ratio > 0) {
+    out.unlit_share = UnlitShare(ctx, o.dark_hall_v);
+    out.dark_hall = out.unlit_share >= o.dark_hall_share;
+  }
+  const double shadow_ratio = out.dark_hall ? o.shadow_ratio : 0.0;
+  const double solid_ratio = out.dark_hall ? o.solid_ratio : 0.0;
   cv::Mat black;
   cv::bitwise_and(ctx.black_mask(roi), ctx.field_mask(roi), black);
   black.setTo(0, out.body_mask(roi));
@@ -330,15 +354,15 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     double foot_sum = sum;
     int foot_count = count;
     cv::Rect foot_box = box;
-    if (o.shadow_ratio > 0) {
-      auto lit = LitPart(labels, i, local, ctx.planes[2](roi), o.shadow_ratio * grass_v, false);
+    if (shadow_ratio > 0) {
+      auto lit = LitPart(labels, i, local, ctx.planes[2](roi), shadow_ratio * grass_v, false);
       if (!lit || lit->pixels < o.min_area_px) {
         reject("a shadow (darker than a lit black foot)");
         continue;
       }
       // The lowest point from the solid part, not from a shadow's rim (ObstacleOptions::solid_ratio).
-      if (o.solid_ratio > 0) {
-        auto solid = LitPart(labels, i, local, ctx.planes[2](roi), o.solid_ratio * grass_v, true);
+      if (solid_ratio > 0) {
+        auto solid = LitPart(labels, i, local, ctx.planes[2](roi), solid_ratio * grass_v, true);
         if (solid && solid->pixels >= o.min_area_px) {
           lit = solid;
         } else if (area >= 4 * o.min_area_px) {

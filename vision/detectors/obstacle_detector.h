@@ -38,6 +38,14 @@ struct ObstacleOptions {
   // A component of 4 x min_area_px or more with less than min_area_px of solid part is a shadow
   // (only its rim was bright); a smaller one (a far foot) keeps its lit part. [0, shadow_ratio]; 0 = off
   double solid_ratio = 0.08;
+  // Beyond the paper: a cast shadow is that black only where no other light fills it in, as under
+  // one spot in a dark hall. With ambient light (daylight, the hall's lamps) a shadow on the grass
+  // stays a darker green, and a black foot in its own shade is darker than shadow_ratio of the lit
+  // grass: the two rules above would take it for a shadow. They apply only in a dark hall: when
+  // at least dark_hall_share of the pixels that are not grass (sampled every 4th row and column)
+  // are darker than V dark_hall_v. [0, 1]; 0 = always (they then apply in every light).
+  double dark_hall_share = 0.5;
+  int dark_hall_v = 16;              // [1, 255]
   // Beyond the paper: a robot stands on its feet. Five points straight above the foot's ground
   // point, at standing_low_m..standing_high_m, are projected into the image; when fewer than
   // min_standing_fraction of those inside it show a body (a row span as wide as the component,
@@ -58,6 +66,10 @@ struct ObstacleOptions {
 struct ObstacleResult {
   std::vector<ObstacleDetection> obstacles;
   cv::Mat body_mask;  // the mask used (for overlays)
+  // The share of the pixels that are not grass darker than dark_hall_v, and whether that made
+  // this frame a dark hall, where the shadow rules apply (ObstacleOptions::dark_hall_share).
+  double unlit_share = 0.0;
+  bool dark_hall = false;
   // Why each black component large enough to count was rejected (for tuning panels and tests).
   struct Rejection {
     cv::Rect box_px;

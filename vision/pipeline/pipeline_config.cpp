@@ -139,6 +139,8 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("min_green_below", ob.min_green_below, 0, 1, "share of green 2..6 px under a component's lowest row (feet stand on grass)");
     v.Real("shadow_ratio", ob.shadow_ratio, 0, 0.99, "pixels darker than this fraction of the lit grass around are shadow, not foot (0: off)");
     v.Real("solid_ratio", ob.solid_ratio, 0, 0.99, "a foot's lowest point comes from its pixels above this fraction of the lit grass, opened 3x3 (0: off)");
+    v.Real("dark_hall_share", ob.dark_hall_share, 0, 1, "the two shadow rules apply when this share of what is not grass is unlit (0: always)");
+    v.Int("dark_hall_v", ob.dark_hall_v, 1, 255, "pixels darker than this V are unlit, for dark_hall_share");
     v.Real("standing_low_m", ob.standing_low_m, 0.01, 2, "lowest of the points checked above a foot for a standing body, m");
     v.Real("standing_high_m", ob.standing_high_m, 0.01, 2, "highest of the points checked above a foot, m");
     v.Real("min_standing_fraction", ob.min_standing_fraction, 0, 1, "share of those points off the green, at least (0: off)");

@@ -34,18 +34,25 @@ ObstacleResult DetectIn(const cv::Mat& bgr, const Projection& proj, const test::
   return DetectObstacles(scene.ctx(), o);
 }
 
+// The hall around the field: lit (lamps or daylight), or dark (only a spot on the field, which
+// makes cast shadows pitch black; ObstacleOptions::dark_hall_share).
+const cv::Vec3b kLitHall(110, 110, 110), kDarkHall(4, 4, 4);
+
 // A hand-made scene seen from the default robot looking down at the field: lit green grass, a
 // robot 2 m ahead (black feet, grey legs above them) and a flat black patch on the grass to its
 // right with nothing standing on it: lit black (a ball's dark patch) or pitch dark (a cast shadow).
 class ObstacleDetectorTest : public ::testing::Test {
  protected:
-  explicit ObstacleDetectorTest(uint8_t patch_value = 35) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6)) {
+  explicit ObstacleDetectorTest(uint8_t patch_value = 35, cv::Vec3b hall = kLitHall, uint8_t feet_value = 40)
+      : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6)) {
     ground_ = [patch_value](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
       if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
       const bool patch = g.x() > 1.9 && g.x() < 2.05 && g.y() > -0.45 && g.y() < -0.3;
       return patch ? cv::Vec3b(patch_value, patch_value, patch_value) : cv::Vec3b(40, 140, 50);
     };
-    bgr_ = test::RayCastScene(proj_, {640, 480}, RobotTwoMetresAhead(), ground_, {110, 110, 110});
+    std::vector<test::SceneBox> robot = RobotTwoMetresAhead();
+    robot[0].bgr = robot[1].bgr = cv::Vec3b(feet_value, feet_value, feet_value);
+    bgr_ = test::RayCastScene(proj_, {640, 480}, robot, ground_, hall);
   }
 
   ObstacleResult Detect(const ObstacleOptions& o) const { return DetectIn(bgr_, proj_, ground_, o); }
@@ -87,24 +94,65 @@ TEST_F(ObstacleDetectorTest, WhatTheBodyMaskCoversIsNeverAnObstacle) {
   EXPECT_TRUE(r.obstacles.empty());
 }
 
+bool RejectedAsShadow(const ObstacleResult& r) {
+  return std::any_of(r.rejected.begin(), r.rejected.end(),
+                     [](const ObstacleResult::Rejection& j) { return j.reason.find("a shadow") == 0; });
+}
+
 class ShadowPatchTest : public ObstacleDetectorTest {
  protected:
-  ShadowPatchTest() : ObstacleDetectorTest(8) {}
+  ShadowPatchTest() : ObstacleDetectorTest(8, kDarkHall) {}
 };
 
 TEST_F(ShadowPatchTest, APitchDarkPatchIsAShadowNotAFoot) {
-  // Even without the standing check, a patch far darker than lit black is not an obstacle.
+  // Even without the standing check, a patch far darker than lit black is not an obstacle in a
+  // dark hall.
   ObstacleOptions o;
   o.min_standing_fraction = 0;
   const ObstacleResult r = Detect(o);
+  EXPECT_TRUE(r.dark_hall);
+  EXPECT_GT(r.unlit_share, o.dark_hall_share);
   ASSERT_EQ(r.obstacles.size(), 1u);
   EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
-  const bool shadow = std::any_of(r.rejected.begin(), r.rejected.end(),
-                                  [](const ObstacleResult::Rejection& j) { return j.reason.find("a shadow") == 0; });
-  EXPECT_TRUE(shadow);
+  EXPECT_TRUE(RejectedAsShadow(r));
   // With the shadow rule off too, the patch counts.
   o.shadow_ratio = 0;
   EXPECT_EQ(Detect(o).obstacles.size(), 2u);
+}
+
+// Daylight or lamps: the robot's black feet in their own shade are as dark as a spot's shadow
+// (V 8 on grass of V 140, under shadow_ratio 0.2 of it), and a shadow on the grass would be a
+// darker green, not black.
+class FeetInTheirShadeTest : public ObstacleDetectorTest {
+ protected:
+  explicit FeetInTheirShadeTest(cv::Vec3b hall = kLitHall) : ObstacleDetectorTest(35, hall, 8) {}
+};
+class FeetInTheirShadeInADarkHallTest : public FeetInTheirShadeTest {
+ protected:
+  FeetInTheirShadeInADarkHallTest() : FeetInTheirShadeTest(kDarkHall) {}
+};
+
+TEST_F(FeetInTheirShadeTest, InALitHallTheyAreFeet) {
+  const ObstacleResult r = Detect(ObstacleOptions{});
+  EXPECT_FALSE(r.dark_hall);
+  EXPECT_LT(r.unlit_share, ObstacleOptions{}.dark_hall_share);
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_NEAR(r.obstacles[0].ego_m.x(), 1.95, 0.1);
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  // With the shadow rules applied in every light, they are taken for a shadow.
+  ObstacleOptions always;
+  always.dark_hall_share = 0;
+  const ObstacleResult r_always = Detect(always);
+  EXPECT_TRUE(r_always.obstacles.empty());
+  EXPECT_TRUE(RejectedAsShadow(r_always));
+}
+
+TEST_F(FeetInTheirShadeInADarkHallTest, InADarkHallTheyCountAsAShadow) {
+  // Under one spot nothing that dark is lit: the rule's trade-off, stated.
+  const ObstacleResult r = Detect(ObstacleOptions{});
+  EXPECT_TRUE(r.dark_hall);
+  EXPECT_TRUE(r.obstacles.empty());
+  EXPECT_TRUE(RejectedAsShadow(r));
 }
 
 // The robot of ObstacleDetectorTest (black feet, grey legs) and, on its left, a white ball at the
@@ -118,6 +166,7 @@ class BallAndShadowTest : public ::testing::Test {
   BallAndShadowTest() : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6)) {}
 
   // The robot's feet at x 1.95..2.09; with `shadow`, a pitch-dark shadow from x 1.6 up to them.
+  // A pitch-dark shadow needs a dark hall (no light fills it in), so the hall is dark with either.
   void Render(bool ball, bool shadow, bool dark_patch = false) {
     std::vector<test::SceneBox> boxes = RobotTwoMetresAhead();
     if (ball) boxes.push_back({{2.0, -0.7, 0.0}, {2.2, -0.5, 0.2}, {225, 225, 225}});
@@ -129,7 +178,7 @@ class BallAndShadowTest : public ::testing::Test {
       if (dark_patch && g.x() > 1.7 && g.x() < 2.1 && g.y() > -0.75 && g.y() < -0.35) return cv::Vec3b(5, 5, 5);
       return cv::Vec3b(40, 140, 50);
     };
-    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, ground_, {110, 110, 110});
+    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, ground_, shadow || dark_patch ? kDarkHall : kLitHall);
     if (shadow || dark_patch) cv::GaussianBlur(bgr_, bgr_, {5, 5}, 1.0);
   }
 
