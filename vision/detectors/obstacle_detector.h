@@ -44,7 +44,7 @@ struct ObstacleOptions {
   // grass: the two rules above would take it for a shadow. They apply only in a dark hall: when
   // at least dark_hall_share of the pixels that are not grass (sampled every 4th row and column)
   // are darker than V dark_hall_v. [0, 1]; 0 = always (they then apply in every light).
-  double dark_hall_share = 0.5;
+  double dark_hall_share = 0.2;
   int dark_hall_v = 16;              // [1, 255]
   // Beyond the paper: a robot stands on its feet. Five points straight above the foot's ground
   // point, at standing_low_m..standing_high_m, are projected into the image; when fewer than
