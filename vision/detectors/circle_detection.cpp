@@ -13,10 +13,11 @@ bool CircleFitOptions::Check(std::string* why) const {
   if (!(radius_tolerance_m > 0 && radius_tolerance_m < radius_m)) return fail("radius_tolerance_m: must be in (0, radius_m)");
   if (min_points < 1) return fail("min_points: must be >= 1");
   if (!(max_spread_m > 0)) return fail("max_spread_m: must be > 0");
+  if (max_candidates < 1 || max_candidates > 100) return fail("max_candidates: must be in [1, 100]");
   return true;
 }
 
-std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& o) {
+std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& o, const CircleCheck& check) {
   std::string why;
   SV_REQUIRE(o.Check(&why), why);
   auto tolerance = [&](const Segment2& s) {
@@ -41,38 +42,57 @@ std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, con
       }
     }
   }
-  // P: all points (Algorithm 1), or the largest cluster of them.
-  std::vector<size_t> keep(points.size());
-  for (size_t k = 0; k < points.size(); ++k) keep[k] = k;
-  if (o.cluster && !points.empty()) {
-    std::vector<size_t> best;
-    for (size_t k = 0; k < points.size(); ++k) {
-      std::vector<size_t> near;
-      for (size_t m = 0; m < points.size(); ++m)
-        if ((points[m] - points[k]).norm() < 0.5 * o.max_spread_m) near.push_back(m);
-      if (near.size() > best.size()) best = std::move(near);
+  // The fit of the points `keep`, when they meet Algorithm 1's conditions (or the all-pairs rule).
+  auto fit_of = [&](const std::vector<size_t>& keep) -> std::optional<CircleFit> {
+    CircleFit fit;
+    std::vector<bool> contributed(segments.size(), false);
+    for (size_t k : keep) {
+      fit.points.push_back(points[k]);
+      contributed[static_cast<size_t>(pairs[k].first)] = contributed[static_cast<size_t>(pairs[k].second)] = true;
     }
-    keep = std::move(best);
+    if (static_cast<int>(keep.size()) < o.min_points) {
+      // Fewer points than Algorithm 1 asks: enough when every pair of at least three segments agrees.
+      const auto n = static_cast<size_t>(std::count(contributed.begin(), contributed.end(), true));
+      if (!(o.all_pairs_agree && n >= 3 && keep.size() == n * (n - 1) / 2)) return std::nullopt;
+    }
+    fit.spread_m = MaxPointDistance(fit.points);
+    if (!(fit.spread_m < o.max_spread_m)) return std::nullopt;
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const auto& p : fit.points) mean += p;
+    fit.center = mean / static_cast<double>(fit.points.size());
+    for (size_t i = 0; i < segments.size(); ++i)
+      if (contributed[i]) fit.segments.push_back(static_cast<int>(i));
+    return fit;
+  };
+  // P: all points (Algorithm 1), or the largest cluster of them.
+  if (!o.cluster || points.empty()) {
+    std::vector<size_t> all(points.size());
+    for (size_t k = 0; k < points.size(); ++k) all[k] = k;
+    auto fit = fit_of(all);
+    if (fit && check && !check(fit->center)) return std::nullopt;
+    return fit;
   }
-  CircleFit fit;
-  std::vector<bool> contributed(segments.size(), false);
-  for (size_t k : keep) {
-    fit.points.push_back(points[k]);
-    contributed[static_cast<size_t>(pairs[k].first)] = contributed[static_cast<size_t>(pairs[k].second)] = true;
+  // The cluster around each point (those within max_spread_m / 2 of it), largest first; with a
+  // check, a point already in a tried cluster seeds no further one.
+  std::vector<std::vector<size_t>> clusters(points.size());
+  for (size_t k = 0; k < points.size(); ++k)
+    for (size_t m = 0; m < points.size(); ++m)
+      if ((points[m] - points[k]).norm() < 0.5 * o.max_spread_m) clusters[k].push_back(m);
+  std::vector<size_t> order(points.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return clusters[a].size() > clusters[b].size(); });
+  if (!check) return fit_of(clusters[order[0]]);
+  std::vector<bool> tried(points.size(), false);
+  int candidates = 0;
+  for (size_t k : order) {
+    if (tried[k]) continue;
+    for (size_t m : clusters[k]) tried[m] = true;
+    auto fit = fit_of(clusters[k]);
+    if (!fit) continue;  // smaller clusters fail the point count too, unless all their pairs agree
+    if (check(fit->center)) return fit;
+    if (++candidates >= o.max_candidates) break;
   }
-  if (static_cast<int>(keep.size()) < o.min_points) {
-    // Fewer points than Algorithm 1 asks: enough when every pair of at least three segments agrees.
-    const auto n = static_cast<size_t>(std::count(contributed.begin(), contributed.end(), true));
-    if (!(o.all_pairs_agree && n >= 3 && keep.size() == n * (n - 1) / 2)) return std::nullopt;
-  }
-  fit.spread_m = MaxPointDistance(fit.points);
-  if (!(fit.spread_m < o.max_spread_m)) return std::nullopt;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : fit.points) mean += p;
-  fit.center = mean / static_cast<double>(fit.points.size());
-  for (size_t i = 0; i < segments.size(); ++i)
-    if (contributed[i]) fit.segments.push_back(static_cast<int>(i));
-  return fit;
+  return std::nullopt;
 }
 
 }  // namespace sv::vision

@@ -1,5 +1,6 @@
 #pragma once
 // The paper's Algorithm 1: the centre circle from short field-line segments on the ground.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,8 @@ struct CircleFitOptions {
   //   segments (a circle a third in view often leaves only three or four arcs, and one short
   //   noisy one spoils the pairs it is in).
   bool all_pairs_agree = true;
+  // - with a check (DetectCircle), at most this many clusters are tried; [1, 100]
+  int max_candidates = 8;
   bool Check(std::string* why = nullptr) const;
 };
 
@@ -34,8 +37,14 @@ struct CircleFit {
   double spread_m = 0.0;                 // MaxPtDistance(P)
 };
 
+// A test of a candidate centre against the image (circle_evidence.h); true: a circle is there.
+using CircleCheck = std::function<bool(const Eigen::Vector2d& center)>;
+
 // Runs Algorithm 1 over every unordered pair of segments (with the options' refinements); nullopt
-// when no circle is detected.
-std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& options);
+// when no circle is detected. With `check` (beyond the paper), the clusters of centre estimates
+// (options.cluster) are tried from the largest down, up to max_candidates, and the first that
+// passes Algorithm 1's conditions and the check is the circle.
+std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& options,
+                                      const CircleCheck& check = {});
 
 }  // namespace sv::vision

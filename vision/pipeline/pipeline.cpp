@@ -97,12 +97,33 @@ Detections Pipeline::Process(const Frame& frame) const {
   // 4. Centre circle: Algorithm 1 over the short merged lines, eq. (2).
   std::vector<Segment2> short_lines;
   std::vector<const LineDetection*> short_sources;
+  const CentreCircleOptions& cc = config_.centre_circle;
   for (size_t i = 0; i < lines.lines.size(); ++i)
-    if (lines.lines[i].length_m() < config_.centre_circle.max_segment_length_m) {
+    if (lines.lines[i].length_m() < cc.max_segment_length_m) {
       short_lines.push_back(ctx.field_lines_m[i]);
       short_sources.push_back(&lines.lines[i]);
     }
-  if (const auto fit = DetectCircle(short_lines, config_.centre_circle.fit)) {
+  std::vector<LineDetection> unmerged;  // the accepted segments' ground ends and check counts
+  if (cc.unmerged_segments) {
+    unmerged.reserve(lines.accepted.size());
+    for (const LineCandidate& a : lines.accepted) {
+      if (a.ground.Length() >= cc.max_segment_length_m) continue;
+      LineDetection d;
+      d.a_m = a.ground.a;
+      d.b_m = a.ground.b;
+      d.v_g = a.v_g;
+      d.v_e = a.v_e;
+      unmerged.push_back(d);
+    }
+    for (const LineDetection& d : unmerged) {
+      short_lines.push_back({d.a_m, d.b_m});
+      short_sources.push_back(&d);
+    }
+  }
+  CircleCheck shows;
+  if (cc.check_image)
+    shows = [&](const Eigen::Vector2d& c) { return CircleEvidenceInImage(ctx, c, cc.fit.radius_m, cc.evidence).Shows(cc.evidence); };
+  if (const auto fit = DetectCircle(short_lines, cc.fit, shows)) {
     CircleDetection c;
     c.center_m = fit->center;
     c.points = static_cast<int>(fit->points.size());

@@ -58,6 +58,17 @@ void VisitConfig(PipelineConfig& c, V& v) {
   v.Section("centre_circle", "Algorithm 1 over the short merged lines", [&] {
     CentreCircleOptions& cc = c.centre_circle;
     v.Real("max_segment_length_m", cc.max_segment_length_m, 0.01, 10, "merged lines shorter than this feed Algorithm 1, m");
+    v.Bool("unmerged_segments", cc.unmerged_segments, "the accepted segments before merging (as short) feed Algorithm 1 too (beyond the paper)");
+    v.Bool("check_image", cc.check_image, "a candidate centre must show as a circle in the image (beyond the paper)");
+    v.Int("evidence_samples", cc.evidence.samples, 8, 720, "points around a candidate circle looked at in the image");
+    v.Int("evidence_min_in_view", cc.evidence.min_in_view, 1, 720, "fewer of them in view: the candidate is rejected");
+    v.Real("evidence_min_on_line", cc.evidence.min_on_line, 0, 1, "share of the points in view that must be on a bright line");
+    v.Int("evidence_white_contrast", cc.evidence.white_contrast, 0, 255, "V over the grass inside and outside the circle that is a line");
+    v.Int("evidence_search_px", cc.evidence.search_px, 0, 10, "half-size of the window searched for the line at each point, px");
+    v.Real("evidence_grass_offset_m", cc.evidence.grass_offset_m, 0.001, 1, "grass references inside and outside the circle, on the ground, m");
+    v.Real("evidence_grass_min_px", cc.evidence.grass_min_px, 1, 50, "...and at least this far in the image, px");
+    v.Real("evidence_max_distance_m", cc.evidence.max_distance_m, 0.01, 50, "points of the circle farther from the robot are not looked at, m");
+    v.Int("max_candidates", cc.fit.max_candidates, 1, 100, "clusters of centre estimates tried against the image, largest first");
     v.Real("radius_m", cc.fit.radius_m, 0.01, 10, "centre circle radius, m (paper: 0.75)");
     v.Real("radius_tolerance_m", cc.fit.radius_tolerance_m, 0.001, 5, "|DistanceToLine(C, X) - radius| below this, m");
     v.Int("min_points", cc.fit.min_points, 1, 10000, "|P| needed (paper: 5)");
@@ -247,6 +258,11 @@ bool RelativeWhiteOptions::Check(std::string* why) const {
 bool CentreCircleOptions::Check(std::string* why) const {
   if (!(max_segment_length_m > 0)) {
     if (why) *why = "max_segment_length_m: must be > 0";
+    return false;
+  }
+  std::string w;
+  if (!evidence.Check(&w)) {
+    if (why) *why = "evidence_" + w;
     return false;
   }
   return fit.Check(why);

@@ -9,6 +9,7 @@
 #include "vision/core/result.h"
 #include "vision/detectors/body_mask.h"
 #include "vision/detectors/circle_detection.h"
+#include "vision/detectors/circle_evidence.h"
 #include "vision/detectors/field_boundary_detector.h"
 #include "vision/detectors/field_line_detector.h"
 #include "vision/detectors/goal_post_detector.h"
@@ -19,6 +20,12 @@ namespace sv::vision {
 
 struct CentreCircleOptions {
   double max_segment_length_m = 1.2;  // merged lines shorter than this feed Algorithm 1; > 0
+  // Beyond the paper: the line stage's accepted segments before merging (as short) feed it too: a
+  // far circle's arcs merge into two or three chords, too few for Algorithm 1's five points.
+  bool unmerged_segments = true;
+  // Beyond the paper: a candidate centre must show as a circle in the image (circle_evidence.h).
+  bool check_image = true;
+  CircleEvidenceOptions evidence;
   CircleFitOptions fit;
   bool Check(std::string* why = nullptr) const;
 };
