@@ -74,20 +74,33 @@ std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, con
   }
   // The cluster around each point (those within max_spread_m / 2 of it), largest first; with a
   // check, a point already in a tried cluster seeds no further one.
-  std::vector<std::vector<size_t>> clusters(points.size());
-  for (size_t k = 0; k < points.size(); ++k)
+  const double radius = 0.5 * o.max_spread_m;
+  auto cluster_of = [&](size_t k) {
+    std::vector<size_t> near;
     for (size_t m = 0; m < points.size(); ++m)
-      if ((points[m] - points[k]).norm() < 0.5 * o.max_spread_m) clusters[k].push_back(m);
+      if ((points[m] - points[k]).norm() < radius) near.push_back(m);
+    return near;
+  };
+  // Ranked by size. With the unmerged segments there can be thousands of points, all in one
+  // cluster near a circle: beyond kExactPoints, the sizes are counted among every stride-th point
+  // only (the ranking, not the clusters, is approximate).
+  constexpr size_t kExactPoints = 600;
+  const size_t stride = (points.size() + kExactPoints - 1) / kExactPoints;
+  std::vector<size_t> sizes(points.size(), 0);
+  for (size_t k = 0; k < points.size(); ++k)
+    for (size_t m = 0; m < points.size(); m += stride) sizes[k] += (points[m] - points[k]).norm() < radius;
   std::vector<size_t> order(points.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return clusters[a].size() > clusters[b].size(); });
-  if (!check) return fit_of(clusters[order[0]]);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return sizes[a] > sizes[b]; });
+  if (!check) return fit_of(cluster_of(order[0]));
   std::vector<bool> tried(points.size(), false);
-  int candidates = 0;
+  int candidates = 0, attempts = 0;
   for (size_t k : order) {
     if (tried[k]) continue;
-    for (size_t m : clusters[k]) tried[m] = true;
-    auto fit = fit_of(clusters[k]);
+    if (++attempts > 4 * o.max_candidates) break;  // the rest are small clusters
+    const std::vector<size_t> cluster = cluster_of(k);
+    for (size_t m : cluster) tried[m] = true;
+    auto fit = fit_of(cluster);
     if (!fit) continue;  // smaller clusters fail the point count too, unless all their pairs agree
     if (check(fit->center)) return fit;
     if (++candidates >= o.max_candidates) break;

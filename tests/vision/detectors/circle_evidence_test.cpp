@@ -108,3 +108,31 @@ TEST(CircleCandidatesTest, TheNextClusterWhenTheImageRejectsTheLargest) {
 
 }  // namespace
 }  // namespace sv::vision
+
+namespace sv::vision {
+namespace {
+
+// With the unmerged segments a near circle gives thousands of centre estimates; their cluster
+// sizes are then ranked among a subsample (DetectCircle): the centre is still the circle's, and
+// a second, smaller circle among them is still the next candidate.
+TEST(CircleCandidatesTest, ThousandsOfEstimatesStillGiveTheCircle) {
+  std::vector<Segment2> segments;
+  const Eigen::Vector2d c(1.5, 0.5), other(-2, -2);
+  for (int k = 0; k < 120; ++k) {  // 3 deg chords all round: 7140 pairs
+    const double a0 = k * 3.0 * M_PI / 180, a1 = (k + 1) * 3.0 * M_PI / 180;
+    segments.push_back({c + 0.75 * Eigen::Vector2d(std::cos(a0), std::sin(a0)), c + 0.75 * Eigen::Vector2d(std::cos(a1), std::sin(a1))});
+  }
+  for (int k = 0; k < 6; ++k) {
+    const double a0 = k * 20.0 * M_PI / 180, a1 = (k + 1) * 20.0 * M_PI / 180;
+    segments.push_back({other + 0.75 * Eigen::Vector2d(std::cos(a0), std::sin(a0)), other + 0.75 * Eigen::Vector2d(std::cos(a1), std::sin(a1))});
+  }
+  const auto fit = DetectCircle(segments, CircleFitOptions{});
+  ASSERT_TRUE(fit);
+  EXPECT_LT((fit->center - c).norm(), 0.02);
+  const auto next = DetectCircle(segments, CircleFitOptions{}, [&](const Eigen::Vector2d& x) { return (x - c).norm() > 0.5; });
+  ASSERT_TRUE(next);
+  EXPECT_LT((next->center - other).norm(), 0.02);
+}
+
+}  // namespace
+}  // namespace sv::vision
