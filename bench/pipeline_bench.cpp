@@ -156,18 +156,20 @@ void BM_FieldLines(benchmark::State& state) {
 BENCHMARK(BM_FieldLines)->Unit(benchmark::kMillisecond);
 
 void BM_CentreCircle(benchmark::State& state) {
-  // Algorithm 1 on the short lines the line detector gives for these frames.
+  // The circle stage on the line detector's result for these frames (the pipeline's
+  // DetectCentreCircle: Algorithm 1 over short and unmerged segments, candidates checked in the image).
   const Data& d = Frames();
-  std::vector<std::vector<Segment2>> inputs;
+  std::vector<Prepared> prepared;
+  std::vector<FieldLineResult> lines;
   for (const Frame& f : d.frames) {
-    Prepared p = Prepare(f, d, true);
-    std::vector<Segment2> shorts;
-    for (const auto& l : DetectFieldLines(*p.ctx, d.config.field_lines).lines)
-      if (l.length_m() < d.config.centre_circle.max_segment_length_m) shorts.push_back({l.a_m, l.b_m});
-    inputs.push_back(shorts);
+    prepared.push_back(Prepare(f, d, true));
+    lines.push_back(DetectFieldLines(*prepared.back().ctx, d.config.field_lines));
   }
   size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(DetectCircle(inputs[i++ % inputs.size()], d.config.centre_circle.fit));
+  for (auto _ : state) {
+    const size_t k = i++ % lines.size();
+    benchmark::DoNotOptimize(DetectCentreCircle(*prepared[k].ctx, lines[k], d.config));
+  }
 }
 BENCHMARK(BM_CentreCircle)->Unit(benchmark::kMicrosecond);
 

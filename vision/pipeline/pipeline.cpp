@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detectors/circle_detection.h"
+#include "vision/detectors/circle_evidence.h"
 #include "vision/detectors/paper_probabilities.h"
 #include "vision/pipeline/frame_context.h"
 
@@ -54,6 +56,56 @@ FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config
   return field;
 }
 
+std::optional<CircleDetection> DetectCentreCircle(const FrameContext& ctx, const FieldLineResult& lines, const PipelineConfig& config) {
+  const CentreCircleOptions& cc = config.centre_circle;
+  // The short merged lines (the paper), then the accepted segments before merging.
+  std::vector<Segment2> short_lines;
+  std::vector<const LineDetection*> short_sources;
+  for (const LineDetection& l : lines.lines)
+    if (l.length_m() < cc.max_segment_length_m) {
+      short_lines.push_back({l.a_m, l.b_m});
+      short_sources.push_back(&l);
+    }
+  std::vector<LineDetection> unmerged;  // the accepted segments' ground ends and check counts
+  if (cc.unmerged_segments) {
+    unmerged.reserve(lines.accepted.size());
+    for (const LineCandidate& a : lines.accepted) {
+      if (a.ground.Length() >= cc.max_segment_length_m) continue;
+      LineDetection d;
+      d.a_m = a.ground.a;
+      d.b_m = a.ground.b;
+      d.v_g = a.v_g;
+      d.v_e = a.v_e;
+      unmerged.push_back(d);
+    }
+    for (const LineDetection& d : unmerged) {
+      short_lines.push_back({d.a_m, d.b_m});
+      short_sources.push_back(&d);
+    }
+  }
+  CircleCheck shows;
+  if (cc.check_image)
+    shows = [&](const Eigen::Vector2d& c) { return CircleEvidenceInImage(ctx, c, cc.fit.radius_m, cc.evidence).Shows(cc.evidence); };
+  const auto fit = DetectCircle(short_lines, cc.fit, shows);
+  if (!fit) return std::nullopt;
+  CircleDetection c;
+  c.center_m = fit->center;
+  c.points = static_cast<int>(fit->points.size());
+  std::vector<double> vg, ve;
+  for (int i : fit->segments) {
+    vg.push_back(short_sources[static_cast<size_t>(i)]->v_g);
+    ve.push_back(short_sources[static_cast<size_t>(i)]->v_e);
+  }
+  const double vm = 2.0 * config.field_lines.check_points;
+  c.probability = CircleProbability(vg, ve, vm, vm, fit->spread_m, cc.fit.radius_m);
+  if (const auto px = ctx.projection.EgoToPixel({c.center_m.x(), c.center_m.y(), 0.0});
+      px && ctx.projection.camera().model().InImage(*px)) {
+    c.center_px = *px;
+    c.center_in_image = true;
+  }
+  return c;
+}
+
 Pipeline::Pipeline(Camera camera, PipelineConfig config) : camera_(std::move(camera)), config_(std::move(config)) {
   std::string why;
   SV_REQUIRE(config_.Check(&why), why);
@@ -94,52 +146,8 @@ Detections Pipeline::Process(const Frame& frame) const {
   for (const LineDetection& l : lines.lines) ctx.field_lines_m.push_back({l.a_m, l.b_m});
   lap(out.times.lines_ms);
 
-  // 4. Centre circle: Algorithm 1 over the short merged lines, eq. (2).
-  std::vector<Segment2> short_lines;
-  std::vector<const LineDetection*> short_sources;
-  const CentreCircleOptions& cc = config_.centre_circle;
-  for (size_t i = 0; i < lines.lines.size(); ++i)
-    if (lines.lines[i].length_m() < cc.max_segment_length_m) {
-      short_lines.push_back(ctx.field_lines_m[i]);
-      short_sources.push_back(&lines.lines[i]);
-    }
-  std::vector<LineDetection> unmerged;  // the accepted segments' ground ends and check counts
-  if (cc.unmerged_segments) {
-    unmerged.reserve(lines.accepted.size());
-    for (const LineCandidate& a : lines.accepted) {
-      if (a.ground.Length() >= cc.max_segment_length_m) continue;
-      LineDetection d;
-      d.a_m = a.ground.a;
-      d.b_m = a.ground.b;
-      d.v_g = a.v_g;
-      d.v_e = a.v_e;
-      unmerged.push_back(d);
-    }
-    for (const LineDetection& d : unmerged) {
-      short_lines.push_back({d.a_m, d.b_m});
-      short_sources.push_back(&d);
-    }
-  }
-  CircleCheck shows;
-  if (cc.check_image)
-    shows = [&](const Eigen::Vector2d& c) { return CircleEvidenceInImage(ctx, c, cc.fit.radius_m, cc.evidence).Shows(cc.evidence); };
-  if (const auto fit = DetectCircle(short_lines, cc.fit, shows)) {
-    CircleDetection c;
-    c.center_m = fit->center;
-    c.points = static_cast<int>(fit->points.size());
-    std::vector<double> vg, ve;
-    for (int i : fit->segments) {
-      vg.push_back(short_sources[static_cast<size_t>(i)]->v_g);
-      ve.push_back(short_sources[static_cast<size_t>(i)]->v_e);
-    }
-    const double vm = 2.0 * config_.field_lines.check_points;
-    c.probability = CircleProbability(vg, ve, vm, vm, fit->spread_m, config_.centre_circle.fit.radius_m);
-    if (const auto px = projection.EgoToPixel({c.center_m.x(), c.center_m.y(), 0.0}); px && camera_.model().InImage(*px)) {
-      c.center_px = *px;
-      c.center_in_image = true;
-    }
-    out.centre_circle = c;
-  }
+  // 4. Centre circle: Algorithm 1 over the short lines, eq. (2).
+  out.centre_circle = DetectCentreCircle(ctx, lines, config_);
   out.lines = lines.Reported(config_.field_lines);
   lap(out.times.circle_ms);
 

@@ -3,9 +3,11 @@
 // detectors in the paper's order (field boundary, ball, lines, circle, goal posts, obstacles) on
 // one thread, converting to HSV once, and records each stage's wall time.
 #include <memory>
+#include <optional>
 
 #include "vision/camera/camera.h"
 #include "vision/detectors/field_boundary_detector.h"
+#include "vision/detectors/field_line_detector.h"
 #include "vision/io/frame.h"
 #include "vision/pipeline/detections.h"
 #include "vision/pipeline/frame_context.h"
@@ -20,6 +22,11 @@ void PrepareColours(FrameContext& ctx, const PipelineConfig& config);
 // after it (the returned result keeps the detection and the hull), and the white mask relative to
 // that field's brightness (RelativeWhiteOptions).
 FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config);
+
+// The fourth: the centre circle from the field-line stage's result (Algorithm 1 over the short
+// merged lines and, beyond the paper, the unmerged segments, each candidate checked against the
+// image; CentreCircleOptions), with eq. (2).
+std::optional<CircleDetection> DetectCentreCircle(const FrameContext& ctx, const FieldLineResult& lines, const PipelineConfig& config);
 
 class Pipeline {
  public:
