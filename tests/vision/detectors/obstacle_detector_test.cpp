@@ -314,3 +314,30 @@ TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {
 
 }  // namespace
 }  // namespace sv::vision
+
+namespace sv::vision {
+namespace {
+
+// A black strip 1.2 m wide on the grass 2 m ahead (a bench's shadow, the dark edge of a mat), with
+// the robot of the tests above beside it: wider on the ground than a robot's feet.
+TEST(ObstacleWidth, AStripWiderThanARobotsFeetIsNoRobot) {
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
+  const test::GroundColour ground = [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+    if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
+    const bool strip = g.x() > 1.9 && g.x() < 2.05 && g.y() > -1.6 && g.y() < -0.4;
+    return strip ? cv::Vec3b(35, 35, 35) : cv::Vec3b(40, 140, 50);
+  };
+  const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, RobotTwoMetresAhead(), ground, kLitHall);
+  ObstacleOptions o;
+  o.min_standing_fraction = 0;  // the rule under test alone (nothing stands on the strip)
+  const ObstacleResult r = DetectIn(bgr, proj, ground, o);
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
+                          [](const ObstacleResult::Rejection& j) { return j.reason == "wider than a robot's feet"; }));
+  o.max_width_m = 1.5;
+  EXPECT_EQ(DetectIn(bgr, proj, ground, o).obstacles.size(), 2u);
+}
+
+}  // namespace
+}  // namespace sv::vision
