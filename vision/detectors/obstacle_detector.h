@@ -26,7 +26,7 @@ struct ObstacleOptions {
   double darkness_ratio = 0.35;      // component mean V / surrounding green mean V, at most; (0, 1]
   int surround_min_px = 30;          // green pixels needed in the surroundings; >= 1
   double max_white_surround = 0.5;   // a component ringed mostly by white is a pattern on a ball or a body; (0, 1]
-  double max_width_m = 0.8;          // wider on the ground than a robot's feet (with a far pixel's spread): not a robot; > 0
+  double max_width_m = 0.7;          // wider on the ground than a robot's feet (with a far pixel's spread): not a robot; > 0
   double min_green_below = 0.3;      // share of green 2..6 px under the lowest row (feet stand on grass); [0, 1]
   // Beyond the paper: pixels darker than this fraction of the lit grass around are shadow or
   // unlit floor, not a lit black foot; they are left out of the foot. [0, 1); 0 = off
