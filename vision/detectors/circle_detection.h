@@ -42,8 +42,10 @@ using CircleCheck = std::function<bool(const Eigen::Vector2d& center)>;
 
 // Runs Algorithm 1 over every unordered pair of segments (with the options' refinements); nullopt
 // when no circle is detected. With `check` (beyond the paper), the clusters of centre estimates
-// (options.cluster) are tried from the largest down, up to max_candidates, and the first that
-// passes Algorithm 1's conditions and the check is the circle.
+// (options.cluster) are tried from the largest down, up to max_candidates that meet Algorithm 1's
+// conditions (and 4 x max_candidates looked at in all), and the first that also passes the check
+// is the circle. With more than 600 estimates, the clusters' sizes are counted among 600 of them
+// (the ranking is approximate; the clusters themselves are exact).
 std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& options,
                                       const CircleCheck& check = {});
 
