@@ -16,7 +16,7 @@ namespace sv::vision {
 struct ObstacleOptions {
   int min_area_px = 25;              // full-resolution px; >= 1
   double min_distance_m = 0.2;       // the paper's "predefined distance interval"; >= 0
-  double max_distance_m = 5.5;       // > min_distance_m (the paper detects robots to 2 m; far feet are small but black)
+  double max_distance_m = 7.0;       // > min_distance_m (the paper detects robots to 2 m; far feet are small but black)
   double cluster_distance_m = 0.3;   // feet closer than this are one robot; >= 0
   int touching_feet_px = 2;          // feet whose boxes come this close in the image are one robot too; -1 = off
   int open_px = 3;                   // opening kernel against speckle in the black mask; 0 = off; [0, 15]

@@ -94,6 +94,25 @@ TEST_F(ObstacleDetectorTest, WhatTheBodyMaskCoversIsNeverAnObstacle) {
   EXPECT_TRUE(r.obstacles.empty());
 }
 
+TEST_F(ObstacleDetectorTest, OnlyWithinTheDistanceInterval) {
+  // The paper's "predefined distance interval": the robot 2 m ahead is outside [0.2, 1.5] and
+  // [2.5, 7] m, inside the default [0.2, 7].
+  auto outside = [](const ObstacleResult& r) {
+    return r.obstacles.empty() && std::any_of(r.rejected.begin(), r.rejected.end(), [](const ObstacleResult::Rejection& j) {
+             return j.reason == "outside the distance interval";
+           });
+  };
+  ObstacleOptions near_only;
+  near_only.max_distance_m = 1.5;
+  EXPECT_TRUE(outside(Detect(near_only)));
+  ObstacleOptions far_only;
+  far_only.min_distance_m = 2.5;
+  EXPECT_TRUE(outside(Detect(far_only)));
+  ObstacleOptions defaults;
+  defaults.min_standing_fraction = 0;  // the flat patch counts too: two obstacles, both inside
+  EXPECT_EQ(Detect(defaults).obstacles.size(), 2u);
+}
+
 bool RejectedAsShadow(const ObstacleResult& r) {
   return std::any_of(r.rejected.begin(), r.rejected.end(),
                      [](const ObstacleResult::Rejection& j) { return j.reason.find("a shadow") == 0; });
