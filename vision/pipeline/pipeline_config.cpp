@@ -55,7 +55,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("merge_max_angle_deg", l.merge.max_angle_deg, 0.1, 90, "Algorithm 3: AngleDiff threshold, deg (paper: 15)");
     v.Real("min_report_length_m", l.min_report_length_m, 0.001, 100, "shorter merged lines (eq. 1 gives them 0) only feed the circle, m");
   });
-  v.Section("centre_circle", "Algorithm 1 over the short merged lines", [&] {
+  v.Section("centre_circle", "Algorithm 1 over the short merged lines (and unmerged segments), candidates checked in the image", [&] {
     CentreCircleOptions& cc = c.centre_circle;
     v.Real("max_segment_length_m", cc.max_segment_length_m, 0.01, 10, "merged lines shorter than this feed Algorithm 1, m");
     v.Bool("unmerged_segments", cc.unmerged_segments, "the accepted segments before merging (as short) feed Algorithm 1 too (beyond the paper)");
