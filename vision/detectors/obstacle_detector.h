@@ -67,7 +67,8 @@ struct ObstacleResult {
   std::vector<ObstacleDetection> obstacles;
   cv::Mat body_mask;  // the mask used (for overlays)
   // The share of the pixels that are not grass darker than dark_hall_v, and whether that made
-  // this frame a dark hall, where the shadow rules apply (ObstacleOptions::dark_hall_share).
+  // this frame a dark hall, where the shadow rules apply (ObstacleOptions::dark_hall_share);
+  // 0 and false when shadow_ratio is 0 (not measured).
   double unlit_share = 0.0;
   bool dark_hall = false;
   // Why each black component large enough to count was rejected (for tuning panels and tests).

@@ -71,15 +71,12 @@ std::optional<CircleDetection> DetectCentreCircle(const FrameContext& ctx, const
     unmerged.reserve(lines.accepted.size());
     for (const LineCandidate& a : lines.accepted) {
       if (a.ground.Length() >= cc.max_segment_length_m) continue;
-      LineDetection d;
+      LineDetection& d = unmerged.emplace_back();  // reserved: the addresses stay valid
       d.a_m = a.ground.a;
       d.b_m = a.ground.b;
       d.v_g = a.v_g;
       d.v_e = a.v_e;
-      unmerged.push_back(d);
-    }
-    for (const LineDetection& d : unmerged) {
-      short_lines.push_back({d.a_m, d.b_m});
+      short_lines.push_back(a.ground);
       short_sources.push_back(&d);
     }
   }

@@ -131,5 +131,45 @@ TEST(CircleDetectionTest, ThreeArcsWhoseEveryPairAgreesAreACircle) {
   EXPECT_FALSE(DetectCircle(spoiled, CircleFitOptions{}).has_value());
 }
 
+// DetectCircle with a check: the largest cluster of centre estimates is tried first; when the
+// check rejects it, the next cluster is the circle.
+TEST(CircleCandidatesTest, TheNextClusterWhenTheImageRejectsTheLargest) {
+  const Eigen::Vector2d big(2, 0), small(-1, 3);
+  std::vector<Segment2> segments = Chords(big, 180, 340, 20);             // eight chords: 28 points
+  for (const Segment2& s : Chords(small, 0, 100, 20)) segments.push_back(s);  // five chords: 10 points
+  const CircleFitOptions o;
+  const auto plain = DetectCircle(segments, o);
+  ASSERT_TRUE(plain);
+  EXPECT_LT((plain->center - big).norm(), 0.05);
+  int calls = 0;
+  const auto checked = DetectCircle(segments, o, [&](const Eigen::Vector2d& c) {
+    ++calls;
+    return (c - big).norm() > 0.5;  // "the image shows no circle at the big one"
+  });
+  ASSERT_TRUE(checked);
+  EXPECT_LT((checked->center - small).norm(), 0.05);
+  EXPECT_EQ(calls, 2);
+  // Rejecting every candidate: no circle, after at most max_candidates tries.
+  calls = 0;
+  EXPECT_FALSE(DetectCircle(segments, o, [&](const Eigen::Vector2d&) { ++calls; return false; }));
+  EXPECT_LE(calls, o.max_candidates);
+  EXPECT_GE(calls, 2);
+}
+
+// With the unmerged segments a near circle gives thousands of centre estimates; their cluster
+// sizes are then ranked among a subsample (DetectCircle): the centre is still the circle's, and
+// a second, smaller circle among them is still the next candidate.
+TEST(CircleCandidatesTest, ThousandsOfEstimatesStillGiveTheCircle) {
+  const Eigen::Vector2d c(1.5, 0.5), other(-2, -2);
+  std::vector<Segment2> segments = Chords(c, 0, 360, 3);  // 3 deg chords all round: 7140 pairs
+  for (const Segment2& s : Chords(other, 0, 120, 20)) segments.push_back(s);
+  const auto fit = DetectCircle(segments, CircleFitOptions{});
+  ASSERT_TRUE(fit);
+  EXPECT_LT((fit->center - c).norm(), 0.02);
+  const auto next = DetectCircle(segments, CircleFitOptions{}, [&](const Eigen::Vector2d& x) { return (x - c).norm() > 0.5; });
+  ASSERT_TRUE(next);
+  EXPECT_LT((next->center - other).norm(), 0.02);
+}
+
 }  // namespace
 }  // namespace sv::vision

@@ -6,7 +6,6 @@
 
 #include "tests/support/raycast_scene.h"
 #include "vision/camera/camera.h"
-#include "vision/detectors/circle_detection.h"
 
 namespace sv::vision {
 namespace {
@@ -71,67 +70,6 @@ TEST_F(CircleEvidenceTest, OptionsAreChecked) {
   o.min_on_line = 1.5;
   EXPECT_FALSE(o.Check(&why));
   EXPECT_NE(why.find("min_on_line"), std::string::npos);
-}
-
-// DetectCircle with a check: the largest cluster of centre estimates is tried first; when the
-// check rejects it, the next cluster is the circle.
-TEST(CircleCandidatesTest, TheNextClusterWhenTheImageRejectsTheLargest) {
-  auto chords = [](const Eigen::Vector2d& c, double from, double to) {
-    std::vector<Segment2> out;
-    for (double a = from; a + 20 <= to + 1e-9; a += 20) {
-      const double a0 = a * M_PI / 180, a1 = (a + 20) * M_PI / 180;
-      out.push_back({c + 0.75 * Eigen::Vector2d(std::cos(a0), std::sin(a0)), c + 0.75 * Eigen::Vector2d(std::cos(a1), std::sin(a1))});
-    }
-    return out;
-  };
-  const Eigen::Vector2d big(2, 0), small(-1, 3);
-  std::vector<Segment2> segments = chords(big, 180, 340);  // eight chords: 28 points
-  for (const Segment2& s : chords(small, 0, 100)) segments.push_back(s);  // five chords: 10 points
-  const CircleFitOptions o;
-  const auto plain = DetectCircle(segments, o);
-  ASSERT_TRUE(plain);
-  EXPECT_LT((plain->center - big).norm(), 0.05);
-  int calls = 0;
-  const auto checked = DetectCircle(segments, o, [&](const Eigen::Vector2d& c) {
-    ++calls;
-    return (c - big).norm() > 0.5;  // "the image shows no circle at the big one"
-  });
-  ASSERT_TRUE(checked);
-  EXPECT_LT((checked->center - small).norm(), 0.05);
-  EXPECT_EQ(calls, 2);
-  // Rejecting every candidate: no circle, after at most max_candidates tries.
-  calls = 0;
-  EXPECT_FALSE(DetectCircle(segments, o, [&](const Eigen::Vector2d&) { ++calls; return false; }));
-  EXPECT_LE(calls, o.max_candidates);
-  EXPECT_GE(calls, 2);
-}
-
-}  // namespace
-}  // namespace sv::vision
-
-namespace sv::vision {
-namespace {
-
-// With the unmerged segments a near circle gives thousands of centre estimates; their cluster
-// sizes are then ranked among a subsample (DetectCircle): the centre is still the circle's, and
-// a second, smaller circle among them is still the next candidate.
-TEST(CircleCandidatesTest, ThousandsOfEstimatesStillGiveTheCircle) {
-  std::vector<Segment2> segments;
-  const Eigen::Vector2d c(1.5, 0.5), other(-2, -2);
-  for (int k = 0; k < 120; ++k) {  // 3 deg chords all round: 7140 pairs
-    const double a0 = k * 3.0 * M_PI / 180, a1 = (k + 1) * 3.0 * M_PI / 180;
-    segments.push_back({c + 0.75 * Eigen::Vector2d(std::cos(a0), std::sin(a0)), c + 0.75 * Eigen::Vector2d(std::cos(a1), std::sin(a1))});
-  }
-  for (int k = 0; k < 6; ++k) {
-    const double a0 = k * 20.0 * M_PI / 180, a1 = (k + 1) * 20.0 * M_PI / 180;
-    segments.push_back({other + 0.75 * Eigen::Vector2d(std::cos(a0), std::sin(a0)), other + 0.75 * Eigen::Vector2d(std::cos(a1), std::sin(a1))});
-  }
-  const auto fit = DetectCircle(segments, CircleFitOptions{});
-  ASSERT_TRUE(fit);
-  EXPECT_LT((fit->center - c).norm(), 0.02);
-  const auto next = DetectCircle(segments, CircleFitOptions{}, [&](const Eigen::Vector2d& x) { return (x - c).norm() > 0.5; });
-  ASSERT_TRUE(next);
-  EXPECT_LT((next->center - other).norm(), 0.02);
 }
 
 }  // namespace

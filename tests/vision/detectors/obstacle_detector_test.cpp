@@ -331,11 +331,6 @@ TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {
   EXPECT_NEAR(one.obstacles[0].ego_m.x(), 3.5, 0.25);
 }
 
-}  // namespace
-}  // namespace sv::vision
-
-namespace sv::vision {
-namespace {
 
 // A black strip 1.2 m wide on the grass 2 m ahead (a bench's shadow, the dark edge of a mat), with
 // the robot of the tests above beside it: wider on the ground than a robot's feet.
