@@ -28,6 +28,9 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (base_line_contrast < 0 || base_line_contrast > 255) return fail("base_line_contrast: must be in [0, 255]");
   if (!(base_on_found_line_m >= 0 && base_on_found_line_m <= 1)) return fail("base_on_found_line_m: must be in [0, 1]");
   if (found_line_contrast < 0 || found_line_contrast > 255) return fail("found_line_contrast: must be in [0, 255]");
+  if (!(line_through_min_t >= 0)) return fail("line_through_min_t: must be >= 0");
+  if (!(line_through_length_m > 0 && line_through_length_m <= 2)) return fail("line_through_length_m: must be in (0, 2]");
+  if (!(line_through_min_angle_deg >= 0 && line_through_min_angle_deg < 90)) return fail("line_through_min_angle_deg: must be in [0, 90)");
   if (!(hough_threshold >= 1)) return fail("hough_threshold: must be >= 1");
   if (!(hough_min_length_px > 0)) return fail("hough_min_length_px: must be > 0");
   if (!(hough_max_gap_px >= 0)) return fail("hough_max_gap_px: must be >= 0");
@@ -198,6 +201,68 @@ int LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eig
   const int median = sorted[sorted.size() / 2];
   std::nth_element(sorted.begin(), sorted.end() - 2, sorted.end());
   return sorted[sorted.size() - 2] - median;
+}
+
+// How surely a straight painted line runs through a post's base, across the line of sight: the
+// largest t statistic, over directions at least line_through_min_angle_deg from the line of sight
+// and offsets of up to 5 cm, of "V on the line minus V 0.12 m to either side" (the smaller of the
+// two, per sample) along line_through_length_m on each side of the post. A far goal line is one
+// pixel high and a few levels over noisy grass: single pixels on a ring rarely show it, a hundred
+// along it do. Samples off the field (a foot, the net's floor) and on the post are skipped; 0 when
+// fewer than 8 remain.
+double LineThroughBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px, double width_px,
+                       const GoalPostOptions& o) {
+  const Projection& proj = ctx.projection;
+  const auto& model = proj.camera().model();
+  const cv::Mat& value = ctx.planes[2];
+  // The ground's local image Jacobian at the base gives each direction's image direction and scale.
+  constexpr double kStep = 0.05;
+  const auto p0 = proj.EgoToPixel({base_m.x(), base_m.y(), 0.0});
+  const auto px = proj.EgoToPixel({base_m.x() + kStep, base_m.y(), 0.0});
+  const auto py = proj.EgoToPixel({base_m.x(), base_m.y() + kStep, 0.0});
+  if (!p0 || !px || !py || base_m.norm() < 1e-6) return 0.0;
+  Eigen::Matrix2d jacobian;
+  jacobian << (*px - *p0) / kStep, (*py - *p0) / kStep;
+  const Eigen::Vector2d sight = base_m.normalized();
+  const double max_cos = std::cos(o.line_through_min_angle_deg * M_PI / 180.0);
+  const auto field = [&](int u, int v) { return ctx.green_mask.at<uint8_t>(v, u) != 0 || ctx.white_mask.at<uint8_t>(v, u) != 0; };
+  double best = 0.0;
+  for (int k = 0; k < 36; ++k) {
+    const double angle = M_PI * k / 36;
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle)), normal(-dir.y(), dir.x());
+    if (std::abs(dir.dot(sight)) > max_cos) continue;
+    Eigen::Vector2d dir_px = jacobian * dir;
+    const double length_px = dir_px.norm() * o.line_through_length_m;
+    if (length_px < 4.0) continue;
+    dir_px.normalize();
+    const Eigen::Vector2d normal_px(-dir_px.y(), dir_px.x());
+    const double across_px_per_m = std::abs((jacobian * normal).dot(normal_px));
+    const double side_px = std::max(2.5, 0.12 * across_px_per_m), shift_px = std::max(1.5, 0.05 * across_px_per_m);
+    const int steps = std::clamp(static_cast<int>(length_px), 8, 40);
+    for (int s = -4; s <= 4; ++s) {
+      const Eigen::Vector2d start = base_px + normal_px * (shift_px * s / 4.0);
+      double sum = 0.0, sum_sq = 0.0;
+      int n = 0;
+      for (int i = -steps; i <= steps; ++i) {
+        const double t = length_px * i / steps;
+        if (std::abs(t) < std::max(width_px, 2.0)) continue;
+        const Eigen::Vector2d on = start + t * dir_px, side_a = on + side_px * normal_px, side_b = on - side_px * normal_px;
+        if (!model.InImage(on, 1.0) || !model.InImage(side_a, 1.0) || !model.InImage(side_b, 1.0)) continue;
+        const int u0 = cvRound(on.x()), v0 = cvRound(on.y()), ua = cvRound(side_a.x()), va = cvRound(side_a.y()),
+                  ub = cvRound(side_b.x()), vb = cvRound(side_b.y());
+        if (!field(u0, v0) || !field(ua, va) || !field(ub, vb)) continue;
+        const int v_on = value.at<uint8_t>(v0, u0);
+        const double d = std::min(v_on - value.at<uint8_t>(va, ua), v_on - value.at<uint8_t>(vb, ub));
+        sum += d;
+        sum_sq += d * d;
+        ++n;
+      }
+      if (n < 8) continue;
+      const double mean = sum / n, sd = std::sqrt(std::max(1.0, sum_sq / n - mean * mean));
+      best = std::max(best, mean / sd * std::sqrt(static_cast<double>(n)));
+    }
+  }
+  return best;
 }
 
 // Is a crossbar endpoint near where the top of a post standing at base3 would be?
@@ -571,7 +636,8 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
         line_at_base = contrast >= o.base_line_contrast ||
                        (contrast >= o.found_line_contrast &&
                         std::any_of(ctx.field_lines_m.begin(), ctx.field_lines_m.end(),
-                                    [&](const Segment2& l) { return DistanceToSegment(centre_m, l) < o.base_on_found_line_m; }));
+                                    [&](const Segment2& l) { return DistanceToSegment(centre_m, l) < o.base_on_found_line_m; })) ||
+                       (o.line_through_min_t > 0 && LineThroughBase(ctx, centre_m, centre_px, width_px, o) >= o.line_through_min_t);
       }
       if (!line_at_base) {
         reject("no field line at the base (a net frame?)");

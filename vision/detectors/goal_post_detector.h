@@ -38,6 +38,14 @@ struct GoalPostOptions {
   // base_on_found_line_m of the base, found_line_contrast suffices. [0, 1] m (0 = off); [0, 255]
   double base_on_found_line_m = 0.2;
   int found_line_contrast = 6;
+  // Or a straight line runs through the base across the line of sight (LineThroughBase: the t
+  // statistic of its V over the grass beside it, along line_through_length_m on each side, at
+  // least line_through_min_t; directions within line_through_min_angle_deg of the line of sight
+  // are not tried, for a field line running away from the camera looks like a post standing on
+  // it). 0 = off; (0, 2] m; [0, 90) deg
+  double line_through_min_t = 6;
+  double line_through_length_m = 0.5;
+  double line_through_min_angle_deg = 30;
   // Beyond the paper: crossbar candidates also come from the pixels brighter, by
   // crossbar_local_contrast, than the mean V of the crossbar_local_window_px square around them,
   // unsaturated (S <= crossbar_local_max_saturation) and not dark (V >= crossbar_local_min_value).

@@ -89,6 +89,9 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Int("base_line_contrast", g.base_line_contrast, 0, 255, "the line's V over the ring's median, at least");
     v.Real("base_on_found_line_m", g.base_on_found_line_m, 0, 1, "a found field line this close to the base, m (0: off)...");
     v.Int("found_line_contrast", g.found_line_contrast, 0, 255, "...lets this much contrast on the ring do");
+    v.Real("line_through_min_t", g.line_through_min_t, 0, 1000, "or a straight line through the base this sure (t statistic; 0: off)");
+    v.Real("line_through_length_m", g.line_through_length_m, 0.01, 2, "that line looked for this far on each side of the post, m");
+    v.Real("line_through_min_angle_deg", g.line_through_min_angle_deg, 0, 89.9, "that line at least this far from the line of sight, deg");
     v.Real("hough_threshold", g.hough_threshold, 1, 1000, "HoughLinesP accumulator votes (at 1/scale)");
     v.Real("hough_min_length_px", g.hough_min_length_px, 1, 2000, "shortest Hough segment, full-resolution px");
     v.Real("hough_max_gap_px", g.hough_max_gap_px, 0, 100, "largest gap bridged within a segment, px");

@@ -21,6 +21,9 @@ class GoalPostDetectorTest : public ::testing::Test {
     kThinBar,    // a thin light-grey bar there (a back frame's size and colour)
     kWallBehind,  // a white wall behind most of the post at (3.05, 2.3), standing on the floor 6 m away
     kFaintLine,   // the goal line barely brighter than the grass (as in poor light)
+    kDimLine,     // the goal line 12 levels over the grass (the rendered poor light's at 5 m: 10-15)
+    kNoGoalLine,  // plain grass under the posts
+    kRadialLine,  // no goal line; a line from under the camera runs to the left post's base
     kDimCrossbar  // a dark hall, and the crossbar grey (V 110: below the white range)
   };
   explicit GoalPostDetectorTest(Extra extra = Extra::kNone) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.35, 0.3)) {
@@ -38,11 +41,16 @@ class GoalPostDetectorTest : public ::testing::Test {
     if (extra == Extra::kMiddleBar) boxes.push_back({{3.0, 0.95, 0.0}, {3.1, 1.05, 1.2}, white});
     if (extra == Extra::kThinBar) boxes.push_back({{3.03, 0.98, 0.0}, {3.07, 1.02, 1.1}, frame});
     if (extra == Extra::kWallBehind) boxes.push_back({{6.0, 3.9, 0.0}, {6.1, 5.4, 2.5}, white});
-    const cv::Vec3b goal_line = extra == Extra::kFaintLine ? cv::Vec3b(48, 148, 58) : cv::Vec3b(200, 215, 200);
+    const cv::Vec3b goal_line = extra == Extra::kFaintLine ? cv::Vec3b(48, 148, 58)
+                                : extra == Extra::kDimLine ? cv::Vec3b(52, 152, 62)
+                                                           : cv::Vec3b(200, 215, 200);
     const cv::Vec3b hall_floor = extra == Extra::kDimCrossbar ? cv::Vec3b(50, 50, 50) : cv::Vec3b(120, 120, 120);
-    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [goal_line, hall_floor](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+    const bool goal_line_painted = extra != Extra::kNoGoalLine && extra != Extra::kRadialLine;
+    const bool radial_line = extra == Extra::kRadialLine;
+    bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [=](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
       if (g.x() < -2 || g.x() > 4.0 || std::abs(g.y() - 1.0) > 4.0) return hall_floor;
-      if (std::abs(g.x() - 3.0) < 0.025) return goal_line;
+      if (goal_line_painted && std::abs(g.x() - 3.0) < 0.025) return goal_line;
+      if (radial_line && g.x() > 0.5 && g.x() < 3.05 && std::abs(g.y() - g.x() * (-0.3 / 3.05)) < 0.025) return cv::Vec3b(200, 215, 200);
       return std::abs(g.x() - 2.0) < 0.025 ? cv::Vec3b(200, 215, 200) : cv::Vec3b(40, 140, 50);  // goal area line
     }, extra == Extra::kDimCrossbar ? cv::Vec3b(60, 60, 60) : cv::Vec3b(150, 150, 150));
   }
@@ -149,21 +157,90 @@ class FaintLineTest : public GoalPostDetectorTest {
 };
 
 TEST_F(FaintLineTest, AFaintGoalLineCountsWhereTheFieldLineStageFoundIt) {
-  // 8 V levels over the grass: too little for the ring alone (base_line_contrast 12).
-  const GoalPostResult alone = Detect(GoalPostOptions{});
+  // 8 V levels over the grass: too little for the ring alone (base_line_contrast 12). (Noiseless,
+  // the line-through-base test would see it at once: off here, see NoisyFaintLineTest.)
+  GoalPostOptions ring;
+  ring.line_through_min_t = 0;
+  const GoalPostResult alone = Detect(ring);
   EXPECT_TRUE(alone.posts.empty());
   EXPECT_TRUE(std::any_of(alone.rejected.begin(), alone.rejected.end(), [](const GoalPostResult::Rejection& j) {
     return j.reason == "no field line at the base (a net frame?)";
   }));
   // The goal line as the field-line stage reports it, interrupted by the posts: both found.
   const std::vector<Segment2> goal_line = {{{3.0, -2.0}, {3.0, -0.4}}, {{3.0, -0.2}, {3.0, 2.2}}, {{3.0, 2.4}, {3.0, 4.0}}};
-  EXPECT_EQ(Detect(GoalPostOptions{}, goal_line).posts.size(), 2u);
+  EXPECT_EQ(Detect(ring, goal_line).posts.size(), 2u);
   // A found line 0.4 m away (the back frames stand 0.6 m behind the goal line) does not count...
-  EXPECT_TRUE(Detect(GoalPostOptions{}, {{{2.6, -2.0}, {2.6, 4.0}}}).posts.empty());
+  EXPECT_TRUE(Detect(ring, {{{2.6, -2.0}, {2.6, 4.0}}}).posts.empty());
   // ...nor does a found line with the rule off.
-  GoalPostOptions off;
+  GoalPostOptions off = ring;
   off.base_on_found_line_m = 0;
   EXPECT_TRUE(Detect(off, goal_line).posts.empty());
+}
+
+// Sensor noise as in the rendered poor light (sigma 6 levels per channel, fixed seed).
+void AddNoise(cv::Mat& bgr) {
+  cv::RNG rng(7);
+  cv::Mat noisy(bgr.size(), CV_16SC3), noise(bgr.size(), CV_16SC3);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 6);
+  bgr.convertTo(noisy, CV_16SC3);
+  noisy += noise;
+  noisy.convertTo(bgr, CV_8UC3);
+}
+
+// Only the line-through-base test may show the goal line: the ring and the found-line rule off.
+GoalPostOptions LineThroughOnly() {
+  GoalPostOptions o;
+  o.base_line_contrast = 255;
+  o.base_on_found_line_m = 0;
+  return o;
+}
+
+class NoisyDimLineTest : public GoalPostDetectorTest {
+ protected:
+  explicit NoisyDimLineTest(Extra extra = Extra::kDimLine) : GoalPostDetectorTest(extra) { AddNoise(bgr_); }
+};
+
+TEST_F(NoisyDimLineTest, ADimGoalLineUnderNoiseShowsAlongItsLength) {
+  // 12 levels over grass with noise of 6: along half a metre each side of the post it shows.
+  // (The noise breaks the crossbar's white mask near the left post's top; the crossbar rule is
+  // not under test here.)
+  GoalPostOptions o = LineThroughOnly();
+  o.crossbar_distance_m = 10;
+  EXPECT_EQ(Detect(o).posts.size(), 2u);
+  GoalPostOptions off = o;
+  off.line_through_min_t = 0;
+  EXPECT_TRUE(Detect(off).posts.empty());
+}
+
+class NoisyGrassTest : public NoisyDimLineTest {
+ protected:
+  NoisyGrassTest() : NoisyDimLineTest(Extra::kNoGoalLine) {}
+};
+
+TEST_F(NoisyGrassTest, NoiseAloneIsNoLineThroughTheBase) {
+  const GoalPostResult r = Detect(LineThroughOnly());
+  EXPECT_TRUE(r.posts.empty());
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
+    return j.reason == "no field line at the base (a net frame?)";
+  }));
+}
+
+class RadialLineTest : public GoalPostDetectorTest {
+ protected:
+  RadialLineTest() : GoalPostDetectorTest(Extra::kRadialLine) {}
+};
+
+TEST_F(RadialLineTest, ALineRunningAwayFromTheCameraIsNotTheGoalLine) {
+  // It ends at the left post's base, but in the image it continues the post downwards, as a
+  // field line under a white robot's leg does.
+  auto left_found = [](const GoalPostResult& r) {
+    return std::any_of(r.posts.begin(), r.posts.end(),
+                       [](const GoalPostDetection& p) { return (p.base_m - Eigen::Vector2d(3.05, -0.3)).norm() < 0.3; });
+  };
+  EXPECT_FALSE(left_found(Detect(LineThroughOnly())));
+  GoalPostOptions any_direction = LineThroughOnly();
+  any_direction.line_through_min_angle_deg = 0;
+  EXPECT_TRUE(left_found(Detect(any_direction)));
 }
 
 class DimCrossbarTest : public GoalPostDetectorTest {
