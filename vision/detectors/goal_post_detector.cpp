@@ -594,8 +594,21 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
         continue;
       }
       if (length_n > o.max_length_ratio * full_n) {
-        reject("too long for its distance");
-        continue;
+        if (!o.trim_long) {
+          reject("too long for its distance");
+          continue;
+        }
+        // The candidate ran on up past the crossbar (into a white wall above the goal): keep its
+        // base, cut it at the expected top, and let the tests that follow judge it.
+        const Eigen::Vector2d cut_n = bottom_n + (top_n - bottom_n) * (full_n / length_n);
+        const auto cut_px = cam.NormalizedToPixel(cut_n);
+        if (!cut_px) {
+          reject("too long for its distance");
+          continue;
+        }
+        top_n = cut_n;
+        top_px = *cut_px;
+        length_n = full_n;
       }
       // Top above the horizon, unless the image edge cut the post short.
       const bool top_at_edge = !cam.model().InImage(*top_px, 4.0);

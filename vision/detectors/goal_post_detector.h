@@ -64,9 +64,10 @@ struct GoalPostOptions {
   double hough_max_gap_px = 4;          // full-resolution px; >= 0
   double max_vertical_angle_deg = 12;   // a vertical candidate's angle to the world vertical; (0, 45]
   double min_horizontal_angle_deg = 55; // a crossbar candidate's angle to the world vertical; [45, 90]
-  MergeOptions merge{0.03, 6.0};        // Algorithm 3 in the normalized image plane (unitless, deg)
+  MergeOptions merge{0.02, 6.0};        // Algorithm 3 in the normalized image plane (unitless, deg)
   double min_length_ratio = 0.3;       // of the post's expected visible length (from its base distance); (0, 1]
   double max_length_ratio = 1.35;       // of its full expected length; >= 1
+  bool trim_long = true;                // a longer candidate is cut at the expected top (else rejected)
   // The top must reach this fraction of goal_height_m (measured on the vertical through the base),
   // unless the image edge cuts it: a 90 cm robot's white leg column is not a 1.2 m post. [0, 1]
   double min_height_ratio = 0.85;
@@ -108,9 +109,9 @@ struct GoalPostOptions {
   // Beyond the paper: the net's back frame stands goal_depth (0.6 m) behind each post. Of two posts
   // this far apart on the ground, the one farther from the robot is the frame (the robot is on the
   // field, in front of the goal). The window allows for the frame's base, hidden behind the net's
-  // ground bar, being found 0.3 m off. The window starts where duplicates end (two finds of one
+  // ground bar, being found 0.45 m off (0.96 m seen). The window starts where duplicates end (two finds of one
   // post 0.3-0.4 m apart were otherwise both kept). [0, back_frame_max_m], and back_frame_max_m >= that
-  double back_frame_min_m = 0.3, back_frame_max_m = 0.95;
+  double back_frame_min_m = 0.3, back_frame_max_m = 1.05;
   // Beyond the paper: with two posts about goal_width_m apart (within 25 %), a third post between
   // them (and within back_frame_max_m + 0.5 m of the line joining them) is the net or the back
   // frame.

@@ -101,6 +101,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("merge_max_angle_deg", g.merge.max_angle_deg, 0.1, 90, "Algorithm 3 in the normalized image plane: angle, deg");
     v.Real("min_length_ratio", g.min_length_ratio, 0.01, 1, "shortest post, as a fraction of its expected visible length");
     v.Real("max_length_ratio", g.max_length_ratio, 1, 10, "longest post, as a multiple of its expected length");
+    v.Bool("trim_long", g.trim_long, "a longer candidate is cut at the expected top instead of rejected");
     v.Real("min_height_ratio", g.min_height_ratio, 0, 1, "a post's top reaches this fraction of goal_height_m (unless cut by the image edge)");
     v.Real("goal_height_m", g.goal_height_m, 0.1, 5, "crossbar height, m");
     v.Real("goal_width_m", g.goal_width_m, 0.1, 20, "distance between the posts (eq. 3's D), m");

@@ -24,6 +24,7 @@ class GoalPostDetectorTest : public ::testing::Test {
     kDimLine,     // the goal line 12 levels over the grass (the rendered poor light's at 5 m: 10-15)
     kNoGoalLine,  // plain grass under the posts
     kRadialLine,  // no goal line; a line from under the camera runs to the left post's base
+    kPillarBehind,  // a white pillar 1.5 m behind the left post, in line with it, 2.5 m high
     kDimCrossbar  // a dark hall, and the crossbar grey (V 110: below the white range)
   };
   explicit GoalPostDetectorTest(Extra extra = Extra::kNone) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.35, 0.3)) {
@@ -41,6 +42,7 @@ class GoalPostDetectorTest : public ::testing::Test {
     if (extra == Extra::kMiddleBar) boxes.push_back({{3.0, 0.95, 0.0}, {3.1, 1.05, 1.2}, white});
     if (extra == Extra::kThinBar) boxes.push_back({{3.03, 0.98, 0.0}, {3.07, 1.02, 1.1}, frame});
     if (extra == Extra::kWallBehind) boxes.push_back({{6.0, 3.9, 0.0}, {6.1, 5.4, 2.5}, white});
+    if (extra == Extra::kPillarBehind) boxes.push_back({{4.5, -0.52, 0.0}, {4.65, -0.37, 2.5}, white});
     const cv::Vec3b goal_line = extra == Extra::kFaintLine ? cv::Vec3b(48, 148, 58)
                                 : extra == Extra::kDimLine ? cv::Vec3b(52, 152, 62)
                                                            : cv::Vec3b(200, 215, 200);
@@ -187,6 +189,18 @@ void AddNoise(cv::Mat& bgr) {
   noisy.convertTo(bgr, CV_8UC3);
 }
 
+// The post found within 0.3 m of `base` (ego), or null.
+const GoalPostDetection* PostAt(const GoalPostResult& r, const Eigen::Vector2d& base) {
+  const auto it = std::find_if(r.posts.begin(), r.posts.end(), [&](const GoalPostDetection& p) { return (p.base_m - base).norm() < 0.3; });
+  return it == r.posts.end() ? nullptr : &*it;
+}
+
+bool RejectedFor(const GoalPostResult& r, const std::string& reason) {
+  return std::any_of(r.rejected.begin(), r.rejected.end(), [&](const GoalPostResult::Rejection& j) { return j.reason == reason; });
+}
+
+const Eigen::Vector2d kLeftPost(3.05, -0.3);
+
 // Only the line-through-base test may show the goal line: the ring and the found-line rule off.
 GoalPostOptions LineThroughOnly() {
   GoalPostOptions o;
@@ -220,9 +234,7 @@ class NoisyGrassTest : public NoisyDimLineTest {
 TEST_F(NoisyGrassTest, NoiseAloneIsNoLineThroughTheBase) {
   const GoalPostResult r = Detect(LineThroughOnly());
   EXPECT_TRUE(r.posts.empty());
-  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
-    return j.reason == "no field line at the base (a net frame?)";
-  }));
+  EXPECT_TRUE(RejectedFor(r, "no field line at the base (a net frame?)"));
 }
 
 class RadialLineTest : public GoalPostDetectorTest {
@@ -233,14 +245,32 @@ class RadialLineTest : public GoalPostDetectorTest {
 TEST_F(RadialLineTest, ALineRunningAwayFromTheCameraIsNotTheGoalLine) {
   // It ends at the left post's base, but in the image it continues the post downwards, as a
   // field line under a white robot's leg does.
-  auto left_found = [](const GoalPostResult& r) {
-    return std::any_of(r.posts.begin(), r.posts.end(),
-                       [](const GoalPostDetection& p) { return (p.base_m - Eigen::Vector2d(3.05, -0.3)).norm() < 0.3; });
-  };
-  EXPECT_FALSE(left_found(Detect(LineThroughOnly())));
+  EXPECT_EQ(PostAt(Detect(LineThroughOnly()), kLeftPost), nullptr);
   GoalPostOptions any_direction = LineThroughOnly();
   any_direction.line_through_min_angle_deg = 0;
-  EXPECT_TRUE(left_found(Detect(any_direction)));
+  EXPECT_NE(PostAt(Detect(any_direction), kLeftPost), nullptr);
+}
+
+class PillarBehindTest : public GoalPostDetectorTest {
+ protected:
+  PillarBehindTest() : GoalPostDetectorTest(Extra::kPillarBehind) {}
+};
+
+TEST_F(PillarBehindTest, APostContinuedUpByAPillarBehindIsCutAtItsTop) {
+  // In the image the pillar continues the left post upwards: the candidate on the post's left
+  // edge, walked on up, runs up the pillar to twice the post's height.
+  GoalPostOptions no_trim;
+  no_trim.trim_long = false;
+  EXPECT_TRUE(RejectedFor(Detect(no_trim), "too long for its distance"));
+  // Cut at the expected top instead, it is judged as a post, and found with its top there.
+  const GoalPostResult r = Detect(GoalPostOptions{});
+  EXPECT_FALSE(RejectedFor(r, "too long for its distance"));
+  const auto top = proj_.EgoToPixel({kLeftPost.x(), kLeftPost.y(), 1.2});
+  ASSERT_TRUE(top);
+  const GoalPostDetection* left = PostAt(r, kLeftPost);
+  ASSERT_NE(left, nullptr);
+  EXPECT_LT((left->top_px - *top).norm(), 10.0) << left->top_px.transpose() << " vs " << top->transpose();
+  EXPECT_EQ(r.posts.size(), 2u);
 }
 
 class DimCrossbarTest : public GoalPostDetectorTest {
