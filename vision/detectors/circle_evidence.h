@@ -21,7 +21,7 @@ struct CircleEvidenceOptions {
   int samples = 72;                  // points around the circle; [8, 720]
   int min_in_view = 12;              // fewer points in view: no evidence either way (rejected); >= 1
   double min_on_line = 0.7;          // share of the points in view on the line, at least; [0, 1]
-  int white_contrast = 10;           // V over the grass; [0, 255]
+  int white_contrast = 9;            // V over the grass; [0, 255]
   int search_px = 2;                 // half-size of the window searched for the line, px; [0, 10]
   double grass_offset_m = 0.15;      // grass reference inside and outside, on the ground, m; (0, 1]
   double grass_min_px = 4.0;         // ...and at least this far in the image, px; [1, 50]
