@@ -209,9 +209,9 @@ int LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eig
 // two, per sample) along line_through_length_m on each side of the post. A far goal line is one
 // pixel high and a few levels over noisy grass: single pixels on a ring rarely show it, a hundred
 // along it do. Samples off the field (a foot, the net's floor) and on the post are skipped; 0 when
-// fewer than 8 remain.
+// fewer than 8 remain. Returns as soon as a line reaches `enough`.
 double LineThroughBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px, double width_px,
-                       const GoalPostOptions& o) {
+                       const GoalPostOptions& o, double enough) {
   const Projection& proj = ctx.projection;
   const auto& model = proj.camera().model();
   const cv::Mat& value = ctx.planes[2];
@@ -238,9 +238,11 @@ double LineThroughBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, c
     const Eigen::Vector2d normal_px(-dir_px.y(), dir_px.x());
     const double across_px_per_m = std::abs((jacobian * normal).dot(normal_px));
     const double side_px = std::max(2.5, 0.12 * across_px_per_m), shift_px = std::max(1.5, 0.05 * across_px_per_m);
-    const int steps = std::clamp(static_cast<int>(length_px), 8, 40);
-    for (int s = -4; s <= 4; ++s) {
-      const Eigen::Vector2d start = base_px + normal_px * (shift_px * s / 4.0);
+    const int steps = std::clamp(static_cast<int>(length_px), 8, 32);
+    // Offsets half a pixel apart at least (finer ones round to the same pixels), at most 9.
+    const int shifts = std::clamp(static_cast<int>(shift_px / 0.5), 1, 4);
+    for (int s = -shifts; s <= shifts; ++s) {
+      const Eigen::Vector2d start = base_px + normal_px * (shift_px * s / shifts);
       double sum = 0.0, sum_sq = 0.0;
       int n = 0;
       for (int i = -steps; i <= steps; ++i) {
@@ -260,6 +262,7 @@ double LineThroughBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, c
       if (n < 8) continue;
       const double mean = sum / n, sd = std::sqrt(std::max(1.0, sum_sq / n - mean * mean));
       best = std::max(best, mean / sd * std::sqrt(static_cast<double>(n)));
+      if (best >= enough) return best;
     }
   }
   return best;
@@ -632,6 +635,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       // The segment may run along one side of the post: the ring is centred on the middle of the
       // white run across the post's bottom row.
       bool line_at_base = !o.require_line_at_base;
+      std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> line_through_at;  // ground and pixel point to look at
       if (!line_at_base) {
         // (Measured a fifth of the way up: at the bottom row the goal line's white joins the run.)
         Eigen::Vector2d centre_px = *base_px, centre_m = base_m;
@@ -649,10 +653,11 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
         line_at_base = contrast >= o.base_line_contrast ||
                        (contrast >= o.found_line_contrast &&
                         std::any_of(ctx.field_lines_m.begin(), ctx.field_lines_m.end(),
-                                    [&](const Segment2& l) { return DistanceToSegment(centre_m, l) < o.base_on_found_line_m; })) ||
-                       (o.line_through_min_t > 0 && LineThroughBase(ctx, centre_m, centre_px, width_px, o) >= o.line_through_min_t);
+                                    [&](const Segment2& l) { return DistanceToSegment(centre_m, l) < o.base_on_found_line_m; }));
+        // The line through the base costs more than the cheap tests below: it is looked for last.
+        if (!line_at_base && o.line_through_min_t > 0) line_through_at = std::make_pair(centre_m, centre_px);
       }
-      if (!line_at_base) {
+      if (!line_at_base && !line_through_at) {
         reject("no field line at the base (a net frame?)");
         continue;
       }
@@ -678,6 +683,11 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
           reject("no crossbar near the top");
           continue;
         }
+      }
+      if (line_through_at && LineThroughBase(ctx, line_through_at->first, line_through_at->second, width_px, o, o.line_through_min_t) <
+                                 o.line_through_min_t) {
+        reject("no field line at the base (a net frame?)");
+        continue;
       }
     } else {
       if ((*top_px - *base_px).norm() < o.no_pose_min_length_px) {
