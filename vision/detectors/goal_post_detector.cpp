@@ -207,7 +207,7 @@ int LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eig
 // largest t statistic, over directions at least line_through_min_angle_deg from the line of sight
 // and offsets of up to 5 cm, of "V on the line minus V 0.12 m to either side" (the smaller of the
 // two, per sample) along line_through_length_m on each side of the post. A far goal line is one
-// pixel high and a few levels over noisy grass: single pixels on a ring rarely show it, a hundred
+// pixel high and a few levels over noisy grass: single pixels on a ring rarely show it, up to 64
 // along it do. Samples off the field (a foot, the net's floor) and on the post are skipped; 0 when
 // fewer than 8 remain. Returns as soon as a line reaches `enough`.
 double LineThroughBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px, double width_px,
