@@ -635,10 +635,9 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       // The segment may run along one side of the post: the ring is centred on the middle of the
       // white run across the post's bottom row.
       bool line_at_base = !o.require_line_at_base;
-      std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> line_through_at;  // ground and pixel point to look at
+      Eigen::Vector2d centre_px = *base_px, centre_m = base_m;
       if (!line_at_base) {
         // (Measured a fifth of the way up: at the bottom row the goal line's white joins the run.)
-        Eigen::Vector2d centre_px = *base_px, centre_m = base_m;
         const Eigen::Vector2d probe = *base_px + 0.2 * (*top_px - *base_px);
         if (const auto run = WhiteRunAcross(white_mask, probe, static_cast<int>(std::ceil(width_px)) + 2)) {
           const Eigen::Vector2d c(run->first + 0.5 * (run->second - run->first) + (base_px->x() - probe.x()), base_px->y());
@@ -654,10 +653,9 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
                        (contrast >= o.found_line_contrast &&
                         std::any_of(ctx.field_lines_m.begin(), ctx.field_lines_m.end(),
                                     [&](const Segment2& l) { return DistanceToSegment(centre_m, l) < o.base_on_found_line_m; }));
-        // The line through the base costs more than the cheap tests below: it is looked for last.
-        if (!line_at_base && o.line_through_min_t > 0) line_through_at = std::make_pair(centre_m, centre_px);
       }
-      if (!line_at_base && !line_through_at) {
+      // Else a line through the base: it costs more than the cheap tests below, so it is looked for last.
+      if (!line_at_base && !(o.line_through_min_t > 0)) {
         reject("no field line at the base (a net frame?)");
         continue;
       }
@@ -684,8 +682,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
           continue;
         }
       }
-      if (line_through_at && LineThroughBase(ctx, line_through_at->first, line_through_at->second, width_px, o, o.line_through_min_t) <
-                                 o.line_through_min_t) {
+      if (!line_at_base && LineThroughBase(ctx, centre_m, centre_px, width_px, o, o.line_through_min_t) < o.line_through_min_t) {
         reject("no field line at the base (a net frame?)");
         continue;
       }
