@@ -617,9 +617,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       const bool top_at_edge = !cam.model().InImage(*top_px, 4.0);
       // How high the top is: the top ray's closest approach to the vertical through the base.
       if (!top_at_edge) {
-        const Eigen::Vector3d c = proj.camera_position_in_ego(), d = *proj.NormalizedToRay(top_n), w = c - base3;
-        const double b = d.z(), den = d.squaredNorm() - b * b;
-        const double height = den > 1e-12 ? (d.squaredNorm() * w.z() - b * d.dot(w)) / den : 0.0;
+        const double height = proj.HeightAboveNormalized(base_m, top_n).value_or(0.0);
         // A post seen only in part (its top lost against a white wall or in the dark) still has
         // its crossbar: one found near the expected top rescues it.
         if (height < o.min_height_ratio * o.goal_height_m && !CrossbarNear(crossbar_ends_px, proj, base3, *base_px, o)) {

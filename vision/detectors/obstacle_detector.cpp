@@ -23,6 +23,8 @@ bool ObstacleOptions::Check(std::string* why) const {
   if (!(max_white_surround > 0 && max_white_surround <= 1)) return fail("max_white_surround: must be in (0, 1]");
   if (!(max_width_m > 0)) return fail("max_width_m: must be > 0");
   if (!(min_green_below >= 0 && min_green_below <= 1)) return fail("min_green_below: must be in [0, 1]");
+  if (!(post_min_height_m >= 0 && post_min_height_m <= 5)) return fail("post_min_height_m: must be in [0, 5]");
+  if (!(post_max_width_m >= 0 && post_max_width_m <= 1)) return fail("post_max_width_m: must be in [0, 1]");
   if (!(standing_low_m > 0 && standing_low_m <= standing_high_m)) return fail("standing_low_m: must be in (0, standing_high_m]");
   if (!(shadow_ratio >= 0 && shadow_ratio < 1)) return fail("shadow_ratio: must be in [0, 1)");
   if (!(solid_ratio >= 0 && solid_ratio <= shadow_ratio)) return fail("solid_ratio: must be in [0, shadow_ratio]");
@@ -87,6 +89,23 @@ std::optional<LitPixels> LitPart(const cv::Mat& labels, int label, const cv::Rec
   if (out.bottom_count == 0) return std::nullopt;
   out.box = cv::Rect(x0 + local.x, y0 + local.y, x1 - x0 + 1, y1 - y0 + 1);
   return out;
+}
+
+// The widest span (first to last pixel) of component `label` in the lowest `rows` rows of `box`
+// (image pixels; `labels` covers the image from `origin`).
+int WidestLowSpan(const cv::Mat& labels, int label, const cv::Point& origin, const cv::Rect& box, int rows) {
+  int widest = 0;
+  for (int v = box.y + box.height - 1; v >= std::max(box.y, box.y + box.height - rows); --v) {
+    const int* row = labels.ptr<int>(v - origin.y);
+    int first = -1, last = -1;
+    for (int u = box.x; u < box.x + box.width; ++u)
+      if (row[u - origin.x] == label) {
+        if (first < 0) first = u;
+        last = u;
+      }
+    if (first >= 0) widest = std::max(widest, last - first + 1);
+  }
+  return widest;
 }
 
 // The share of the row span +-half_px around the image of the point `height_m` straight above
@@ -254,6 +273,7 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     Eigen::Vector2d px, ground;
     cv::Rect box;
     int area;
+    bool post_like;  // tall and as thin as a goal post (ObstacleOptions::post_min_height_m)
   };
   std::vector<Foot> feet;
   for (int i = 1; i < n; ++i) {
@@ -411,7 +431,16 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       reject("wider than a robot's feet");
       continue;
     }
-    feet.push_back({px, *g, foot_box, area});
+    // Tall and thin: as wide as its widest span over its lowest sixth (not its box, which the lens
+    // widens where it bends a tall bar), at the foot row's metres per pixel.
+    bool post_like = false;
+    if (ctx.frame.has_pose && o.post_min_height_m > 0 && o.post_max_width_m > 0) {
+      const int span = WidestLowSpan(labels, i, roi.tl(), foot_box, std::max(3, foot_box.height / 6));
+      const double width_m = (*left - *right).norm() / std::max(1, foot_box.width - 1) * std::max(0, span - 1);
+      const auto height = ctx.projection.HeightAbove(*g, {px.x(), static_cast<double>(foot_box.y)});
+      post_like = width_m <= o.post_max_width_m && height && *height >= o.post_min_height_m;
+    }
+    feet.push_back({px, *g, foot_box, area, post_like});
   }
   // A dark torso seen against the far field projects to the ground behind its own robot: a
   // component with another one just below it (sharing its columns, starting within half its height
@@ -449,6 +478,12 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
         used[j] = true;
         group.push_back(j);
       }
+    }
+    // A lone tall thin dark bar is a goal post in its own shade; a robot dark up to its knees
+    // shows two such legs, which make one group.
+    if (group.size() == 1 && feet[i].post_like) {
+      out.rejected.push_back({feet[i].box, "alone, tall and as thin as a goal post (a post in its own shade)"});
+      continue;
     }
     ObstacleDetection ob;
     cv::Rect box = feet[i].box;

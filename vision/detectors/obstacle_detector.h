@@ -28,6 +28,14 @@ struct ObstacleOptions {
   double max_white_surround = 0.5;   // a component ringed mostly by white is a pattern on a ball or a body; (0, 1]
   double max_width_m = 0.7;          // wider on the ground than a robot's feet (with a far pixel's spread): not a robot; > 0
   double min_green_below = 0.3;      // share of green 2..6 px under the lowest row (feet stand on grass); [0, 1]
+  // Beyond the paper: a goal post in its own shade (a dark hall, the lamp behind it) is a dark bar
+  // standing on the field, as tall as a robot's legs and only as wide as a post. A component at
+  // least post_min_height_m high (its top row, at its foot's distance) and at most
+  // post_max_width_m wide (its widest span over its lowest sixth, at the foot row's scale), with no other dark part of a robot beside it (alone in
+  // its cluster), is that post, not a robot: a robot's black feet are low, a robot dark up to its
+  // knees shows two legs, and seen side on its foot is longer than a post is wide. 0 = off (either).
+  double post_min_height_m = 0.35;   // [0, 5]
+  double post_max_width_m = 0.13;    // [0, 1]
   // Beyond the paper: pixels darker than this fraction of the lit grass around are shadow or
   // unlit floor, not a lit black foot; they are left out of the foot. [0, 1); 0 = off
   double shadow_ratio = 0.2;

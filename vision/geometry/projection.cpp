@@ -45,6 +45,23 @@ std::optional<Eigen::Vector2d> Projection::PixelToGround(const Eigen::Vector2d& 
   return p->head<2>();
 }
 
+std::optional<double> Projection::HeightAbove(const Eigen::Vector2d& ground_m, const Eigen::Vector2d& pixel) const {
+  const auto n = camera_.PixelToNormalized(pixel);
+  if (!n) return std::nullopt;
+  return HeightAboveNormalized(ground_m, *n);
+}
+
+std::optional<double> Projection::HeightAboveNormalized(const Eigen::Vector2d& ground_m, const Eigen::Vector2d& normalized) const {
+  const auto ray = NormalizedToRay(normalized);
+  if (!ray) return std::nullopt;
+  // Minimise |c + t d - (g + s z)| over t, s: with w = c - g and b = d.z, the closest point's height
+  // is s = (|d|^2 w.z - b d.w) / (|d|^2 - b^2); a vertical ray never comes closer than it started.
+  const Eigen::Vector3d& d = *ray;
+  const Eigen::Vector3d w = camera_position_in_ego() - Eigen::Vector3d(ground_m.x(), ground_m.y(), 0.0);
+  const double b = d.z(), den = d.squaredNorm() - b * b;
+  return den > 1e-12 ? (d.squaredNorm() * w.z() - b * d.dot(w)) / den : 0.0;
+}
+
 std::optional<Eigen::Vector2d> Projection::EgoToNormalized(const Eigen::Vector3d& p_in_ego) const {
   const Eigen::Vector3d p = camera_from_ego_ * p_in_ego;
   if (!(p.z() > 0.0)) return std::nullopt;

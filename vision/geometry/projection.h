@@ -32,6 +32,11 @@ class Projection {
                                                    double max_range_m = 1e3) const;
   // PixelToPlane on the ground, as (x, y).
   std::optional<Eigen::Vector2d> PixelToGround(const Eigen::Vector2d& pixel, double max_range_m = 1e3) const;
+  // How high above ground point (x, y) the ray through a pixel (or a normalized point) passes the
+  // vertical through it: the height of the ray's closest approach to that vertical. For the top of
+  // something standing there, its height. nullopt where the lens is not invertible.
+  std::optional<double> HeightAbove(const Eigen::Vector2d& ground_m, const Eigen::Vector2d& pixel) const;
+  std::optional<double> HeightAboveNormalized(const Eigen::Vector2d& ground_m, const Eigen::Vector2d& normalized) const;
 
   // Ego point -> pixel; nullopt behind the camera or beyond the lens model. The pixel may lie
   // outside the image (check camera().model().InImage()).

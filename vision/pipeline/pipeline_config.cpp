@@ -152,6 +152,8 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("max_white_surround", ob.max_white_surround, 0.01, 1, "components ringed by more white than this are patterns, not feet");
     v.Real("max_width_m", ob.max_width_m, 0.01, 10, "components wider on the ground than this are not robots, m");
     v.Real("min_green_below", ob.min_green_below, 0, 1, "share of green 2..6 px under a component's lowest row (feet stand on grass)");
+    v.Real("post_min_height_m", ob.post_min_height_m, 0, 5, "a component this tall (at its foot's distance)... (0: off)");
+    v.Real("post_max_width_m", ob.post_max_width_m, 0, 1, "...and at most this wide on the ground is a goal post in its own shade, m (0: off)");
     v.Real("shadow_ratio", ob.shadow_ratio, 0, 0.99, "pixels darker than this fraction of the lit grass around are shadow, not foot (0: off)");
     v.Real("solid_ratio", ob.solid_ratio, 0, 0.99, "a foot's lowest point comes from its pixels above this fraction of the lit grass, opened 3x3 (0: off)");
     v.Real("dark_hall_share", ob.dark_hall_share, 0, 1, "the two shadow rules apply when this share of what is not grass is unlit (0: always)");

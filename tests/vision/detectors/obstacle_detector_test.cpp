@@ -353,5 +353,41 @@ TEST(ObstacleWidth, AStripWiderThanARobotsFeetIsNoRobot) {
   EXPECT_EQ(DetectIn(bgr, proj, ground, o).obstacles.size(), 2u);
 }
 
+// A goal post in its own shade (dark grey, 1.2 m high, 0.1 m across as a round post's silhouette:
+// a bar 0.05 m deep, so the box's corners do not widen it) 1.5 m ahead to the right, beside the
+// robot of the tests above: a lone dark bar as thin as a post and far taller than a foot is no robot.
+TEST(ObstaclePostInShade, ALoneTallThinDarkBarIsAPostNotARobot) {
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
+  std::vector<test::SceneBox> scene = RobotTwoMetresAhead();
+  scene.push_back({{1.45, -0.45, 0.0}, {1.50, -0.35, 1.2}, {30, 30, 30}});
+  const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, scene, PlainField, kLitHall);
+  const ObstacleResult r = DetectIn(bgr, proj, PlainField, ObstacleOptions{});
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const ObstacleResult::Rejection& j) {
+    return j.reason.find("as thin as a goal post") != std::string::npos;
+  }));
+  // Without the rule the post is an obstacle at its foot.
+  ObstacleOptions off;
+  off.post_min_height_m = 0;
+  const ObstacleResult both = DetectIn(bgr, proj, PlainField, off);
+  ASSERT_EQ(both.obstacles.size(), 2u);
+  EXPECT_TRUE(std::any_of(both.obstacles.begin(), both.obstacles.end(),
+                          [](const ObstacleDetection& d) { return std::abs(d.ego_m.y() + 0.4) < 0.1 && std::abs(d.ego_m.x() - 1.45) < 0.15; }));
+}
+
+// A robot black up to its knees: each leg alone is as tall and thin as a post, but two stand side
+// by side, so it stays a robot.
+TEST(ObstaclePostInShade, ARobotBlackToItsKneesIsStillARobot) {
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
+  std::vector<test::SceneBox> scene = RobotTwoMetresAhead();
+  scene[2].bgr = scene[3].bgr = cv::Vec3b(40, 40, 40);  // the legs as black as the feet
+  const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, scene, PlainField, kLitHall);
+  const ObstacleResult r = DetectIn(bgr, proj, PlainField, ObstacleOptions{});
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_NEAR(r.obstacles[0].ego_m.x(), 1.95, 0.1);
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+}
+
 }  // namespace
 }  // namespace sv::vision
