@@ -55,6 +55,7 @@ bool GoalPostOptions::Check(std::string* why) const {
   if (max_hue_changes < 0) return fail("max_hue_changes: must be >= 0");
   if (!(duplicate_distance_m >= 0)) return fail("duplicate_distance_m: must be >= 0");
   if (!(no_pose_min_length_px > 0)) return fail("no_pose_min_length_px: must be > 0");
+  if (!(no_pose_min_above_field >= 0 && no_pose_min_above_field <= 1)) return fail("no_pose_min_above_field: must be in [0, 1]");
   if (!(duplicate_distance_px >= 0)) return fail("duplicate_distance_px: must be >= 0");
   if (base_search_gap_px < 0 || base_search_gap_px > 50) return fail("base_search_gap_px: must be in [0, 50]");
   if (extend_max_saturation < 0 || extend_max_saturation > 255) return fail("extend_max_saturation: must be in [0, 255]");
@@ -694,6 +695,22 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       if (ctx.field_mask.at<uint8_t>(top) != 0) {
         reject("top inside the field");
         continue;
+      }
+      // A post stands at the field's far edge and rises above it: most of its length is outside
+      // the field (a line painted on the field, near-vertical in the image, lies inside it).
+      if (o.no_pose_min_above_field > 0) {
+        int seen = 0, outside = 0;
+        for (int k = 0; k < 10; ++k) {
+          const Eigen::Vector2d q = *base_px + (*top_px - *base_px) * ((k + 0.5) / 10.0);
+          const int u = cvRound(q.x()), v = cvRound(q.y());
+          if (u < 0 || v < 0 || u >= field.cols || v >= field.rows) continue;
+          ++seen;
+          outside += field.at<uint8_t>(v, u) == 0;
+        }
+        if (seen > 0 && outside < o.no_pose_min_above_field * seen) {
+          reject("mostly inside the field (a painted line?)");
+          continue;
+        }
       }
       // No distance to judge the length by: the goal's crossbar must be there instead.
       if (o.no_pose_require_crossbar) {

@@ -130,9 +130,12 @@ struct GoalPostOptions {
   double robot_height_m = 0.9;          // > 0
   double robot_half_width_m = 0.2;      // the body's half width at shoulders and arms (wider than the feet); >= 0
   // Frames without a pose (foreign images): vertical means the image's, the length test is a
-  // minimum pixel length, the top must lie above the field boundary, a crossbar must be near the
-  // top at every distance, and bases closer than duplicate_distance_px are one post.
+  // minimum pixel length, the top must lie above the field boundary, at least
+  // no_pose_min_above_field of the candidate must lie outside the field mask (a post rises above
+  // the field's edge; a painted line lies inside it), a crossbar must be near the top at every
+  // distance, and bases closer than duplicate_distance_px are one post.
   double no_pose_min_length_px = 30;    // > 0
+  double no_pose_min_above_field = 0.5; // share of ten points along it; [0, 1], 0 = off
   bool no_pose_require_crossbar = true; // a crossbar endpoint near the top (within crossbar_search_ratio of the length)
   double duplicate_distance_px = 20;    // >= 0
   bool Check(std::string* why = nullptr) const;

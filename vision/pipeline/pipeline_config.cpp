@@ -136,6 +136,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("robot_height_m", g.robot_height_m, 0.1, 3, "how high a robot's body reaches for that check, m");
     v.Real("robot_half_width_m", g.robot_half_width_m, 0, 1, "half the width of a robot's body at its arms for that check, m");
     v.Real("no_pose_min_length_px", g.no_pose_min_length_px, 1, 2000, "without a pose: shortest post, px");
+    v.Real("no_pose_min_above_field", g.no_pose_min_above_field, 0, 1, "without a pose: share of a post outside the field mask, at least (0: off)");
     v.Bool("no_pose_require_crossbar", g.no_pose_require_crossbar, "without a pose: a crossbar must be near the post's top");
     v.Real("duplicate_distance_px", g.duplicate_distance_px, 0, 500, "without a pose: posts with closer bases are one post, px");
   });

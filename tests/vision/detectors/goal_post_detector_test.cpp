@@ -474,5 +474,55 @@ TEST_F(DropPostsOnRobotsTest, RobotsBehindOrBesideThePostLeaveIt) {
   EXPECT_EQ(DropPostsOnRobots(posts, {RobotAt({2.0, 0.05})}, proj_, off), 0);
 }
 
+// Without a camera pose (a foreign image): a hand-drawn frame, green field below row 150 under a
+// grey hall, a white goal standing at the field's far edge (posts at x 200 and 400 from row 60 to
+// 170, a crossbar along the top), and a painted line inside the field, near-vertical in the image,
+// running up to just above the field's edge, where a white board's end lies beside its top.
+class NoPoseGoalTest : public ::testing::Test {
+ protected:
+  NoPoseGoalTest() : proj_(Camera(PinholeCamera({640, 480}, 70.0 * M_PI / 180.0)), Eigen::Isometry3d::Identity()) {
+    bgr_ = cv::Mat(480, 640, CV_8UC3, cv::Scalar(150, 150, 150));
+    bgr_.rowRange(150, 480).setTo(cv::Scalar(40, 140, 50));
+    const cv::Scalar white(235, 235, 235);
+    cv::rectangle(bgr_, cv::Rect(197, 60, 7, 111), white, cv::FILLED);  // left post
+    cv::rectangle(bgr_, cv::Rect(397, 60, 7, 111), white, cv::FILLED);  // right post
+    cv::rectangle(bgr_, cv::Rect(197, 60, 207, 7), white, cv::FILLED);  // crossbar
+    cv::line(bgr_, {300, 470}, {304, 141}, white, 5);                    // the painted line
+    cv::rectangle(bgr_, cv::Rect(312, 138, 200, 5), white, cv::FILLED);  // a board's edge beside its top
+  }
+
+  GoalPostResult Detect(const GoalPostOptions& o) {
+    Frame f;
+    f.bgr = bgr_;
+    f.has_pose = false;
+    FrameContext ctx(f, proj_);
+    PipelineConfig config;
+    config.goal_posts = o;
+    PrepareColours(ctx, config);
+    PrepareField(ctx, config);
+    return DetectGoalPosts(ctx, o);
+  }
+
+  static bool PostAt(const GoalPostResult& r, double x) {
+    return std::any_of(r.posts.begin(), r.posts.end(), [x](const GoalPostDetection& p) { return std::abs(p.base_px.x() - x) < 8; });
+  }
+
+  Projection proj_;
+  cv::Mat bgr_;
+};
+
+TEST_F(NoPoseGoalTest, APaintedLineMostlyInsideTheFieldIsNoPost) {
+  const GoalPostResult r = Detect(GoalPostOptions{});
+  EXPECT_TRUE(PostAt(r, 200));
+  EXPECT_TRUE(PostAt(r, 400));
+  EXPECT_FALSE(PostAt(r, 301));
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
+                          [](const GoalPostResult::Rejection& j) { return j.reason == "mostly inside the field (a painted line?)"; }));
+  // Without the rule the line passes every other image-space test.
+  GoalPostOptions off;
+  off.no_pose_min_above_field = 0;
+  EXPECT_TRUE(PostAt(Detect(off), 301));
+}
+
 }  // namespace
 }  // namespace sv::vision

@@ -140,11 +140,12 @@ TEST(RealImagesTest, BitBotsGoalPostsWhereTheLabelsSay) {
   RecordProperty("posts_found", total.found);
   RecordProperty("posts_false", total.false_detections);
   // Measured: 1 of the 3 labelled posts found (the Humanoid League frame's near post), 1 false
-  // detection (the goal's back frame). The NAO frame's two posts, small and at the image's top
-  // edge, are missed.
+  // detection (the goal's back frame; the NAO frame's halfway line, which reaches the field's
+  // edge, was a second until GoalPostOptions::no_pose_min_above_field). The NAO frame's two posts,
+  // small and at the image's top edge, are missed.
   EXPECT_EQ(total.labelled, 3);
   EXPECT_GE(total.found, 1);
-  EXPECT_LE(total.false_detections, 2);
+  EXPECT_LE(total.false_detections, 1);
 }
 
 TEST(RealImagesTest, MslFieldBoundaryAndGoalPostsWhereTheLabelsSay) {
@@ -179,7 +180,7 @@ TEST(RealImagesTest, MslFieldBoundaryAndGoalPostsWhereTheLabelsSay) {
   RecordProperty("posts", std::to_string(posts.found) + "/" + std::to_string(posts.labelled) + " found, " +
                               std::to_string(posts.false_detections) + " of " + std::to_string(posts.detections) + " false");
   // Measured (these thresholds sit just under it, to catch regressions): 190 of 218 on-field
-  // objects inside the boundary; 24 of 67 labelled posts found, 67 of 94 detections off every
+  // objects inside the boundary; 26 of 67 labelled posts found, 83 of 113 detections off every
   // label. Without a camera pose the goal-post rules are image-space only, and MSL goals are far
   // and thin: see the issue notes.
   EXPECT_EQ(frames, 40);
