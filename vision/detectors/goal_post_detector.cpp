@@ -194,6 +194,7 @@ int LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eig
     if (DistanceToSegment(*px, axis) < width_px) continue;  // the post (or a leg) itself
     const cv::Point p(cvRound(px->x()), cvRound(px->y()));
     if (ctx.green_mask.at<uint8_t>(p) == 0 && ctx.white_mask.at<uint8_t>(p) == 0) continue;  // not field (a foot, a shadow)
+    if (!ctx.field_mask.empty() && ctx.field_mask.at<uint8_t>(p) == 0) continue;  // beyond the field's boundary (the hall's floor)
     values.push_back(ctx.planes[2].at<uint8_t>(p));
   }
   if (values.size() < 8) return -1;

@@ -25,7 +25,8 @@ class GoalPostDetectorTest : public ::testing::Test {
     kNoGoalLine,  // plain grass under the posts
     kRadialLine,  // no goal line; a line from under the camera runs to the left post's base
     kPillarBehind,  // a white pillar 1.5 m behind the left post, in line with it, 2.5 m high
-    kDimCrossbar  // a dark hall, and the crossbar grey (V 110: below the white range)
+    kDimCrossbar,  // a dark hall, and the crossbar grey (V 110: below the white range)
+    kFloorBehind   // no goal line, and the carpet ends just behind the posts: light grey hall floor beyond
   };
   explicit GoalPostDetectorTest(Extra extra = Extra::kNone) : proj_(Camera(DefaultWideAngleCamera()), test::HeadPose(0.35, 0.3)) {
     const cv::Vec3b white(235, 235, 235), frame(215, 215, 215);
@@ -47,10 +48,12 @@ class GoalPostDetectorTest : public ::testing::Test {
                                 : extra == Extra::kDimLine ? cv::Vec3b(52, 152, 62)
                                                            : cv::Vec3b(200, 215, 200);
     const cv::Vec3b hall_floor = extra == Extra::kDimCrossbar ? cv::Vec3b(50, 50, 50) : cv::Vec3b(120, 120, 120);
-    const bool goal_line_painted = extra != Extra::kNoGoalLine && extra != Extra::kRadialLine;
+    const bool goal_line_painted = extra != Extra::kNoGoalLine && extra != Extra::kRadialLine && extra != Extra::kFloorBehind;
+    const double carpet_end_x = extra == Extra::kFloorBehind ? 3.12 : 4.0;
+    const cv::Vec3b floor = extra == Extra::kFloorBehind ? cv::Vec3b(195, 195, 195) : hall_floor;
     const bool radial_line = extra == Extra::kRadialLine;
     bgr_ = test::RayCastScene(proj_, {640, 480}, boxes, [=](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
-      if (g.x() < -2 || g.x() > 4.0 || std::abs(g.y() - 1.0) > 4.0) return hall_floor;
+      if (g.x() < -2 || g.x() > carpet_end_x || std::abs(g.y() - 1.0) > 4.0) return floor;
       if (goal_line_painted && std::abs(g.x() - 3.0) < 0.025) return goal_line;
       if (radial_line && g.x() > 0.5 && g.x() < 3.05 && std::abs(g.y() - g.x() * (-0.3 / 3.05)) < 0.025) return cv::Vec3b(200, 215, 200);
       return std::abs(g.x() - 2.0) < 0.025 ? cv::Vec3b(200, 215, 200) : cv::Vec3b(40, 140, 50);  // goal area line
@@ -82,6 +85,27 @@ TEST_F(GoalPostDetectorTest, FindsBothPostsAtTheirBasesAndNothingElse) {
   // Eq. (3) with two posts a goal's width apart: close to 1.
   EXPECT_GT(r.posts[0].probability, 0.9);
   EXPECT_EQ(r.posts[0].probability, r.posts[1].probability);
+}
+
+class FloorBehindTest : public GoalPostDetectorTest {
+ protected:
+  FloorBehindTest() : GoalPostDetectorTest(Extra::kFloorBehind) {}
+};
+
+TEST_F(FloorBehindTest, TheHallFloorBeyondTheFieldIsNoLineAtTheBase) {
+  // Posts standing on the carpet's edge with no line painted there (as a grey wall strip between
+  // spectators stands on it in the rendered hall): the ring around each base reaches the light
+  // floor beyond the field's boundary, brighter than the grass as a line would be. Points beyond
+  // the boundary do not count, so no line is found there.
+  const GoalPostResult r = Detect(GoalPostOptions{});
+  EXPECT_TRUE(r.posts.empty());
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
+    return j.reason == "no field line at the base (a net frame?)";
+  }));
+  // Counting the floor as field, the bright floor passes for the line: both are posts.
+  scene_->ctx().field_mask.setTo(255);
+  GoalPostResult all_field = DetectGoalPosts(scene_->ctx(), GoalPostOptions{});
+  EXPECT_EQ(all_field.posts.size(), 2u);
 }
 
 class GoalMouthTest : public GoalPostDetectorTest {
