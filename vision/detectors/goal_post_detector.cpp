@@ -537,6 +537,23 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     if (o.base_search_gap_px > 0) {
       base_px = ExtendDown(white_mask, ctx.planes[2], ctx.planes[1], *base_px, *top_px, o.base_search_gap_px,
                            o.extend_max_saturation);
+      if (o.recentre_base && posed) {
+        if (const auto g = proj.PixelToGround(*base_px, o.max_distance_m + 1.0)) {
+          const double w = PostWidthPx(proj, *g, o.post_diameter_m);
+          const Eigen::Vector2d probe = *base_px + 0.2 * (*top_px - *base_px);
+          const auto run = WhiteRunAcross(white_mask, probe, static_cast<int>(std::ceil(w)) + 2);
+          if (run && run->second - run->first + 1 <= 2.0 * w + 2) {
+            const double shift = std::clamp(run->first + 0.5 * (run->second - run->first) - probe.x(), -w, w);
+            if (std::abs(shift) >= 1.0) {
+              const Eigen::Vector2d offset(shift, 0.0);
+              const Eigen::Vector2d lower = ExtendDown(white_mask, ctx.planes[2], ctx.planes[1], *base_px + offset, *top_px + offset,
+                                                       o.base_search_gap_px, o.extend_max_saturation);
+              const Eigen::Vector2d down = *base_px - *top_px;
+              if ((lower - *base_px).dot(down) > down.norm() * 2.0) base_px = lower;
+            }
+          }
+        }
+      }
       if (const auto n = cam.PixelToNormalized(*base_px)) bottom_n = *n;
     }
     if (o.grass_on_axis_px > 0) {

@@ -79,6 +79,12 @@ struct GoalPostOptions {
   double crossbar_search_ratio = 0.12;  // crossbar endpoint within this fraction of the post's pixel length of its top
   int base_field_margin_px = 8;         // the base may be this far outside the field mask; [0, 50]
   int base_search_gap_px = 3;           // extend a candidate down the post across gaps up to this (0: off); [0, 50]
+  // Beyond the paper (with a pose): a candidate often runs along one edge of its post, and that
+  // edge can end above the foot (where the net's ground bar meets it, or in shade). When the white
+  // run across the post a fifth of the way up is at most twice a post's width at the first base,
+  // the walk down is repeated along the run's middle (shifted at most a post's width) and the
+  // lower of the two bases is kept.
+  bool recentre_base = true;
   // Beyond the paper: a post ends where its axis meets grass. Walking down the (extended) candidate,
   // the first run of grass_on_axis_px rows that are grass across +-grass_half_width_px of the axis
   // puts the base just above it: a candidate at 4-5 m that ran on down the goal line and the next

@@ -110,6 +110,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("crossbar_search_ratio", g.crossbar_search_ratio, 0.01, 5, "crossbar search radius, fraction of the post's pixel length");
     v.Int("base_field_margin_px", g.base_field_margin_px, 0, 50, "the base may be this far outside the field mask, px");
     v.Int("base_search_gap_px", g.base_search_gap_px, 0, 50, "extend candidates down the post across gaps up to this, px (0: off)");
+    v.Bool("recentre_base", g.recentre_base, "also walk down the middle of the post's white run, keep the lower base (with a pose)");
     v.Bool("extend_up", g.extend_up, "also extend candidates up the post, at most to a post's top (with a pose)");
     v.Int("extend_max_saturation", g.extend_max_saturation, 0, 255, "...through white, or unsaturated bright pixels up to this S");
     v.Int("grass_on_axis_px", g.grass_on_axis_px, 0, 50, "a run of this many grass px on a candidate's axis ends the post above it (0 = off)");
