@@ -31,9 +31,10 @@ struct ObstacleOptions {
   // Beyond the paper: a goal post in its own shade (a dark hall, the lamp behind it) is a dark bar
   // standing on the field, as tall as a robot's legs and only as wide as a post. A component at
   // least post_min_height_m high (its top row, at its foot's distance) and at most
-  // post_max_width_m wide (its widest span over its lowest sixth, at the foot row's scale), with no other dark part of a robot beside it (alone in
-  // its cluster), is that post, not a robot: a robot's black feet are low, a robot dark up to its
-  // knees shows two legs, and seen side on its foot is longer than a post is wide. 0 = off (either).
+  // post_max_width_m wide (its widest span over its lowest sixth, at the foot row's scale), with
+  // no other dark part of a robot beside it (alone in its cluster), is that post, not a robot: a
+  // robot's black feet are low, a robot dark up to its knees shows two legs, and seen side on its
+  // foot is longer than a post is wide. 0 = off (either).
   double post_min_height_m = 0.35;   // [0, 5]
   double post_max_width_m = 0.13;    // [0, 1]
   // Beyond the paper: pixels darker than this fraction of the lit grass around are shadow or

@@ -55,7 +55,7 @@ std::optional<double> Projection::HeightAboveNormalized(const Eigen::Vector2d& g
   const auto ray = NormalizedToRay(normalized);
   if (!ray) return std::nullopt;
   // Minimise |c + t d - (g + s z)| over t, s: with w = c - g and b = d.z, the closest point's height
-  // is s = (|d|^2 w.z - b d.w) / (|d|^2 - b^2); a vertical ray never comes closer than it started.
+  // is s = (|d|^2 w.z - b d.w) / (|d|^2 - b^2). A vertical ray is parallel to it: 0.
   const Eigen::Vector3d& d = *ray;
   const Eigen::Vector3d w = camera_position_in_ego() - Eigen::Vector3d(ground_m.x(), ground_m.y(), 0.0);
   const double b = d.z(), den = d.squaredNorm() - b * b;

@@ -68,6 +68,28 @@ TEST(ProjectionTest, PlaneAtHeightAndRangeLimit) {
   EXPECT_FALSE(proj.PixelToPlane(*px, 2.0).has_value());
 }
 
+TEST(ProjectionTest, HeightAboveAGroundPointOfWhatStandsThere) {
+  // Points on the vertical through (2, 0.5), below and above the camera, seen off the image's
+  // centre: the ray through each passes that vertical at the point's height. For the vertical
+  // through a ground point 0.5 m nearer, the height where the ray comes horizontally closest to it.
+  const Projection proj = MakeProjection(0.5, 0.3, 0.05);
+  for (const double h : {0.0, 0.35, 0.9, 1.2}) {
+    const auto px = proj.EgoToPixel({2.0, 0.5, h});
+    ASSERT_TRUE(px.has_value());
+    const auto height = proj.HeightAbove({2.0, 0.5}, *px);
+    ASSERT_TRUE(height.has_value());
+    EXPECT_NEAR(*height, h, 5e-3) << h;
+    const auto n = proj.EgoToNormalized({2.0, 0.5, h});
+    ASSERT_TRUE(n.has_value());
+    EXPECT_NEAR(*proj.HeightAboveNormalized({2.0, 0.5}, *n), h, 1e-9) << h;
+  }
+  const auto px = proj.EgoToPixel({2.0, 0.5, 0.9});
+  const Eigen::Vector3d c = proj.camera_position_in_ego(), d = Eigen::Vector3d(2.0, 0.5, 0.9) - c;
+  const double t = (Eigen::Vector2d(1.5, 0.5) - c.head<2>()).dot(d.head<2>()) / d.head<2>().squaredNorm();
+  EXPECT_NEAR(*proj.HeightAbove({1.5, 0.5}, *px), c.z() + t * d.z(), 5e-3);
+  EXPECT_LT(c.z() + t * d.z(), 0.9 - 0.01);
+}
+
 TEST(ProjectionTest, HorizonSeparatesUpwardFromDownwardRays) {
   for (const double pitch : {-0.2, 0.3, 0.6}) {
     const Projection proj = MakeProjection(pitch, 0.2, 0.08);
