@@ -298,6 +298,18 @@ std::optional<std::pair<int, int>> WhiteRunAcross(const cv::Mat& white, const Ei
   return std::make_pair(first, last);
 }
 
+// The horizontal shift from a candidate onto the middle of its post: to the middle of the white
+// run across the post a fifth of the way from base to top (at the bottom row the goal line's white
+// joins the run), found within ceil(width_px) + 2 px; nullopt when there is no such run or it is
+// wider than twice the post's width (+2 px).
+std::optional<double> ShiftToPostMiddle(const cv::Mat& white, const Eigen::Vector2d& base_px, const Eigen::Vector2d& top_px,
+                                        double width_px) {
+  const Eigen::Vector2d probe = base_px + 0.2 * (top_px - base_px);
+  const auto run = WhiteRunAcross(white, probe, static_cast<int>(std::ceil(width_px)) + 2);
+  if (!run || run->second - run->first + 1 > 2.0 * width_px + 2) return std::nullopt;
+  return run->first + 0.5 * (run->second - run->first) - probe.x();
+}
+
 // A candidate often lies on one edge of its post: move a check point `shift` px into the post,
 // towards the side with more white (within r px), so the hue check looks at the post and not at
 // what is behind it.
@@ -540,10 +552,8 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       if (o.recentre_base && posed) {
         if (const auto g = proj.PixelToGround(*base_px, o.max_distance_m + 1.0)) {
           const double w = PostWidthPx(proj, *g, o.post_diameter_m);
-          const Eigen::Vector2d probe = *base_px + 0.2 * (*top_px - *base_px);
-          const auto run = WhiteRunAcross(white_mask, probe, static_cast<int>(std::ceil(w)) + 2);
-          if (run && run->second - run->first + 1 <= 2.0 * w + 2) {
-            const double shift = std::clamp(run->first + 0.5 * (run->second - run->first) - probe.x(), -w, w);
+          if (const auto to_middle = ShiftToPostMiddle(white_mask, *base_px, *top_px, w); to_middle) {
+            const double shift = std::clamp(*to_middle, -w, w);
             if (std::abs(shift) >= 1.0) {
               const Eigen::Vector2d offset(shift, 0.0);
               const Eigen::Vector2d lower = ExtendDown(white_mask, ctx.planes[2], ctx.planes[1], *base_px + offset, *top_px + offset,
@@ -649,17 +659,13 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
         continue;
       }
       width_px = PostWidthPx(proj, base_m, o.post_diameter_m);
-      // The segment may run along one side of the post: the ring is centred on the middle of the
-      // white run across the post's bottom row.
+      // The segment may run along one side of the post: the ring is centred on the post's middle.
       bool line_at_base = !o.require_line_at_base;
       Eigen::Vector2d centre_px = *base_px, centre_m = base_m;
       if (!line_at_base) {
-        // (Measured a fifth of the way up: at the bottom row the goal line's white joins the run.)
-        const Eigen::Vector2d probe = *base_px + 0.2 * (*top_px - *base_px);
-        if (const auto run = WhiteRunAcross(white_mask, probe, static_cast<int>(std::ceil(width_px)) + 2)) {
-          const Eigen::Vector2d c(run->first + 0.5 * (run->second - run->first) + (base_px->x() - probe.x()), base_px->y());
-          const auto g = proj.PixelToGround(c, o.max_distance_m + 1.0);
-          if (run->second - run->first + 1 <= 2.0 * width_px + 2 && g) {
+        if (const auto to_middle = ShiftToPostMiddle(white_mask, *base_px, *top_px, width_px); to_middle) {
+          const Eigen::Vector2d c(base_px->x() + *to_middle, base_px->y());
+          if (const auto g = proj.PixelToGround(c, o.max_distance_m + 1.0)) {
             centre_px = c;
             centre_m = *g;
           }
