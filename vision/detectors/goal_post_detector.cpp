@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include <opencv2/imgproc.hpp>
@@ -327,6 +328,25 @@ cv::Point IntoThePost(const cv::Mat& white, cv::Point p, int shift, int r) {
 
 }  // namespace
 
+Eigen::Vector2d WalkToPostBase(const cv::Mat& white, const cv::Mat& value, const cv::Mat& saturation, const Eigen::Vector2d& bottom_px,
+                               const Eigen::Vector2d& top_px, const std::function<std::optional<double>(const Eigen::Vector2d&)>& width_px_at,
+                               const GoalPostOptions& o) {
+  const Eigen::Vector2d base = ExtendDown(white, value, saturation, bottom_px, top_px, o.base_search_gap_px, o.extend_max_saturation);
+  if (!o.recentre_base || !width_px_at) return base;
+  const auto w = width_px_at(base);
+  if (!w) return base;
+  const auto to_middle = ShiftToPostMiddle(white, base, top_px, *w);
+  if (!to_middle) return base;
+  const double shift = std::clamp(*to_middle, -*w, *w);
+  if (std::abs(shift) < 1.0) return base;
+  const Eigen::Vector2d offset(shift, 0.0);
+  const Eigen::Vector2d lower =
+      ExtendDown(white, value, saturation, base + offset, top_px + offset, o.base_search_gap_px, o.extend_max_saturation);
+  // Kept only when it is lower, by more than two pixels along the post.
+  const Eigen::Vector2d down = base - top_px;
+  return (lower - base).dot(down) > down.norm() * 2.0 ? lower : base;
+}
+
 bool WindowShowsColour(const cv::Mat& bgr_image, const std::array<cv::Mat, 3>& hsv_planes, const cv::Point& p, int r,
                        const GoalPostOptions& o) {
   const cv::Mat& sat = hsv_planes[1];
@@ -547,23 +567,14 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     auto top_px = cam.NormalizedToPixel(top_n);
     if (!base_px || !top_px) continue;
     if (o.base_search_gap_px > 0) {
-      base_px = ExtendDown(white_mask, ctx.planes[2], ctx.planes[1], *base_px, *top_px, o.base_search_gap_px,
-                           o.extend_max_saturation);
-      if (o.recentre_base && posed) {
-        if (const auto g = proj.PixelToGround(*base_px, o.max_distance_m + 1.0)) {
-          const double w = PostWidthPx(proj, *g, o.post_diameter_m);
-          if (const auto to_middle = ShiftToPostMiddle(white_mask, *base_px, *top_px, w); to_middle) {
-            const double shift = std::clamp(*to_middle, -w, w);
-            if (std::abs(shift) >= 1.0) {
-              const Eigen::Vector2d offset(shift, 0.0);
-              const Eigen::Vector2d lower = ExtendDown(white_mask, ctx.planes[2], ctx.planes[1], *base_px + offset, *top_px + offset,
-                                                       o.base_search_gap_px, o.extend_max_saturation);
-              const Eigen::Vector2d down = *base_px - *top_px;
-              if ((lower - *base_px).dot(down) > down.norm() * 2.0) base_px = lower;
-            }
-          }
-        }
-      }
+      // The post's width at the first base, for the walk down its middle (needs the ground).
+      auto width_at = [&](const Eigen::Vector2d& base) -> std::optional<double> {
+        if (!o.recentre_base || !posed) return std::nullopt;
+        const auto g = proj.PixelToGround(base, o.max_distance_m + 1.0);
+        if (!g) return std::nullopt;
+        return PostWidthPx(proj, *g, o.post_diameter_m);
+      };
+      base_px = WalkToPostBase(white_mask, ctx.planes[2], ctx.planes[1], *base_px, *top_px, width_at, o);
       if (const auto n = cam.PixelToNormalized(*base_px)) bottom_n = *n;
     }
     if (o.grass_on_axis_px > 0) {

@@ -9,6 +9,7 @@
 // are far from upright in the image, so segments are compared with the direction to the vertical
 // vanishing point in the undistorted plane, and merged there, where world lines are straight.
 // Without a pose the rules fall back to image space (see GoalPostOptions).
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -166,6 +167,18 @@ struct GoalPostResult {
 // hue by more than 20. Pixels darker than hue_value_min do not count. bgr CV_8UC3, planes its HSV.
 bool WindowShowsColour(const cv::Mat& bgr, const std::array<cv::Mat, 3>& hsv_planes, const cv::Point& p, int r,
                        const GoalPostOptions& options);
+
+// The base of a post from a candidate's lower end `bottom_px` (top at `top_px`; pixels): the walk
+// down the candidate's line while the post continues (white, or unsaturated and about as bright as
+// the candidate; gaps up to base_search_gap_px). A candidate often lies on one edge of its post,
+// and an edge stops early where the net's ground bar meets it or it is in shade: with
+// recentre_base, and the post's width in pixels at the first base known (`width_px_at`; nullopt or
+// an empty function: unknown, as without a pose), the walk is repeated down the middle of the white
+// run across the post a fifth of the way up (moved at most one width, the run at most twice a
+// width) and the lower of the two bases kept.
+Eigen::Vector2d WalkToPostBase(const cv::Mat& white, const cv::Mat& value, const cv::Mat& saturation, const Eigen::Vector2d& bottom_px,
+                               const Eigen::Vector2d& top_px, const std::function<std::optional<double>(const Eigen::Vector2d&)>& width_px_at,
+                               const GoalPostOptions& options);
 
 // Where a post seen from `top` to `base` (pixels) meets grass (`green`: CV_8UC1, non-zero = grass):
 // walking from top to base, the first run of `run` points at which the row is grass from

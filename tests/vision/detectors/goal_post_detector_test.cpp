@@ -348,6 +348,60 @@ TEST(EndAtGrassTest, APostEndsAboveTheFirstRunOfGrassOnItsAxis) {
   EXPECT_FALSE(EndAtGrass(green, top, base, 3, 3).has_value());
 }
 
+// WalkToPostBase on hand-made planes: a post 10 px wide (columns 90..99, rows 20..180, white,
+// V 220, S 10) on grass (V 100, S 150), its left edge in shade over rows 130..170 (columns 88..93,
+// V 40: neither white nor as bright as the post). The candidate runs down the left edge, x = 90,
+// from row 20 to row 100.
+class WalkToPostBaseTest : public ::testing::Test {
+ protected:
+  WalkToPostBaseTest() {
+    white_(cv::Rect(90, 20, 10, 161)).setTo(255);
+    value_(cv::Rect(90, 20, 10, 161)).setTo(220);
+    saturation_(cv::Rect(90, 20, 10, 161)).setTo(10);
+  }
+  void Shade() {
+    white_(cv::Rect(88, 130, 6, 41)).setTo(0);
+    value_(cv::Rect(88, 130, 6, 41)).setTo(40);
+  }
+  Eigen::Vector2d Walk(std::optional<double> width_px, bool recentre = true) const {
+    GoalPostOptions o;
+    o.recentre_base = recentre;
+    return WalkToPostBase(white_, value_, saturation_, {90, 100}, {90, 20}, [&](const Eigen::Vector2d&) { return width_px; }, o);
+  }
+  cv::Mat white_{200, 200, CV_8UC1, cv::Scalar(0)};
+  cv::Mat value_{200, 200, CV_8UC1, cv::Scalar(100)};
+  cv::Mat saturation_{200, 200, CV_8UC1, cv::Scalar(150)};
+};
+
+TEST_F(WalkToPostBaseTest, AnEdgeInShadeStopsTheWalkAndTheMiddleOfThePostGoesOnToItsFoot) {
+  Shade();
+  // Down the edge only: the walk ends above the shade.
+  const Eigen::Vector2d edge = Walk(10.0, /*recentre=*/false);
+  EXPECT_NEAR(edge.y(), 129.0, 1.0);
+  EXPECT_NEAR(edge.x(), 90.0, 1e-9);
+  // Without the post's width (no pose) there is no second walk.
+  EXPECT_NEAR(Walk(std::nullopt).y(), 129.0, 1.0);
+  // Down the middle of the run across the post (columns 90..99, a fifth of the way up): its foot.
+  const Eigen::Vector2d middle = Walk(10.0);
+  EXPECT_NEAR(middle.y(), 180.0, 1.0);
+  EXPECT_NEAR(middle.x(), 94.5, 1e-9);
+  // The move is at most one post's width: with a width of 2 px the walk at x = 92 still meets
+  // the shade (columns 88..93 within +-1 px) and the first base stays.
+  EXPECT_NEAR(Walk(2.0).y(), 129.0, 1.0);
+}
+
+TEST_F(WalkToPostBaseTest, TheFirstBaseStaysWhenTheMiddleIsNoLowerOrTheRunIsNoPost) {
+  // No shade: both walks reach the foot, and the candidate's own line is kept.
+  const Eigen::Vector2d whole = Walk(10.0);
+  EXPECT_NEAR(whole.y(), 180.0, 1.0);
+  EXPECT_NEAR(whole.x(), 90.0, 1e-9);
+  // A white board behind the post (the run across 60 px, more than twice a post's width): the
+  // run's middle is not the post's, and the base stays above the shade.
+  Shade();
+  white_(cv::Rect(40, 90, 60, 40)).setTo(255);
+  EXPECT_NEAR(Walk(10.0).y(), 129.0, 1.0);
+}
+
 // The hue-homogeneity test on hand-made 7x7 windows (r = 3).
 class WindowShowsColourTest : public ::testing::Test {
  protected:
