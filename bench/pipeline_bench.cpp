@@ -124,6 +124,31 @@ void BM_Hough(benchmark::State& state) {
 BENCHMARK(BM_Hough<false>)->Name("BM_HoughOpenCv")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hough<true>)->Name("BM_HoughOurs")->Unit(benchmark::kMillisecond);
 
+// The three colour classes' masks from one frame's HSV: cv::inRange on the 3-channel image, and
+// the planar InRange the pipeline uses (the same masks).
+template <bool kPlanar>
+void BM_ColourMasks(benchmark::State& state) {
+  const Data& d = Frames();
+  std::vector<std::pair<cv::Mat, std::array<cv::Mat, 3>>> hsv(d.frames.size());
+  for (size_t k = 0; k < d.frames.size(); ++k) {
+    cv::cvtColor(d.frames[k].bgr, hsv[k].first, cv::COLOR_BGR2HSV);
+    cv::split(hsv[k].first, hsv[k].second.data());
+  }
+  cv::Mat masks[3];
+  size_t i = 0;
+  for (auto _ : state) {
+    const auto& h = hsv[i++ % hsv.size()];
+    const HsvRange* ranges[3] = {&d.config.green, &d.config.white, &d.config.black};
+    for (int c = 0; c < 3; ++c) {
+      if (kPlanar) InRange(h.second, *ranges[c], masks[c]);
+      else InRange(h.first, *ranges[c], masks[c]);
+    }
+    benchmark::DoNotOptimize(masks[2].data);
+  }
+}
+BENCHMARK(BM_ColourMasks<false>)->Name("BM_ColourMasksCvInRange")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ColourMasks<true>)->Name("BM_ColourMasksPlanar")->Unit(benchmark::kMicrosecond);
+
 void BM_HsvAndMasks(benchmark::State& state) {
   const Data& d = Frames();
   size_t i = 0;

@@ -35,10 +35,13 @@ Tables MakeTables(int width, int height, float rho, float theta) {
   const float inverse_rho = 1.0f / rho;
   t.angles = AngleCount(theta);
   t.padded = (t.angles + 3) / 4 * 4;
-  // |x cos + y sin| never exceeds the diagonal; two columns spare for the rounding.
-  const int reach = static_cast<int>(std::ceil(std::hypot(width, height) * inverse_rho)) + 2;
-  t.rho_count = 2 * reach + 1;
-  t.rho_offset = reach;
+  // For angles in [0, pi) and points in the image, x cos + y sin lies between -width (sin >= 0)
+  // and the diagonal; two columns spare at each end for the rounding. (A narrow strip's
+  // accumulator is so little more than half as tall as one of +-diagonal.)
+  const int below = static_cast<int>(std::ceil(width * inverse_rho)) + 2;
+  const int above = static_cast<int>(std::ceil(std::hypot(width, height) * inverse_rho)) + 2;
+  t.rho_count = below + above + 1;
+  t.rho_offset = below;
   t.cos_t.assign(static_cast<size_t>(t.padded), 0.0f);
   t.sin_t.assign(static_cast<size_t>(t.padded), 0.0f);
   t.row_start.assign(static_cast<size_t>(t.padded), t.rho_offset);

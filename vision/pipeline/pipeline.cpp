@@ -35,7 +35,7 @@ void AdaptWhiteToTheField(FrameContext& ctx, const PipelineConfig& config) {
   if (v_min >= config.white.v_min) return;
   HsvRange white = config.white;
   white.v_min = v_min;
-  InRange(ctx.hsv, white, ctx.white_relative_mask);
+  InRange(ctx.planes, white, ctx.white_relative_mask);
 }
 
 }  // namespace
@@ -43,9 +43,9 @@ void AdaptWhiteToTheField(FrameContext& ctx, const PipelineConfig& config) {
 void PrepareColours(FrameContext& ctx, const PipelineConfig& config) {
   cv::cvtColor(ctx.frame.bgr, ctx.hsv, cv::COLOR_BGR2HSV);
   cv::split(ctx.hsv, ctx.planes);
-  InRange(ctx.hsv, config.green, ctx.green_mask);
-  InRange(ctx.hsv, config.white, ctx.white_mask);
-  InRange(ctx.hsv, config.black, ctx.black_mask);
+  InRange(ctx.planes, config.green, ctx.green_mask);
+  InRange(ctx.planes, config.white, ctx.white_mask);
+  InRange(ctx.planes, config.black, ctx.black_mask);
 }
 
 FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config) {

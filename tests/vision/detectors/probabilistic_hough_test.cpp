@@ -53,6 +53,12 @@ TEST(ProbabilisticHoughTest, SameSegmentsAsOpenCvOnRandomEdges) {
     for (size_t s = 0; s < std::size(kSettings); ++s)
       ExpectSameAsOpenCv(edges, kSettings[s], "seed " + std::to_string(seed) + ", setting " + std::to_string(s));
   }
+  // Narrow and tall, as the goal posts' strips: rho runs from -width to the diagonal.
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const cv::Mat edges = RandomEdges(100 + seed, {8 + 5 * static_cast<int>(seed), 240}, 10, 60);
+    for (size_t s = 0; s < std::size(kSettings); ++s)
+      ExpectSameAsOpenCv(edges, kSettings[s], "narrow, seed " + std::to_string(seed) + ", setting " + std::to_string(s));
+  }
 }
 
 TEST(ProbabilisticHoughTest, SameSegmentsAsOpenCvOnARenderedFrame) {
