@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_paths.h"
+
 namespace sv::vision {
 namespace {
 
@@ -51,6 +53,93 @@ TEST(PipelineConfigTest, UnknownKeysAndBadValuesNameTheKey) {
     auto c = ParsePipelineConfig(k.text, "p.yaml");
     ASSERT_FALSE(c.ok()) << k.text;
     EXPECT_NE(c.error().find(k.expect), std::string::npos) << "got: " << c.error() << "\nwanted: " << k.expect;
+  }
+}
+
+}  // namespace
+}  // namespace sv::vision
+
+namespace sv::vision {
+namespace {
+
+// resources/configs/paper.yaml is the paper's pipeline for comparisons: every added rule with a
+// switch is off, the added image processing undone, and the paper's own constants and the colour
+// ranges are the defaults'.
+TEST(PipelineConfigTest, ThePaperConfigSwitchesEveryAddedRuleOff) {
+  const auto read = ReadPipelineConfig(test::SourceDir() / "resources" / "configs" / "paper.yaml");
+  ASSERT_TRUE(read.ok()) << read.error();
+  const PipelineConfig& c = read.value();
+  const PipelineConfig d;
+  EXPECT_FALSE(c.relative_white.enabled);
+  // Field boundary: full resolution, no morphology, every region counted.
+  EXPECT_EQ(c.field_boundary.scale, 1);
+  EXPECT_EQ(c.field_boundary.open_px, 0);
+  EXPECT_EQ(c.field_boundary.close_px, 0);
+  EXPECT_EQ(c.field_boundary.min_region_fraction, 0.0);
+  EXPECT_EQ(c.field_boundary.max_regions, d.field_boundary.max_regions);
+  // Lines: no blur, no erosion, normals as long as the ground gives, every merged line reported.
+  EXPECT_EQ(c.field_lines.blur_px, 0);
+  EXPECT_EQ(c.field_lines.field_erode_px, 0);
+  EXPECT_EQ(c.field_lines.min_normal_px, 1.0);
+  EXPECT_LE(c.field_lines.min_report_length_m, 0.001);
+  EXPECT_EQ(c.field_lines.merge.max_distance, 0.25);
+  EXPECT_EQ(c.field_lines.merge.max_angle_deg, 15.0);
+  EXPECT_EQ(c.field_lines.check_points, 10);
+  // Circle: Algorithm 1 alone.
+  EXPECT_FALSE(c.centre_circle.unmerged_segments);
+  EXPECT_FALSE(c.centre_circle.check_image);
+  EXPECT_FALSE(c.centre_circle.fit.chord_tolerance);
+  EXPECT_FALSE(c.centre_circle.fit.cluster);
+  EXPECT_FALSE(c.centre_circle.fit.all_pairs_agree);
+  EXPECT_EQ(c.centre_circle.fit.radius_m, 0.75);
+  EXPECT_EQ(c.centre_circle.fit.min_points, 5);
+  EXPECT_EQ(c.centre_circle.fit.max_spread_m, 0.75);
+  // Goal posts: one Hough over the white mask's edges at full resolution, the paper's rejections
+  // (crossbar beyond 2 m) and the hue check only.
+  const GoalPostOptions& g = c.goal_posts;
+  EXPECT_EQ(g.scale, 1);
+  EXPECT_GE(g.strip_px, 640);
+  EXPECT_FALSE(g.value_edges);
+  EXPECT_FALSE(g.require_line_at_base);
+  EXPECT_EQ(g.line_through_min_t, 0.0);
+  EXPECT_FALSE(g.trim_long);
+  EXPECT_EQ(g.min_height_ratio, 0.0);
+  EXPECT_EQ(g.crossbar_distance_m, 2.0);
+  EXPECT_EQ(g.base_search_gap_px, 0);
+  EXPECT_FALSE(g.recentre_base);
+  EXPECT_FALSE(g.extend_up);
+  EXPECT_EQ(g.grass_on_axis_px, 0);
+  EXPECT_EQ(g.crossbar_local_contrast, 0);
+  EXPECT_EQ(g.min_bar_fraction, 0.0);
+  EXPECT_EQ(g.back_frame_min_m, 5.0);  // the back-frame rule for posts exactly 5 m apart only: in effect off
+  EXPECT_EQ(g.back_frame_max_m, 5.0);
+  EXPECT_FALSE(g.goal_mouth_rule);
+  EXPECT_EQ(g.min_field_under_base, 0.0);
+  EXPECT_EQ(g.on_robot_margin_px, -1);
+  EXPECT_EQ(g.hue_points, 10);
+  // Obstacles: black components, large enough, in the distance interval, the body masked.
+  const ObstacleOptions& o = c.obstacles;
+  EXPECT_EQ(o.touching_feet_px, -1);
+  EXPECT_EQ(o.open_px, 0);
+  EXPECT_EQ(o.darkness_ratio, 1.0);
+  EXPECT_EQ(o.surround_min_px, 1);
+  EXPECT_EQ(o.max_white_surround, 1.0);
+  EXPECT_GE(o.max_width_m, 10.0);
+  EXPECT_EQ(o.min_green_below, 0.0);
+  EXPECT_EQ(o.post_min_height_m, 0.0);
+  EXPECT_EQ(o.shadow_ratio, 0.0);
+  EXPECT_EQ(o.solid_ratio, 0.0);
+  EXPECT_EQ(o.min_standing_fraction, 0.0);
+  EXPECT_EQ(o.ball_diameter_m, 0.0);
+  EXPECT_EQ(o.min_area_px, d.obstacles.min_area_px);
+  // The colour classes are the defaults'.
+  for (const auto& [a, b] : {std::pair{c.green, d.green}, {c.white, d.white}, {c.black, d.black}}) {
+    EXPECT_EQ(a.h_min, b.h_min);
+    EXPECT_EQ(a.h_max, b.h_max);
+    EXPECT_EQ(a.s_min, b.s_min);
+    EXPECT_EQ(a.s_max, b.s_max);
+    EXPECT_EQ(a.v_min, b.v_min);
+    EXPECT_EQ(a.v_max, b.v_max);
   }
 }
 
