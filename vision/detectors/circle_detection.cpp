@@ -14,12 +14,40 @@ bool CircleFitOptions::Check(std::string* why) const {
   if (min_points < 1) return fail("min_points: must be >= 1");
   if (!(max_spread_m > 0)) return fail("max_spread_m: must be > 0");
   if (max_candidates < 1 || max_candidates > 100) return fail("max_candidates: must be in [1, 100]");
+  if (max_segments < 3 || max_segments > 100000) return fail("max_segments: must be in [3, 100000]");
   return true;
 }
+
+namespace {
+
+std::optional<CircleFit> Detect(const std::vector<Segment2>& segments, const CircleFitOptions& o, const CircleCheck& check);
+
+}  // namespace
 
 std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& o, const CircleCheck& check) {
   std::string why;
   SV_REQUIRE(o.Check(&why), why);
+  if (static_cast<int>(segments.size()) <= o.max_segments) return Detect(segments, o, check);
+  // The longest max_segments, in their input order; the fit's indices map back to the input's.
+  std::vector<int> kept(segments.size());
+  for (size_t i = 0; i < kept.size(); ++i) kept[i] = static_cast<int>(i);
+  std::stable_sort(kept.begin(), kept.end(), [&](int a, int b) {
+    return segments[static_cast<size_t>(a)].Length() > segments[static_cast<size_t>(b)].Length();
+  });
+  kept.resize(static_cast<size_t>(o.max_segments));
+  std::sort(kept.begin(), kept.end());
+  std::vector<Segment2> longest;
+  longest.reserve(kept.size());
+  for (int i : kept) longest.push_back(segments[static_cast<size_t>(i)]);
+  auto fit = Detect(longest, o, check);
+  if (fit)
+    for (int& i : fit->segments) i = kept[static_cast<size_t>(i)];
+  return fit;
+}
+
+namespace {
+
+std::optional<CircleFit> Detect(const std::vector<Segment2>& segments, const CircleFitOptions& o, const CircleCheck& check) {
   auto tolerance = [&](const Segment2& s) {
     if (!o.chord_tolerance) return o.radius_tolerance_m;
     const double half = std::min(0.5 * s.Length(), o.radius_m);
@@ -108,4 +136,5 @@ std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, con
   return std::nullopt;
 }
 
+}  // namespace
 }  // namespace sv::vision

@@ -27,6 +27,10 @@ struct CircleFitOptions {
   bool all_pairs_agree = true;
   // - with a check (DetectCircle), at most this many clusters are tried; [1, 100]
   int max_candidates = 8;
+  // - a bound on the work, which grows with the square of the segments: with more, only the
+  //   longest max_segments are paired. A rendered field gives at most 130 short segments; a frame
+  //   of noise (sensor noise at high gain) gave 3000, and 1.2 s in this stage. [3, 100000]
+  int max_segments = 300;
   bool Check(std::string* why = nullptr) const;
 };
 
@@ -40,8 +44,9 @@ struct CircleFit {
 // A test of a candidate centre against the image (circle_evidence.h); true: a circle is there.
 using CircleCheck = std::function<bool(const Eigen::Vector2d& center)>;
 
-// Runs Algorithm 1 over every unordered pair of segments (with the options' refinements); nullopt
-// when no circle is detected. With `check` (beyond the paper), the clusters of centre estimates
+// Runs Algorithm 1 over every unordered pair of segments (with the options' refinements; of at
+// most max_segments segments, the longest); nullopt when no circle is detected. With `check`
+// (beyond the paper), the clusters of centre estimates
 // (options.cluster) are tried from the largest down, up to max_candidates that meet Algorithm 1's
 // conditions (and 4 x max_candidates looked at in all), and the first that also passes the check
 // is the circle. With more than 600 estimates, the clusters' sizes are counted among 600 of them

@@ -70,11 +70,41 @@ std::optional<Eigen::Vector2d> Intersect(const Line2& x, const Line2& y, double 
   return Eigen::Vector2d(x.point + t * x.direction);
 }
 
-double MaxPointDistance(const std::vector<Eigen::Vector2d>& points) {
+namespace {
+
+double MaxPairDistance(const std::vector<Eigen::Vector2d>& points) {
   double best = 0.0;
   for (size_t i = 0; i < points.size(); ++i)
     for (size_t j = i + 1; j < points.size(); ++j) best = std::max(best, (points[i] - points[j]).norm());
   return best;
+}
+
+// The convex hull's vertices (Andrew's monotone chain; collinear points dropped).
+std::vector<Eigen::Vector2d> HullVertices(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {  // lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  return hull;
+}
+
+}  // namespace
+
+double MaxPointDistance(const std::vector<Eigen::Vector2d>& points) {
+  // The farthest pair is a pair of hull vertices: for many points only those are compared.
+  if (points.size() <= 64) return MaxPairDistance(points);
+  return MaxPairDistance(HullVertices(points));
 }
 
 double ProjectOnto(const Eigen::Vector2d& p, const Segment2& x) { return (p - x.a).dot(x.Direction()); }

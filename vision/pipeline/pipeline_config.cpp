@@ -69,6 +69,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("evidence_grass_min_px", cc.evidence.grass_min_px, 1, 50, "...and at least this far in the image, px");
     v.Real("evidence_max_distance_m", cc.evidence.max_distance_m, 0.01, 50, "points of the circle farther from the robot are not looked at, m");
     v.Int("max_candidates", cc.fit.max_candidates, 1, 100, "clusters of centre estimates tried against the image, largest first");
+    v.Int("max_segments", cc.fit.max_segments, 3, 100000, "with more short segments, only the longest this many are paired (a bound on the work)");
     v.Real("radius_m", cc.fit.radius_m, 0.01, 10, "centre circle radius, m (paper: 0.75)");
     v.Real("radius_tolerance_m", cc.fit.radius_tolerance_m, 0.001, 5, "|DistanceToLine(C, X) - radius| below this, m");
     v.Int("min_points", cc.fit.min_points, 1, 10000, "|P| needed (paper: 5)");

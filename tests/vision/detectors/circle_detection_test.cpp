@@ -171,5 +171,32 @@ TEST(CircleCandidatesTest, ThousandsOfEstimatesStillGiveTheCircle) {
   EXPECT_LT((next->center - other).norm(), 0.02);
 }
 
+// A frame of noise gives thousands of short segments, and pairing them all took over a second:
+// only the longest max_segments are paired. The circle's chords, longer than the noise, are
+// among them, and the fit's segment indices are those of the input.
+TEST(CircleDetectionTest, OnlyTheLongestSegmentsArePairedWhenThereAreTooMany) {
+  const Eigen::Vector2d c(1.0, -0.5);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> where(-4, 4), turn(0, 2 * M_PI);
+  std::vector<Segment2> segments;
+  for (int k = 0; k < 2000; ++k) {  // short random segments (0.05 m) all over, the chords among them
+    const Eigen::Vector2d a(where(rng), where(rng));
+    const double t = turn(rng);
+    segments.push_back({a, a + 0.05 * Eigen::Vector2d(std::cos(t), std::sin(t))});
+    if (k % 200 == 0)
+      for (const Segment2& chord : Chords(c, 36.0 * (k / 200), 36.0 * (k / 200) + 30, 15)) segments.push_back(chord);
+  }
+  CircleFitOptions o;
+  o.max_segments = 40;
+  const auto fit = DetectCircle(segments, o);
+  ASSERT_TRUE(fit);
+  EXPECT_LT((fit->center - c).norm(), 0.02);
+  for (int i : fit->segments) EXPECT_GT(segments[static_cast<size_t>(i)].Length(), 0.1) << i;  // chords only
+  EXPECT_EQ(fit->segments.size(), 20u);
+  // The bound is a key like the others.
+  o.max_segments = 2;
+  EXPECT_FALSE(o.Check());
+}
+
 }  // namespace
 }  // namespace sv::vision

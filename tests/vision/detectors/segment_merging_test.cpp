@@ -30,6 +30,31 @@ TEST(SegmentGeometryTest, TableThreeHelpers) {
   EXPECT_EQ(MaxPointDistance({{1, 1}}), 0.0);
 }
 
+// For many points only the convex hull's vertices are compared: the same as every pair, for
+// random clouds, points on a line, on a circle, and repeated points.
+TEST(SegmentGeometryTest, MaxPointDistanceOfManyPointsIsEveryPairs) {
+  auto brute = [](const std::vector<Eigen::Vector2d>& p) {
+    double best = 0;
+    for (size_t i = 0; i < p.size(); ++i)
+      for (size_t j = i + 1; j < p.size(); ++j) best = std::max(best, (p[i] - p[j]).norm());
+    return best;
+  };
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0, 1);
+  for (int n : {65, 100, 500, 2000}) {
+    std::vector<Eigen::Vector2d> cloud, line, circle, repeated;
+    for (int k = 0; k < n; ++k) {
+      cloud.emplace_back(g(rng), 0.3 * g(rng));
+      const double t = g(rng);
+      line.emplace_back(1 + 2 * t, -3 + t);
+      circle.emplace_back(std::cos(t), std::sin(t));
+      repeated.emplace_back(k % 3, 0.5);
+    }
+    for (const auto* p : {&cloud, &line, &circle, &repeated}) EXPECT_DOUBLE_EQ(MaxPointDistance(*p), brute(*p)) << n;
+  }
+  EXPECT_EQ(MaxPointDistance(std::vector<Eigen::Vector2d>(100, Eigen::Vector2d(2, 2))), 0.0);
+}
+
 TEST(MergeTwoTest, CollinearOverlapSpansBoth) {
   const Segment2 q = MergeTwo(S(0, 0, 2, 0), S(1, 0, 3, 0));
   EXPECT_NEAR(std::min(q.a.x(), q.b.x()), 0.0, 1e-12);
