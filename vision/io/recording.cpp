@@ -258,6 +258,12 @@ ReadResult RecordingSource::Read(Frame& frame) {
   return {ReadStatus::kFrame, "", {}};
 }
 
+bool RecordingSource::Seek(size_t index) {
+  if (index >= recording_.frames.size()) return false;
+  next_ = index;
+  return true;
+}
+
 std::string RecordingSource::Describe() const {
   return "recording " + recording_.folder.string() + " (" + std::to_string(recording_.frames.size()) + " frames)";
 }

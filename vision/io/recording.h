@@ -94,6 +94,8 @@ class RecordingSource final : public FrameSource {
   ReadResult Read(Frame& frame) override;
   std::string Describe() const override;
   const Recording& recording() const { return recording_; }
+  // The next Read returns frame `index` (of recording().frames); false, and no change, past the end.
+  bool Seek(size_t index);
 
  private:
   explicit RecordingSource(Recording recording, bool loop) : recording_(std::move(recording)), loop_(loop) {}

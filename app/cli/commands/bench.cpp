@@ -41,7 +41,8 @@ vision::Json ToJson(const Stat& s) {
 }
 
 // The floor: what any pipeline of the paper's kind pays at least, with the same parameters.
-double FloorMs(const cv::Mat& bgr, const vision::FieldLineOptions& o) {
+// (Not inlined, so that an instruction count per function, scripts/count_instructions.sh, finds it.)
+[[gnu::noinline]] double FloorMs(const cv::Mat& bgr, const vision::FieldLineOptions& o) {
   const auto t0 = Clock::now();
   cv::Mat hsv;
   cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
@@ -60,19 +61,25 @@ double FloorMs(const cv::Mat& bgr, const vision::FieldLineOptions& o) {
 int RunBench(const Argv& argv, std::ostream& out, std::ostream&) {
   CliArgs args("bench",
                {{"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
+                {"--frames", "N", "time N frames spread evenly over the recording (default: all)"},
                 {"--json", "", "print one JSON object"}},
                "DIR");
   if (!args.ParseOrHelp(argv, out)) return 0;
   if (args.positionals().size() != 1) throw UsageError("bench: expected one recording folder (see --help)");
+  const int wanted = args.Integer("--frames", 0, 1, 1000000);
   const vision::PipelineConfig config = LoadPipelineConfigOrDefault(args);
   auto source = vision::RecordingSource::Open(args.positionals()[0]);
   if (!source) throw UsageError(source.error());
   const vision::Pipeline pipeline(vision::Camera((*source)->recording().camera), config);
   cv::setNumThreads(1);  // the paper's budget is one core
 
+  // All frames, or `wanted` of them spread evenly over the recording (only those are decoded).
+  const size_t recorded = (*source)->recording().frames.size();
+  const size_t count = wanted > 0 ? std::min(recorded, static_cast<size_t>(wanted)) : recorded;
   std::vector<vision::Frame> frames;
   vision::Frame f;
-  while (true) {
+  for (size_t k = 0; k < count; ++k) {
+    if (count < recorded) (*source)->Seek(k * recorded / count);
     const vision::ReadResult r = (*source)->Read(f);
     if (r.status == vision::ReadStatus::kEnd) break;
     if (r.status != vision::ReadStatus::kFrame) continue;

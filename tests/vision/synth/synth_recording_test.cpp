@@ -140,6 +140,26 @@ TEST(SynthRecordingTest, FolderIsCompleteAndReadable) {
   }
 }
 
+// RecordingSource::Seek: the next Read is the frame asked for; past the end nothing changes.
+TEST(SynthRecordingTest, ASourceSeeksToAFrame) {
+  test::ScratchDir dir;
+  const fs::path out = dir / "rec";
+  ASSERT_TRUE(vision::WriteSynthRecording(Options(out, 21)).ok());
+  auto source = vision::RecordingSource::Open(out);
+  ASSERT_TRUE(source.ok()) << source.error();
+  vision::Frame f;
+  ASSERT_TRUE((*source)->Seek(2));
+  ASSERT_EQ((*source)->Read(f).status, vision::ReadStatus::kFrame);
+  EXPECT_EQ(f.index, 2);
+  EXPECT_FALSE((*source)->Seek(4));  // four frames: 0..3
+  ASSERT_EQ((*source)->Read(f).status, vision::ReadStatus::kFrame);
+  EXPECT_EQ(f.index, 3);
+  EXPECT_EQ((*source)->Read(f).status, vision::ReadStatus::kEnd);
+  ASSERT_TRUE((*source)->Seek(0));
+  ASSERT_EQ((*source)->Read(f).status, vision::ReadStatus::kFrame);
+  EXPECT_EQ(f.index, 0);
+}
+
 TEST(SynthRecordingTest, RefusesAFolderThatHoldsARecording) {
   test::ScratchDir dir;
   ASSERT_TRUE(vision::WriteSynthRecording(Options(dir / "rec", 1, 1)).ok());
