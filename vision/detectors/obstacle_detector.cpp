@@ -187,6 +187,9 @@ std::optional<cv::Rect> WhiteAround(const cv::Mat& white, const cv::Point& origi
 // far, opened 3x3 (a net's thin mesh behind the ball joins it to the rest of the image; in dim
 // light the ball's own white is too speckled to survive the opening). A foot's white is the
 // robot's leg and body, which reaches far higher, or there is none (dark legs).
+constexpr int kPaleMaxSaturation = 60;  // a white ball in shade (grass: S 150 and more)
+constexpr double kPaleOverGrass = 1.25;   // ... and brighter than the grass around it
+
 bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::Rect& box, double diameter_m) {
   const auto g = ctx.projection.PixelToGround({box.x + 0.5 * box.width, box.y + box.height - 1.0}, 50.0);
   if (!g) return false;
@@ -220,7 +223,18 @@ bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::
   if (raw) return false;  // the white stayed near: it just has no ball's shape
   cv::Mat opened;
   cv::morphologyEx(white_mask(window), opened, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-  return ball_shaped(WhiteAround(opened, window.tl(), box));
+  if (ball_shaped(WhiteAround(opened, window.tl(), box))) return true;
+  // With the light from one side the white range holds only the ball's lit part; its shaded part
+  // is grey: unsaturated, and brighter than the grass around. That, opened by a sixth of a ball
+  // (a painted line behind the ball joins it to the rest of the image), is the ball.
+  const cv::Mat green = ctx.green_mask(window);
+  if (cv::countNonZero(green) == 0) return false;
+  const double grass_v = cv::mean(ctx.planes[2](window), green)[0];
+  cv::Mat pale = (ctx.planes[1](window) <= kPaleMaxSaturation) & (ctx.planes[2](window) >= kPaleOverGrass * grass_v);
+  pale |= white_mask(window);
+  const int k = std::max(3, static_cast<int>(ball_px / 6) | 1);
+  cv::morphologyEx(pale, pale, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {k, k}));
+  return ball_shaped(WhiteAround(pale, window.tl(), box));
 }
 
 // The share of the pixels that are not grass (every 4th row and column) darker than V dark_v.

@@ -285,6 +285,35 @@ TEST(BallPatches, ADarkPatchOnABallsRimIsNotARobot) {
                           [](const ObstacleDetection& d) { return std::abs(d.ego_m.y() + 0.13) < 0.1 && d.ego_m.x() < 1.8; }));
 }
 
+// The same ball lit from one side, alone on darker grass (V 90): the half with the rim patch in
+// shade, grey (V 130: below the white range, unsaturated, brighter than the grass), so the white
+// range holds only the far half. The grey is the ball too, and the rim patch is one of its patches.
+TEST(BallPatches, APatchOnTheShadedSideOfABallIsNotARobot) {
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
+  const std::vector<test::SceneBox> boxes = {
+      {{1.50, -0.30, 0.0}, {1.70, -0.20, 0.2}, {225, 225, 225}},  // the lit half
+      {{1.50, -0.20, 0.0}, {1.70, -0.10, 0.2}, {130, 130, 130}},  // the shaded half
+      {{1.49, -0.16, 0.01}, {1.50, -0.10, 0.07}, {20, 20, 20}},   // rim patch
+      {{1.49, -0.24, 0.08}, {1.50, -0.12, 0.15}, {20, 20, 20}},   // middle patch
+  };
+  const test::GroundColour ground = [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+    if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
+    return cv::Vec3b(25, 90, 30);
+  };
+  const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
+  ObstacleOptions o;
+  o.min_standing_fraction = 0;  // the rule under test alone
+  const ObstacleResult r = DetectIn(bgr, proj, ground, o);
+  EXPECT_TRUE(r.obstacles.empty());
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
+                          [](const ObstacleResult::Rejection& j) { return j.reason == "a dark patch of a ball"; }));
+  // Without the ball rules the rim patch is a robot at the ball.
+  o.ball_diameter_m = 0;
+  const ObstacleResult r_off = DetectIn(bgr, proj, ground, o);
+  EXPECT_TRUE(std::any_of(r_off.obstacles.begin(), r_off.obstacles.end(),
+                          [](const ObstacleDetection& d) { return std::abs(d.ego_m.y() + 0.13) < 0.1 && d.ego_m.x() < 1.8; }));
+}
+
 // A ball close in front of the robot, seen steeply from above (its silhouette is taller in the
 // image than its vertical diameter), with two such patches, and a thin white pole just behind it
 // whose image joins the ball's white to the top of the image (a goal net's mesh does that): the
