@@ -179,6 +179,10 @@ std::optional<cv::Rect> WhiteAround(const cv::Mat& white, const cv::Point& origi
   return blob;
 }
 
+// A white ball's shaded side: unsaturated (grass: S 150 and more) and brighter than the grass.
+constexpr int kPaleMaxSaturation = 60;
+constexpr double kPaleOverGrass = 1.25;  // times the mean V of the grass around
+
 // A ball's dark patch (on its rim, or with another patch above it, where BallOn sees no white):
 // the component is at most half a ball across, and the white within 2 px of it, with it, fills a
 // box about as tall as the silhouette of a ball standing at the component's lowest row ([0.6, 1.5]
@@ -186,10 +190,8 @@ std::optional<cv::Rect> WhiteAround(const cv::Mat& white, const cv::Point& origi
 // up and down. The white is taken as it is and, when that reaches too
 // far, opened 3x3 (a net's thin mesh behind the ball joins it to the rest of the image; in dim
 // light the ball's own white is too speckled to survive the opening). A foot's white is the
-// robot's leg and body, which reaches far higher, or there is none (dark legs).
-constexpr int kPaleMaxSaturation = 60;  // a white ball in shade (grass: S 150 and more)
-constexpr double kPaleOverGrass = 1.25;   // ... and brighter than the grass around it
-
+// robot's leg and body, which reaches far higher, or there is none (dark legs). When neither
+// white has a ball's shape, the white with the ball's grey shade (below) is judged the same way.
 bool PatchOfABall(const FrameContext& ctx, const cv::Mat& white_mask, const cv::Rect& box, double diameter_m) {
   const auto g = ctx.projection.PixelToGround({box.x + 0.5 * box.width, box.y + box.height - 1.0}, 50.0);
   if (!g) return false;
