@@ -113,6 +113,8 @@ Detections Pipeline::Process(const Frame& frame) const {
   SV_REQUIRE(frame.bgr.cols == camera_.width() && frame.bgr.rows == camera_.height(),
              "frame " + frame.name + ": " + std::to_string(frame.bgr.cols) + "x" + std::to_string(frame.bgr.rows) +
                  " does not match the camera's " + std::to_string(camera_.width()) + "x" + std::to_string(camera_.height()));
+  SV_REQUIRE(!frame.has_pose || frame.ego_from_camera.matrix().allFinite(),
+             "frame " + frame.name + ": the camera pose is not finite (NaN or infinity in T_ego_camera)");
   const auto t0 = Clock::now();
   Detections out;
   out.frame_index = frame.index;

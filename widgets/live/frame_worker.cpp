@@ -1,6 +1,7 @@
 #include "widgets/live/frame_worker.h"
 
 #include <chrono>
+#include <exception>
 
 namespace sv::widgets {
 
@@ -52,7 +53,14 @@ void FrameWorker::Run() {
     }
     LiveResult result;
     const auto t0 = Clock::now();
-    result.annotated = process_ ? process_(frame) : frame.bgr;
+    // A stage that refuses a frame (a pose that is not finite, say) must not end the thread, and
+    // with it the program: the frame is shown as it is and the reason in the status line.
+    try {
+      result.annotated = process_ ? process_(frame) : frame.bgr;
+    } catch (const std::exception& e) {
+      result.annotated = frame.bgr;
+      emit StatusChanged(QString::fromStdString(e.what()));
+    }
     result.process_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     result.frame = std::move(frame);
     result.frames_read = ++frames;

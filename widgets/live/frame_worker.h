@@ -29,6 +29,7 @@ class FrameWorker : public QObject {
 
  public:
   // Turns a frame into what the GUI shows; runs on the worker thread. Must not touch Qt widgets.
+  // When it throws, the frame is shown unprocessed and the exception's message is a StatusChanged.
   using Process = std::function<cv::Mat(const vision::Frame&)>;
 
   FrameWorker(std::unique_ptr<vision::FrameSource> source, Process process, double max_fps = 30.0);

@@ -2,6 +2,7 @@
 // and what it returns is well formed (finite coordinates, probabilities in [0, 1], boundary
 // polygons inside the image). A frame that made a stage hang would hit ctest's timeout.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -90,6 +91,7 @@ TEST(PipelineRobustnessTest, StrangeFramesAndPosesGiveWellFormedDetections) {
   poses.emplace_back("below the ground", below);
   poses.emplace_back("high up", high);
 
+
   int index = 0;
   for (const auto& [frame_name, bgr] : frames)
     for (const auto& [pose_name, pose] : poses) {
@@ -103,6 +105,20 @@ TEST(PipelineRobustnessTest, StrangeFramesAndPosesGiveWellFormedDetections) {
       ASSERT_NO_THROW(d = pipeline.Process(f)) << f.name;
       ExpectWellFormed(d, size, f.name);
     }
+  // A pose with NaN in it (a broken joint reading) is an error naming the frame, not a guess.
+  Frame broken;
+  broken.bgr = view.out.bgr;
+  broken.name = "broken.png";
+  broken.has_pose = true;
+  broken.ego_from_camera = base;
+  broken.ego_from_camera.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  try {
+    (void)pipeline.Process(broken);
+    ADD_FAILURE() << "a NaN pose was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.png"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
   // The uniform frames hold nothing.
   Frame black;
   black.bgr = frames[1].second;
