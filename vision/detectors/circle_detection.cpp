@@ -20,33 +20,7 @@ bool CircleFitOptions::Check(std::string* why) const {
 
 namespace {
 
-std::optional<CircleFit> Detect(const std::vector<Segment2>& segments, const CircleFitOptions& o, const CircleCheck& check);
-
-}  // namespace
-
-std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& o, const CircleCheck& check) {
-  std::string why;
-  SV_REQUIRE(o.Check(&why), why);
-  if (static_cast<int>(segments.size()) <= o.max_segments) return Detect(segments, o, check);
-  // The longest max_segments, in their input order; the fit's indices map back to the input's.
-  std::vector<int> kept(segments.size());
-  for (size_t i = 0; i < kept.size(); ++i) kept[i] = static_cast<int>(i);
-  std::stable_sort(kept.begin(), kept.end(), [&](int a, int b) {
-    return segments[static_cast<size_t>(a)].Length() > segments[static_cast<size_t>(b)].Length();
-  });
-  kept.resize(static_cast<size_t>(o.max_segments));
-  std::sort(kept.begin(), kept.end());
-  std::vector<Segment2> longest;
-  longest.reserve(kept.size());
-  for (int i : kept) longest.push_back(segments[static_cast<size_t>(i)]);
-  auto fit = Detect(longest, o, check);
-  if (fit)
-    for (int& i : fit->segments) i = kept[static_cast<size_t>(i)];
-  return fit;
-}
-
-namespace {
-
+// Algorithm 1 with the options' refinements over all of `segments` (DetectCircle bounds them).
 std::optional<CircleFit> Detect(const std::vector<Segment2>& segments, const CircleFitOptions& o, const CircleCheck& check) {
   auto tolerance = [&](const Segment2& s) {
     if (!o.chord_tolerance) return o.radius_tolerance_m;
@@ -137,4 +111,26 @@ std::optional<CircleFit> Detect(const std::vector<Segment2>& segments, const Cir
 }
 
 }  // namespace
+
+std::optional<CircleFit> DetectCircle(const std::vector<Segment2>& segments, const CircleFitOptions& o, const CircleCheck& check) {
+  std::string why;
+  SV_REQUIRE(o.Check(&why), why);
+  if (static_cast<int>(segments.size()) <= o.max_segments) return Detect(segments, o, check);
+  // The longest max_segments, in their input order; the fit's indices map back to the input's.
+  std::vector<int> kept(segments.size());
+  for (size_t i = 0; i < kept.size(); ++i) kept[i] = static_cast<int>(i);
+  std::stable_sort(kept.begin(), kept.end(), [&](int a, int b) {
+    return segments[static_cast<size_t>(a)].Length() > segments[static_cast<size_t>(b)].Length();
+  });
+  kept.resize(static_cast<size_t>(o.max_segments));
+  std::sort(kept.begin(), kept.end());
+  std::vector<Segment2> longest;
+  longest.reserve(kept.size());
+  for (int i : kept) longest.push_back(segments[static_cast<size_t>(i)]);
+  auto fit = Detect(longest, o, check);
+  if (fit)
+    for (int& i : fit->segments) i = kept[static_cast<size_t>(i)];
+  return fit;
+}
+
 }  // namespace sv::vision

@@ -146,6 +146,23 @@ double PostWidthPx(const Projection& proj, const Eigen::Vector2d& base_m, double
   return width_px;
 }
 
+// Ten points along base..top (the middles of ten equal pieces): at how many of those `test` can
+// judge (it returns nullopt where it cannot) it holds.
+struct Tally {
+  int held = 0, seen = 0;
+};
+template <typename Test>
+Tally TallyAlong(const Eigen::Vector2d& base_px, const Eigen::Vector2d& top_px, Test&& test) {
+  Tally t;
+  for (int k = 0; k < 10; ++k) {
+    const std::optional<bool> r = test(Eigen::Vector2d(base_px + (top_px - base_px) * ((k + 0.5) / 10.0)));
+    if (!r) continue;
+    ++t.seen;
+    t.held += *r;
+  }
+  return t;
+}
+
 // The share of ten points along base..top where the image across the candidate shows a bright bar
 // as wide as the post: some centre within +-width of the line whose V, there and at +-(width/2 - 1),
 // is at least `contrast` above V at +-(width/2 + 2) on both sides. A net's thin grey back frame, a
@@ -160,22 +177,18 @@ double BarFraction(const cv::Mat& value, const Camera& cam, const Eigen::Vector2
     return u < 0 || v < 0 || u >= value.cols || v >= value.rows ? -1 : value.at<uint8_t>(v, u);
   };
   const double inner = std::max(0.0, 0.5 * width_px - 1.0), outer = 0.5 * width_px + 2.0;
-  int seen = 0, bars = 0;
-  for (int k = 0; k < 10; ++k) {
-    const Eigen::Vector2d q = base_px + along * ((k + 0.5) / 10.0);
-    if (!cam.model().InImage(q)) continue;
-    ++seen;
-    bool bar = false;
-    for (double c = -width_px; c <= width_px && !bar; c += 1.0) {
+  const Tally bars = TallyAlong(base_px, top_px, [&](const Eigen::Vector2d& q) -> std::optional<bool> {
+    if (!cam.model().InImage(q)) return std::nullopt;
+    for (double c = -width_px; c <= width_px; c += 1.0) {
       const Eigen::Vector2d m = q + c * across;
       const int in_l = v_at(m - inner * across), in_r = v_at(m + inner * across), mid = v_at(m);
       const int out_l = v_at(m - outer * across), out_r = v_at(m + outer * across);
       if (in_l < 0 || in_r < 0 || out_l < 0 || out_r < 0) continue;
-      bar = std::min({in_l, in_r, mid}) - std::max(out_l, out_r) >= contrast;
+      if (std::min({in_l, in_r, mid}) - std::max(out_l, out_r) >= contrast) return true;
     }
-    bars += bar;
-  }
-  return seen > 0 ? static_cast<double>(bars) / seen : 0.0;
+    return false;
+  });
+  return bars.seen > 0 ? static_cast<double>(bars.held) / bars.seen : 0.0;
 }
 
 // How clearly a painted line crosses the ground ring around a post's base: the second brightest
@@ -569,7 +582,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     if (o.base_search_gap_px > 0) {
       // The post's width at the first base, for the walk down its middle (needs the ground).
       auto width_at = [&](const Eigen::Vector2d& base) -> std::optional<double> {
-        if (!o.recentre_base || !posed) return std::nullopt;
+        if (!posed) return std::nullopt;
         const auto g = proj.PixelToGround(base, o.max_distance_m + 1.0);
         if (!g) return std::nullopt;
         return PostWidthPx(proj, *g, o.post_diameter_m);
@@ -734,15 +747,12 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       // A post stands at the field's far edge and rises above it: most of its length is outside
       // the field (a line painted on the field, near-vertical in the image, lies inside it).
       if (o.no_pose_min_above_field > 0) {
-        int seen = 0, outside = 0;
-        for (int k = 0; k < 10; ++k) {
-          const Eigen::Vector2d q = *base_px + (*top_px - *base_px) * ((k + 0.5) / 10.0);
+        const Tally outside = TallyAlong(*base_px, *top_px, [&](const Eigen::Vector2d& q) -> std::optional<bool> {
           const int u = cvRound(q.x()), v = cvRound(q.y());
-          if (u < 0 || v < 0 || u >= field.cols || v >= field.rows) continue;
-          ++seen;
-          outside += field.at<uint8_t>(v, u) == 0;
-        }
-        if (seen > 0 && outside < o.no_pose_min_above_field * seen) {
+          if (u < 0 || v < 0 || u >= field.cols || v >= field.rows) return std::nullopt;
+          return field.at<uint8_t>(v, u) == 0;
+        });
+        if (outside.seen > 0 && outside.held < o.no_pose_min_above_field * outside.seen) {
           reject("mostly inside the field (a painted line?)");
           continue;
         }
