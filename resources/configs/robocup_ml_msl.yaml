@@ -24,3 +24,7 @@ goal_posts:
    scale: 1
    no_pose_min_length_px: 20
    crossbar_search_ratio: 0.35
+   # The MSL goal: 2 m wide, 1 m high, posts 0.125 m (the bright-bar test's width without a pose).
+   goal_width_m: 2.0
+   goal_height_m: 1.0
+   post_diameter_m: 0.125

@@ -788,7 +788,12 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
       reject("hue not homogeneous (a white robot?)");
       continue;
     }
-    if (posed && o.min_bar_fraction > 0 && BarFraction(ctx.planes[2], cam, *base_px, *top_px, width_px, o.bar_contrast) < o.min_bar_fraction) {
+    // Without a pose the crossbar test has made the candidate span the post from base to crossbar:
+    // its width is its length times the post's diameter over the goal's height.
+    if (!posed && o.no_pose_bar_test)
+      width_px = std::max(2.0, (*top_px - *base_px).norm() * o.post_diameter_m / o.goal_height_m);
+    if ((posed || o.no_pose_bar_test) && o.min_bar_fraction > 0 &&
+        BarFraction(ctx.planes[2], cam, *base_px, *top_px, width_px, o.bar_contrast) < o.min_bar_fraction) {
       reject("not a bright bar as wide as a post");
       continue;
     }

@@ -106,7 +106,8 @@ struct GoalPostOptions {
   int hue_value_min = 60;               // ... if at least this bright (dark pixels' hue is noise); [0, 255]
   double hue_coloured_fraction = 0.3;   // a window with more coloured pixels than this is a "change"; (0, 1]
   int max_hue_changes = 3;              // candidates with more changing points are rejected; >= 0
-  // Beyond the paper (with a pose): a post is a bright bar as wide as a post at its distance.
+  // Beyond the paper (with a pose; without one see no_pose_bar_test): a post is a bright bar as
+  // wide as a post at its distance.
   // At least this share of ten points along the candidate must show one (V inside it bar_contrast
   // above V just outside on both sides); a net's thin grey back frame, a board's edge and a
   // robot's torso do not. [0, 1]; 0 = off
@@ -144,6 +145,9 @@ struct GoalPostOptions {
   double no_pose_min_length_px = 30;    // > 0
   double no_pose_min_above_field = 0.5; // share of ten points along it; [0, 1], 0 = off
   bool no_pose_require_crossbar = true; // a crossbar endpoint near the top (within crossbar_search_ratio of the length)
+  // ...and the bright-bar test (min_bar_fraction) with the post's width taken as its pixel length
+  // times post_diameter_m / goal_height_m: a board's or banner's edge is bright on one side only.
+  bool no_pose_bar_test = true;
   double duplicate_distance_px = 20;    // >= 0
   bool Check(std::string* why = nullptr) const;
 };

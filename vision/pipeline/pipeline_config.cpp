@@ -140,6 +140,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("no_pose_min_length_px", g.no_pose_min_length_px, 1, 2000, "without a pose: shortest post, px");
     v.Real("no_pose_min_above_field", g.no_pose_min_above_field, 0, 1, "without a pose: share of a post outside the field mask, at least (0: off)");
     v.Bool("no_pose_require_crossbar", g.no_pose_require_crossbar, "without a pose: a crossbar must be near the post's top");
+    v.Bool("no_pose_bar_test", g.no_pose_bar_test, "without a pose: the bright-bar test, the width from the post's length");
     v.Real("duplicate_distance_px", g.duplicate_distance_px, 0, 500, "without a pose: posts with closer bases are one post, px");
   });
   v.Section("obstacles", "black components inside the field, the own body masked", [&] {

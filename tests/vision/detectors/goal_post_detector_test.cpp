@@ -554,19 +554,20 @@ TEST_F(DropPostsOnRobotsTest, RobotsBehindOrBesideThePostLeaveIt) {
 
 // Without a camera pose (a foreign image): a hand-drawn frame, green field below row 150 under a
 // grey hall, a white goal standing at the field's far edge (posts at x 200 and 400 from row 60 to
-// 170, a crossbar along the top), and a painted line inside the field, near-vertical in the image,
-// running up to just above the field's edge, where a white board's end lies beside its top.
+// 170, 9 px wide as a 0.1 m post of a 1.2 m goal is, a crossbar along the top), and a painted line
+// inside the field, near-vertical in the image, running up to just above the field's edge, where a
+// white board's end lies beside its top.
 class NoPoseGoalTest : public ::testing::Test {
  protected:
   NoPoseGoalTest() : proj_(Camera(PinholeCamera({640, 480}, 70.0 * M_PI / 180.0)), Eigen::Isometry3d::Identity()) {
     bgr_ = cv::Mat(480, 640, CV_8UC3, cv::Scalar(150, 150, 150));
     bgr_.rowRange(150, 480).setTo(cv::Scalar(40, 140, 50));
     const cv::Scalar white(235, 235, 235);
-    cv::rectangle(bgr_, cv::Rect(197, 60, 7, 111), white, cv::FILLED);  // left post
-    cv::rectangle(bgr_, cv::Rect(397, 60, 7, 111), white, cv::FILLED);  // right post
-    cv::rectangle(bgr_, cv::Rect(197, 60, 207, 7), white, cv::FILLED);  // crossbar
+    cv::rectangle(bgr_, cv::Rect(196, 60, 9, 111), white, cv::FILLED);  // left post
+    cv::rectangle(bgr_, cv::Rect(396, 60, 9, 111), white, cv::FILLED);  // right post
+    cv::rectangle(bgr_, cv::Rect(196, 60, 209, 7), white, cv::FILLED);  // crossbar
     cv::line(bgr_, {300, 470}, {304, 141}, white, 5);                    // the painted line
-    cv::rectangle(bgr_, cv::Rect(312, 138, 200, 5), white, cv::FILLED);  // a board's edge beside its top
+    cv::rectangle(bgr_, cv::Rect(312, 138, 60, 5), white, cv::FILLED);   // a board's edge beside its top
   }
 
   GoalPostResult Detect(const GoalPostOptions& o) {
@@ -596,10 +597,30 @@ TEST_F(NoPoseGoalTest, APaintedLineMostlyInsideTheFieldIsNoPost) {
   EXPECT_FALSE(PostAt(r, 301));
   EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
                           [](const GoalPostResult::Rejection& j) { return j.reason == "mostly inside the field (a painted line?)"; }));
-  // Without the rule the line passes every other image-space test.
+  // Without the rule, and without the bright-bar test (the line is 5 px wide; a post 330 px long
+  // would be 27 px), the line passes every other image-space test.
   GoalPostOptions off;
   off.no_pose_min_above_field = 0;
+  off.no_pose_bar_test = false;
   EXPECT_TRUE(PostAt(Detect(off), 301));
+}
+
+// A white board standing along the field's far edge (rows 60-150, from x 480 to the image's right
+// edge), its top edge a horizontal segment: its left end is a vertical white edge that rises above
+// the field with a "crossbar" at its top, but it is bright on one side only, no post-wide bar.
+TEST_F(NoPoseGoalTest, ABoardsEdgeIsNoBrightBarAsWideAsAPost) {
+  cv::rectangle(bgr_, cv::Rect(480, 60, 160, 90), cv::Scalar(235, 235, 235), cv::FILLED);
+  const GoalPostResult r = Detect(GoalPostOptions{});
+  EXPECT_TRUE(PostAt(r, 200));
+  EXPECT_TRUE(PostAt(r, 400));
+  EXPECT_FALSE(PostAt(r, 480));
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
+    return j.reason == "not a bright bar as wide as a post" && std::abs(j.bottom_px.x() - 480) < 8;
+  }));
+  // Without the rule the board's edge passes every other image-space test.
+  GoalPostOptions off;
+  off.no_pose_bar_test = false;
+  EXPECT_TRUE(PostAt(Detect(off), 480));
 }
 
 }  // namespace
