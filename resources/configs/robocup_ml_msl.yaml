@@ -28,3 +28,8 @@ goal_posts:
    goal_width_m: 2.0
    goal_height_m: 1.0
    post_diameter_m: 0.125
+obstacles:
+   # The halls' black ceilings make the dark-hall test true, but the fields are evenly lit: the
+   # shadow rules (for one spotlight in a dark hall) would take the robots' black bases for shadows.
+   shadow_ratio: 0.0
+   solid_ratio: 0.0

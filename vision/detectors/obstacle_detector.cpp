@@ -269,7 +269,10 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
   const cv::Rect image(0, 0, ctx.field_mask.cols, ctx.field_mask.rows);
   const cv::Rect roi = ctx.field_polygon.empty() ? image : cv::boundingRect(ctx.field_polygon) & image;
   if (roi.area() == 0) return out;
-  out.body_mask = BodyMask(ctx.projection, o.body);
+  // Without a pose (a foreign image) the ground is unknown: the rules in metres are skipped, feet
+  // are one robot only where they touch in the image, and a foot's ego position is left at 0.
+  const bool posed = ctx.frame.has_pose;
+  out.body_mask = posed ? BodyMask(ctx.projection, o.body) : cv::Mat::zeros(ctx.field_mask.size(), CV_8U);
   // White as the goal posts see it: relative to the field in dim light (a ball there is grey).
   const cv::Mat& white_mask = ctx.white_relative_mask.empty() ? ctx.white_mask : ctx.white_relative_mask;
   // The shadow rules only in a dark hall (ObstacleOptions::dark_hall_share).
@@ -412,6 +415,21 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
       foot_box = lit->box + roi.tl();
     }
     const Eigen::Vector2d px(foot_sum / foot_count + roi.x, foot_row + roi.y);
+    if (!posed) {
+      // With no body mask, what reaches the image's bottom edge, or the field's, is the own body or
+      // its shadow (or a robot whose feet are below the image): a foot stands on the field.
+      // (All of it: 4 px under each of the component's pixels in its lowest row.)
+      const int below = row + roi.y + 4;
+      bool on_field = below < ctx.field_mask.rows;
+      for (int u = local.x; on_field && u < local.x + local.width; ++u)
+        if (lab[u] == i && ctx.field_mask.at<uint8_t>(below, u + roi.x) == 0) on_field = false;
+      if (!on_field) {
+        reject("no field under it (the own body?)");
+        continue;
+      }
+      feet.push_back({px, Eigen::Vector2d::Zero(), foot_box, area, false});
+      continue;
+    }
     const auto g = ctx.projection.PixelToGround(px, o.max_distance_m + 1.0);
     if (!g) {
       reject("not on the ground");
@@ -424,7 +442,7 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     }
     // Something stands on it (a leg above the middle of the feet, not their front edge), and it is
     // not a ball.
-    if (ctx.frame.has_pose && (o.min_standing_fraction > 0 || o.ball_diameter_m > 0)) {
+    if (o.min_standing_fraction > 0 || o.ball_diameter_m > 0) {
       const auto middle = ctx.projection.PixelToGround({foot_box.x + 0.5 * foot_box.width, foot_box.y + 0.5 * foot_box.height},
                                                        o.max_distance_m + 5.0);
       if (middle && o.min_standing_fraction > 0 && !SomethingStandsOn(ctx, *middle, std::max(2, foot_box.width / 2), o)) {
@@ -450,7 +468,7 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     // Tall and thin: as wide as its widest span over its lowest sixth (not its box, which the lens
     // widens where it bends a tall bar), at the foot row's metres per pixel.
     bool post_like = false;
-    if (ctx.frame.has_pose && o.post_min_height_m > 0 && o.post_max_width_m > 0) {
+    if (o.post_min_height_m > 0 && o.post_max_width_m > 0) {
       const int span = WidestLowSpan(labels, i, roi.tl(), foot_box, std::max(3, foot_box.height / 6));
       const double width_m = (*left - *right).norm() / std::max(1, foot_box.width - 1) * std::max(0, span - 1);
       const auto height = ctx.projection.HeightAbove(*g, {px.x(), static_cast<double>(foot_box.y)});
@@ -469,7 +487,7 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
         const int overlap = std::min(a.x + a.width, b.box.x + b.box.width) - std::max(a.x, b.box.x);
         const int gap = b.box.y - (a.y + a.height);
         return &b != &feet[i] && overlap > 0.3 * std::min(a.width, b.box.width) && b.box.y + b.box.height > a.y + a.height &&
-               gap <= std::max(6, a.height / 2) && b.ground.norm() < feet[i].ground.norm();
+               gap <= std::max(6, a.height / 2) && (!posed || b.ground.norm() < feet[i].ground.norm());
       });
       if (stacked) {
         out.rejected.push_back({a, "above another dark part of the same robot"});
@@ -488,7 +506,7 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     std::vector<size_t> group{i};
     for (size_t j = i + 1; j < feet.size(); ++j) {
       if (used[j]) continue;
-      const bool near_on_ground = (feet[j].ground - feet[i].ground).norm() < o.cluster_distance_m;
+      const bool near_on_ground = posed && (feet[j].ground - feet[i].ground).norm() < o.cluster_distance_m;
       const bool touching = o.touching_feet_px >= 0 && Touching(feet[i].box, feet[j].box, o.touching_feet_px);
       if (near_on_ground || touching) {
         used[j] = true;
@@ -513,6 +531,10 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     }
     ob.ego_m = ground / static_cast<double>(group.size());
     ob.foot_px = px / static_cast<double>(group.size());
+    // Without the ground, feet joined in the image may stand far apart in depth: the lowest one.
+    if (!posed)
+      for (size_t k : group)
+        if (feet[k].px.y() > ob.foot_px.y()) ob.foot_px = feet[k].px;
     ob.box_px = Eigen::Vector4d(box.x, box.y, box.width, box.height);
     // No equation in the paper: the evidence grows with the black area, saturating at four times
     // the minimum (docs/formats.md).

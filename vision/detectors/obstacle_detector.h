@@ -4,6 +4,10 @@
 // is the obstacle. The own body is masked out (body_mask.h). The two feet of one robot, closer
 // than cluster_distance_m on the ground, are reported as one obstacle. Black is judged against the
 // field around each component (see ObstacleOptions::darkness_ratio).
+// Without a camera pose (a foreign image) only the image-space rules apply: no body mask, distance
+// interval or width; a component must stand on the field (field mask 4 px under all of its lowest
+// row: the own body and its shadow reach the image's or the field's lower edge); feet are one robot
+// where their boxes touch; ego_m is 0.
 #include <string>
 #include <vector>
 

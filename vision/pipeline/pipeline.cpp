@@ -154,12 +154,11 @@ Detections Pipeline::Process(const Frame& frame) const {
   out.goal_posts = DetectGoalPosts(ctx, config_.goal_posts).posts;
   lap(out.times.goal_posts_ms);
 
-  // 6. Obstacles (their distance interval needs the ground: not without a pose).
-  if (frame.has_pose) {
-    out.obstacles = DetectObstacles(ctx, config_.obstacles).obstacles;
-    // A "post" standing on a robot is its white body: known only now that the robots are.
-    DropPostsOnRobots(out.goal_posts, out.obstacles, projection, config_.goal_posts);
-  }
+  // 6. Obstacles (without a pose in image space only: obstacle_detector.h).
+  out.obstacles = DetectObstacles(ctx, config_.obstacles).obstacles;
+  // A "post" standing on a robot is its white body: known only now that the robots are (it needs
+  // the robots' distances).
+  if (frame.has_pose) DropPostsOnRobots(out.goal_posts, out.obstacles, projection, config_.goal_posts);
   lap(out.times.obstacles_ms);
 
   out.times.total_ms = Ms(t0, Clock::now());

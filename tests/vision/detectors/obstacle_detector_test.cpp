@@ -418,5 +418,52 @@ TEST(ObstaclePostInShade, ARobotBlackToItsKneesIsStillARobot) {
   EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
 }
 
+// Without a camera pose (a foreign image): a hand-drawn frame, green field below row 150 under a
+// grey hall, a robot standing on it (two black feet side by side, touching, grey legs above them)
+// and, at the image's bottom edge, the black of the own body.
+class NoPoseObstacleTest : public ::testing::Test {
+ protected:
+  NoPoseObstacleTest() : proj_(Camera(PinholeCamera({640, 480}, 70.0 * M_PI / 180.0)), Eigen::Isometry3d::Identity()) {
+    bgr_ = cv::Mat(480, 640, CV_8UC3, cv::Scalar(150, 150, 150));
+    bgr_.rowRange(150, 480).setTo(cv::Scalar(40, 140, 50));
+    const cv::Scalar black(20, 20, 20), grey(170, 170, 170);
+    cv::rectangle(bgr_, cv::Rect(300, 200, 10, 80), grey, cv::FILLED);     // legs
+    cv::rectangle(bgr_, cv::Rect(314, 200, 10, 80), grey, cv::FILLED);
+    cv::rectangle(bgr_, cv::Rect(294, 280, 16, 10), black, cv::FILLED);    // left foot
+    cv::rectangle(bgr_, cv::Rect(311, 280, 16, 10), black, cv::FILLED);    // right foot, 1 px apart
+    cv::rectangle(bgr_, cv::Rect(200, 440, 240, 40), black, cv::FILLED);   // the own body
+  }
+
+  ObstacleResult Detect(const ObstacleOptions& o) const {
+    Frame f;
+    f.bgr = bgr_;
+    f.has_pose = false;
+    FrameContext ctx(f, proj_);
+    PipelineConfig config;
+    config.obstacles = o;
+    PrepareColours(ctx, config);
+    PrepareField(ctx, config);
+    return DetectObstacles(ctx, o);
+  }
+
+  Projection proj_;
+  cv::Mat bgr_;
+};
+
+TEST_F(NoPoseObstacleTest, TheRobotIsFoundInTheImageAndTheOwnBodyIsNot) {
+  const ObstacleResult r = Detect(ObstacleOptions{});
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  const ObstacleDetection& o = r.obstacles[0];
+  // Both feet, one robot: its foot point between them on their lowest row, no ego position.
+  EXPECT_NEAR(o.foot_px.x(), 310.0, 3.0);
+  EXPECT_NEAR(o.foot_px.y(), 289.0, 1.0);
+  EXPECT_NEAR(o.box_px[0], 294.0, 1.0);
+  EXPECT_NEAR(o.box_px[2], 33.0, 2.0);
+  EXPECT_EQ(o.ego_m, Eigen::Vector2d::Zero());
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const ObstacleResult::Rejection& j) {
+    return j.reason == "no field under it (the own body?)" && j.box_px.y >= 430;
+  }));
+}
+
 }  // namespace
 }  // namespace sv::vision

@@ -4,6 +4,7 @@
 // rules (pipeline.h); the check is in image space too.
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -47,23 +48,23 @@ struct PostScore {
   }
 };
 
-// A labelled post is found when a detection's base lies in its box (widened by a post's width,
-// since boxes are drawn tight around thin posts); a detection in no box is false.
-PostScore ScorePosts(const std::vector<GoalPostDetection>& posts, const std::vector<Box>& boxes, int post_class) {
+// A labelled box is found when a detection's point lies in it, widened by `pad` (x, y) of the box;
+// a detection in no box is false.
+PostScore ScorePoints(const std::vector<cv::Point2d>& points, const std::vector<Box>& boxes, int cls,
+                      const std::function<cv::Point2d(const cv::Rect2d&)>& pad) {
   PostScore s;
   std::vector<cv::Rect2d> truth;
   for (const Box& b : boxes)
-    if (b.cls == post_class) truth.push_back(b.rect);
+    if (b.cls == cls) truth.push_back(b.rect);
   s.labelled = static_cast<int>(truth.size());
-  s.detections = static_cast<int>(posts.size());
+  s.detections = static_cast<int>(points.size());
   std::vector<bool> found(truth.size(), false);
-  for (const GoalPostDetection& p : posts) {
+  for (const cv::Point2d& p : points) {
     bool in_any = false;
     for (size_t i = 0; i < truth.size(); ++i) {
       const cv::Rect2d& r = truth[i];
-      const double pad_x = std::max(6.0, r.width), pad_y = std::max(6.0, 0.15 * r.height);
-      const cv::Rect2d grown(r.x - pad_x, r.y - pad_y, r.width + 2 * pad_x, r.height + 2 * pad_y);
-      if (grown.contains(cv::Point2d(p.base_px.x(), p.base_px.y()))) {
+      const cv::Point2d m = pad(r);
+      if (cv::Rect2d(r.x - m.x, r.y - m.y, r.width + 2 * m.x, r.height + 2 * m.y).contains(p)) {
         in_any = true;
         found[i] = true;
       }
@@ -72,6 +73,20 @@ PostScore ScorePosts(const std::vector<GoalPostDetection>& posts, const std::vec
   }
   for (bool f : found) s.found += f;
   return s;
+}
+
+// Posts by their bases, the boxes widened by a post's width (boxes are drawn tight around thin posts).
+PostScore ScorePosts(const std::vector<GoalPostDetection>& posts, const std::vector<Box>& boxes, int post_class) {
+  std::vector<cv::Point2d> bases;
+  for (const GoalPostDetection& p : posts) bases.emplace_back(p.base_px.x(), p.base_px.y());
+  return ScorePoints(bases, boxes, post_class, [](const cv::Rect2d& r) { return cv::Point2d(std::max(6.0, r.width), std::max(6.0, 0.15 * r.height)); });
+}
+
+// Obstacles without a pose, by their foot points, the boxes widened by a tenth (at least 6 px).
+PostScore ScoreObstacles(const std::vector<ObstacleDetection>& obstacles, const std::vector<Box>& boxes, int robot_class) {
+  std::vector<cv::Point2d> feet;
+  for (const ObstacleDetection& o : obstacles) feet.emplace_back(o.foot_px.x(), o.foot_px.y());
+  return ScorePoints(feet, boxes, robot_class, [](const cv::Rect2d& r) { return cv::Point2d(std::max(6.0, 0.1 * r.width), std::max(6.0, 0.1 * r.height)); });
 }
 
 PipelineConfig LoadConfig(const std::string& name) {
@@ -148,11 +163,11 @@ TEST(RealImagesTest, BitBotsGoalPostsWhereTheLabelsSay) {
   EXPECT_LE(total.false_detections, 1);
 }
 
-TEST(RealImagesTest, MslFieldBoundaryAndGoalPostsWhereTheLabelsSay) {
+TEST(RealImagesTest, MslFieldBoundaryGoalPostsAndRobotsWhereTheLabelsSay) {
   SV_REQUIRE_SHARED_DATA();
   const fs::path root = test::SharedDataDir() / "robocup-ml-msl";
   const PipelineConfig config = LoadConfig("robocup_ml_msl.yaml");
-  PostScore posts;
+  PostScore posts, robots;
   int objects = 0, objects_inside = 0, frames = 0;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     if (e.path().extension() != ".jpg") continue;
@@ -174,11 +189,14 @@ TEST(RealImagesTest, MslFieldBoundaryAndGoalPostsWhereTheLabelsSay) {
       objects_inside += cv::pointPolygonTest(poly, foot, true) >= -10.0;
     }
     posts.Add(ScorePosts(d.goal_posts, boxes, /*goal post=*/4));
+    robots.Add(ScoreObstacles(d.obstacles, boxes, /*obstacle (robot)=*/1));
   }
   RecordProperty("frames", frames);
   RecordProperty("objects_inside_boundary", std::to_string(objects_inside) + "/" + std::to_string(objects));
   RecordProperty("posts", std::to_string(posts.found) + "/" + std::to_string(posts.labelled) + " found, " +
                               std::to_string(posts.false_detections) + " of " + std::to_string(posts.detections) + " false");
+  RecordProperty("robots", std::to_string(robots.found) + "/" + std::to_string(robots.labelled) + " found, " +
+                               std::to_string(robots.false_detections) + " of " + std::to_string(robots.detections) + " false");
   // Measured (these thresholds sit just under it, to catch regressions): 190 of 218 on-field
   // objects inside the boundary; 24 of 67 labelled posts found, 21 of 47 detections off every
   // label (26 of 67 and 83 of 113 before the bright-bar test without a pose: the white boards' and
@@ -191,6 +209,12 @@ TEST(RealImagesTest, MslFieldBoundaryAndGoalPostsWhereTheLabelsSay) {
   EXPECT_GE(static_cast<double>(posts.found) / posts.labelled, 0.33) << posts.found << "/" << posts.labelled;
   EXPECT_LE(static_cast<double>(posts.false_detections) / std::max(1, posts.detections), 0.5)
       << posts.false_detections << "/" << posts.detections;
+  // Robots (black bases) by the obstacle detector's image-space rules: 106 of 178 labelled found, 8
+  // of 118 detections in no robot's box (most misses are far robots whose black is a few pixels).
+  ASSERT_GT(robots.labelled, 0);
+  EXPECT_GE(static_cast<double>(robots.found) / robots.labelled, 0.55) << robots.found << "/" << robots.labelled;
+  EXPECT_LE(static_cast<double>(robots.false_detections) / std::max(1, robots.detections), 0.12)
+      << robots.false_detections << "/" << robots.detections;
 }
 
 }  // namespace
