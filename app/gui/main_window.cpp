@@ -18,6 +18,7 @@
 #include "vision/io/recording.h"
 #include "vision/pipeline/overlay.h"
 #include "vision/pipeline/pipeline.h"
+#include "vision/pipeline/pipelines_by_size.h"
 #include "vision/synth/synth_recording.h"
 #include "vision/io/file_sources.h"
 #include "vision/io/reconnecting_source.h"
@@ -27,11 +28,16 @@
 namespace sv::app {
 namespace {
 
+// Frames of a size the input's camera does not have (foreign images) get a pinhole stand-in of
+// this field of view, as in the CLI's overlay.
+constexpr double kStandInHfovDeg = 70.0;
+
 // Runs the pipeline on a frame and draws its detections (and the horizon) onto a copy. Runs on
-// the worker thread; a frame of another size than the camera's is shown as it is.
-cv::Mat Annotate(const vision::Pipeline& pipeline, const vision::Frame& frame) {
+// the worker thread.
+cv::Mat Annotate(vision::PipelinesBySize& pipelines, const vision::Frame& frame) {
   cv::Mat out = frame.bgr.clone();
-  if (frame.bgr.type() != CV_8UC3 || frame.bgr.size() != pipeline.camera().model().image_size()) return out;
+  if (frame.bgr.type() != CV_8UC3 || frame.bgr.empty()) return out;
+  const vision::Pipeline& pipeline = pipelines.For(frame.bgr.size());
   const vision::Detections d = pipeline.Process(frame);
   vision::OverlayOptions o;
   o.horizon = frame.has_pose;
@@ -118,9 +124,11 @@ bool MainWindow::OpenInput(const QString& input, bool interactive) {
     return false;
   }
   status_->setText(QString::fromStdString(source->Describe()));
-  auto pipeline = std::make_shared<const vision::Pipeline>(model ? vision::Camera(*model) : camera_, config_);
+  const vision::CameraModel camera = model ? *model : camera_.model();
+  input_size_ = camera.image_size();
+  auto pipelines = std::make_shared<vision::PipelinesBySize>(camera, config_, kStandInHfovDeg * M_PI / 180.0);
   worker_ = std::make_unique<widgets::FrameWorker>(std::move(source),
-                                                   [pipeline](const vision::Frame& f) { return Annotate(*pipeline, f); });
+                                                   [pipelines](const vision::Frame& f) { return Annotate(*pipelines, f); });
   connect(worker_.get(), &widgets::FrameWorker::ResultReady, this, &MainWindow::ShowLatest, Qt::QueuedConnection);
   connect(worker_.get(), &widgets::FrameWorker::StatusChanged, status_, &QLabel::setText, Qt::QueuedConnection);
   connect(worker_.get(), &widgets::FrameWorker::Finished, status_, &QLabel::setText, Qt::QueuedConnection);
@@ -176,10 +184,17 @@ void MainWindow::ShowLatest() {
   auto latest = worker_->TakeLatest();
   if (!latest) return;
   view_->SetImage(widgets::ToQImage(latest->annotated));
+  // What the detections rest on, when it is less than a calibrated camera and a pose.
+  QString basis;
+  const cv::Size size = latest->frame.bgr.size();
+  if (size != input_size_)
+    basis += tr("  |  no camera for %1x%2: a %3° pinhole stand-in").arg(size.width).arg(size.height).arg(kStandInHfovDeg);
+  if (!latest->frame.has_pose) basis += tr("  |  no pose: image-space rules only");
   status_->setText(tr("%1  |  frame %2  |  %3 ms")
                        .arg(QString::fromStdString(latest->frame.name))
                        .arg(latest->frames_read)
-                       .arg(latest->process_ms, 0, 'f', 1));
+                       .arg(latest->process_ms, 0, 'f', 1) +
+                   basis);
   emit FrameShown(++frames_shown_);
 }
 

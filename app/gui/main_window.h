@@ -43,6 +43,7 @@ class MainWindow : public QMainWindow {
   widgets::ImageView* view_ = nullptr;
   QLabel* status_ = nullptr;
   std::unique_ptr<widgets::FrameWorker> worker_;
+  cv::Size input_size_;  // the current input's camera's image size (other sizes get a stand-in)
   int frames_shown_ = 0;
 };
 

@@ -4,6 +4,7 @@
 #include "vision/io/file_sources.h"
 #include "vision/io/recording.h"
 #include "vision/pipeline/pipeline.h"
+#include "vision/pipeline/pipelines_by_size.h"
 
 namespace sv::vision {
 
@@ -59,16 +60,10 @@ Result<RecordingRun> RunPipelineOnImages(const std::filesystem::path& folder, co
   if (!config.Check(&why)) return Error{"pipeline config: " + why};
   auto source = ImageFolderSource::Open(folder);
   if (!source) return Error{source.error()};
-  std::map<std::pair<int, int>, std::unique_ptr<Pipeline>> pipelines;  // one per image size
+  PipelinesBySize pipelines(camera, config, fallback_hfov_rad);
   const auto total = static_cast<int64_t>((*source)->files().size());
   return RunOverSource(**source, total, [&](const Frame& frame) -> Result<Detections> {
-    auto& p = pipelines[{frame.bgr.cols, frame.bgr.rows}];
-    if (!p) {
-      const CameraModel model = camera && camera->image_size() == frame.bgr.size() ? *camera
-                                                                                 : PinholeCamera(frame.bgr.size(), fallback_hfov_rad);
-      p = std::make_unique<Pipeline>(Camera(model), config);
-    }
-    return p->Process(frame);
+    return pipelines.For(frame.bgr.size()).Process(frame);
   }, progress);
 }
 

@@ -2,7 +2,6 @@
 // and writes each frame with its detections drawn (vision/pipeline/overlay.h) as PNG, to look at
 // what the pipeline sees.
 #include <filesystem>
-#include <map>
 #include <ostream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -16,6 +15,7 @@
 #include "vision/io/recording.h"
 #include "vision/pipeline/overlay.h"
 #include "vision/pipeline/pipeline.h"
+#include "vision/pipeline/pipelines_by_size.h"
 #include "vision/synth/ground_truth.h"
 
 namespace sv::app {
@@ -88,24 +88,19 @@ int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw UsageError("overlay: " + out_dir.string() + ": cannot create: " + ec.message());
 
-  std::map<std::pair<int, int>, std::unique_ptr<vision::Pipeline>> pipelines;  // one per image size
+  vision::PipelinesBySize pipelines(camera, config, hfov);
   vision::Frame frame;
   int written = 0;
   while (written < count) {
     const vision::ReadResult r = source->Read(frame);
     if (r.status == vision::ReadStatus::kEnd) break;
     if (r.status != vision::ReadStatus::kFrame || frame.index < first) continue;
-    auto& pipeline = pipelines[{frame.bgr.cols, frame.bgr.rows}];
-    if (!pipeline) {
-      const vision::CameraModel model = camera && camera->image_size() == frame.bgr.size() ? *camera
-                                                                                          : vision::PinholeCamera(frame.bgr.size(), hfov);
-      pipeline = std::make_unique<vision::Pipeline>(vision::Camera(model), config);
-    }
-    const vision::Detections d = pipeline->Process(frame);
+    const vision::Pipeline& pipeline = pipelines.For(frame.bgr.size());
+    const vision::Detections d = pipeline.Process(frame);
     cv::Mat image = frame.bgr.clone();
     vision::OverlayOptions o;
     o.horizon = frame.has_pose;
-    const vision::Projection projection(pipeline->camera(), frame.ego_from_camera);
+    const vision::Projection projection(pipeline.camera(), frame.ego_from_camera);
     if (frame.has_pose && frame.index >= 0 && static_cast<size_t>(frame.index) < truth.size())
       DrawTruth(image, truth[static_cast<size_t>(frame.index)], projection);
     vision::DrawDetections(image, d, projection, o);
