@@ -496,6 +496,17 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
     // down to the horizon's lowest point over the region (plus a margin); none when it is above
     // the image.
     int rows = 0;
+    // Without a pose the field's far edge stands in for the horizon: every crossbar stands above
+    // it, so search down to the lowest point of the field's top edge over the region.
+    if (o.crossbar_local_contrast > 0 && !ctx.frame.has_pose && !ctx.field_mask.empty()) {
+      int lowest_top = -1;
+      for (int u = roi.x; u < roi.x + roi.width; u += 4) {
+        int v = 0;
+        while (v < ctx.field_mask.rows && ctx.field_mask.at<uint8_t>(v, u) == 0) ++v;
+        if (v < ctx.field_mask.rows) lowest_top = std::max(lowest_top, v);
+      }
+      if (lowest_top >= 0) rows = std::clamp(static_cast<int>(std::ceil((lowest_top + 8.0 - roi.y) / k)), 0, small.height);
+    }
     if (o.crossbar_local_contrast > 0 && ctx.frame.has_pose) {
       rows = small.height;
       const Eigen::Vector3d eye = proj.camera_position_in_ego();

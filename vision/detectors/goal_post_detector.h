@@ -52,10 +52,12 @@ struct GoalPostOptions {
   // unsaturated (S <= crossbar_local_max_saturation) and not dark (V >= crossbar_local_min_value).
   // In dim light or a dark corner of the image a crossbar is grey, below the white range, and in
   // poor light a grey wall behind it is as "white" as it is; against its surroundings it is bright.
-  // These segments only ever serve as crossbars (the crossbar rules), never as posts, and only
-  // with a pose (where the crossbar must end at the expected top; without one the looser
-  // "near the top" test took the real images' clutter for crossbars). With the camera lower than
-  // the crossbar only the rows down to the horizon are searched (a crossbar is above it). 0 = off.
+  // These segments only ever serve as crossbars (the crossbar rules), never as posts. With the
+  // camera lower than the crossbar only the rows down to the horizon are searched (a crossbar is
+  // above it); without a pose, down to the field's far edge (the lowest point of its top edge over
+  // the region). (Without a pose they once let the looser "near the top" test take the real
+  // images' clutter for crossbars; since posts without a pose must be bright bars, they find more
+  // real posts at the same precision: docs/pipeline.md.) 0 = off.
   int crossbar_local_contrast = 10;         // V levels; [0, 255]
   int crossbar_local_window_px = 61;        // full-resolution px; [3, 1001]
   int crossbar_local_max_saturation = 70;   // [0, 255]

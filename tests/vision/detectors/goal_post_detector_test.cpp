@@ -598,10 +598,13 @@ TEST_F(NoPoseGoalTest, APaintedLineMostlyInsideTheFieldIsNoPost) {
   EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
                           [](const GoalPostResult::Rejection& j) { return j.reason == "mostly inside the field (a painted line?)"; }));
   // Without the rule, and without the bright-bar test (the line is 5 px wide; a post 330 px long
-  // would be 27 px), the line passes every other image-space test.
+  // would be 27 px), the line passes every other image-space test. (Its "crossbar" is the board's
+  // end; the locally bright crossbar search would merge the board with the hall's bright rim along
+  // the field's edge beside it, a crossbar ending elsewhere, so it is off here too.)
   GoalPostOptions off;
   off.no_pose_min_above_field = 0;
   off.no_pose_bar_test = false;
+  off.crossbar_local_contrast = 0;
   EXPECT_TRUE(PostAt(Detect(off), 301));
 }
 
@@ -621,6 +624,27 @@ TEST_F(NoPoseGoalTest, ABoardsEdgeIsNoBrightBarAsWideAsAPost) {
   GoalPostOptions off;
   off.no_pose_bar_test = false;
   EXPECT_TRUE(PostAt(Detect(off), 480));
+}
+
+// The same goal in a dimmer hall (V 90) with a grey crossbar (V 130, below the white range):
+// against the hall it is locally bright, and without a pose the rows down to the field's far edge
+// are searched for such crossbars, so the posts have theirs.
+TEST_F(NoPoseGoalTest, AGreyCrossbarIsFoundByItsLocalBrightness) {
+  bgr_.rowRange(0, 150).setTo(cv::Scalar(90, 90, 90));
+  const cv::Scalar white(235, 235, 235);
+  cv::rectangle(bgr_, cv::Rect(196, 60, 9, 111), white, cv::FILLED);
+  cv::rectangle(bgr_, cv::Rect(396, 60, 9, 111), white, cv::FILLED);
+  cv::rectangle(bgr_, cv::Rect(205, 60, 191, 7), cv::Scalar(130, 130, 130), cv::FILLED);
+  const GoalPostResult r = Detect(GoalPostOptions{});
+  EXPECT_TRUE(PostAt(r, 200));
+  EXPECT_TRUE(PostAt(r, 400));
+  GoalPostOptions off;
+  off.crossbar_local_contrast = 0;
+  const GoalPostResult r_off = Detect(off);
+  EXPECT_FALSE(PostAt(r_off, 200));
+  EXPECT_FALSE(PostAt(r_off, 400));
+  EXPECT_TRUE(std::any_of(r_off.rejected.begin(), r_off.rejected.end(),
+                          [](const GoalPostResult::Rejection& j) { return j.reason == "no crossbar near the top"; }));
 }
 
 }  // namespace

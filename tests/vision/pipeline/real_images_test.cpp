@@ -198,15 +198,15 @@ TEST(RealImagesTest, MslFieldBoundaryGoalPostsAndRobotsWhereTheLabelsSay) {
   RecordProperty("robots", std::to_string(robots.found) + "/" + std::to_string(robots.labelled) + " found, " +
                                std::to_string(robots.false_detections) + " of " + std::to_string(robots.detections) + " false");
   // Measured (these thresholds sit just under it, to catch regressions): 190 of 218 on-field
-  // objects inside the boundary; 24 of 67 labelled posts found, 21 of 47 detections off every
+  // objects inside the boundary; 28 of 67 labelled posts found, 24 of 54 detections off every
   // label (26 of 67 and 83 of 113 before the bright-bar test without a pose: the white boards' and
-  // banners' edges). Without a camera pose the goal-post rules are image-space only, and MSL
+  // banners' edges; 24 of 67 and 21 of 47 with it but without the locally bright crossbars). Without a camera pose the goal-post rules are image-space only, and MSL
   // goals are far and thin: see docs/pipeline.md.
   EXPECT_EQ(frames, 40);
   ASSERT_GT(objects, 0);
   EXPECT_GE(static_cast<double>(objects_inside) / objects, 0.85) << objects_inside << "/" << objects;
   ASSERT_GT(posts.labelled, 0);
-  EXPECT_GE(static_cast<double>(posts.found) / posts.labelled, 0.33) << posts.found << "/" << posts.labelled;
+  EXPECT_GE(static_cast<double>(posts.found) / posts.labelled, 0.4) << posts.found << "/" << posts.labelled;
   EXPECT_LE(static_cast<double>(posts.false_detections) / std::max(1, posts.detections), 0.5)
       << posts.false_detections << "/" << posts.detections;
   // Robots (black bases) by the obstacle detector's image-space rules: 106 of 178 labelled found, 8
