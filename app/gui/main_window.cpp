@@ -124,11 +124,9 @@ bool MainWindow::OpenInput(const QString& input, bool interactive) {
     return false;
   }
   status_->setText(QString::fromStdString(source->Describe()));
-  const vision::CameraModel camera = model ? *model : camera_.model();
-  input_size_ = camera.image_size();
-  auto pipelines = std::make_shared<vision::PipelinesBySize>(camera, config_, kStandInHfovDeg * M_PI / 180.0);
+  pipelines_ = std::make_shared<vision::PipelinesBySize>(model ? *model : camera_.model(), config_, kStandInHfovDeg * M_PI / 180.0);
   worker_ = std::make_unique<widgets::FrameWorker>(std::move(source),
-                                                   [pipelines](const vision::Frame& f) { return Annotate(*pipelines, f); });
+                                                   [pipelines = pipelines_](const vision::Frame& f) { return Annotate(*pipelines, f); });
   connect(worker_.get(), &widgets::FrameWorker::ResultReady, this, &MainWindow::ShowLatest, Qt::QueuedConnection);
   connect(worker_.get(), &widgets::FrameWorker::StatusChanged, status_, &QLabel::setText, Qt::QueuedConnection);
   connect(worker_.get(), &widgets::FrameWorker::Finished, status_, &QLabel::setText, Qt::QueuedConnection);
@@ -187,7 +185,7 @@ void MainWindow::ShowLatest() {
   // What the detections rest on, when it is less than a calibrated camera and a pose.
   QString basis;
   const cv::Size size = latest->frame.bgr.size();
-  if (size != input_size_)
+  if (pipelines_ && pipelines_->IsStandIn(size))
     basis += tr("  |  no camera for %1x%2: a %3° pinhole stand-in").arg(size.width).arg(size.height).arg(kStandInHfovDeg);
   if (!latest->frame.has_pose) basis += tr("  |  no pose: image-space rules only");
   status_->setText(tr("%1  |  frame %2  |  %3 ms")

@@ -9,6 +9,7 @@
 
 #include "vision/camera/camera.h"
 #include "vision/pipeline/pipeline_config.h"
+#include "vision/pipeline/pipelines_by_size.h"
 #include "widgets/image_view.h"
 #include "widgets/live/frame_worker.h"
 
@@ -43,7 +44,9 @@ class MainWindow : public QMainWindow {
   widgets::ImageView* view_ = nullptr;
   QLabel* status_ = nullptr;
   std::unique_ptr<widgets::FrameWorker> worker_;
-  cv::Size input_size_;  // the current input's camera's image size (other sizes get a stand-in)
+  // The current input's pipelines (one per frame size), shared with its worker thread; only
+  // IsStandIn, which reads the fixed camera, is called here.
+  std::shared_ptr<vision::PipelinesBySize> pipelines_;
   int frames_shown_ = 0;
 };
 

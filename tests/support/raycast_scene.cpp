@@ -75,4 +75,12 @@ SceneFrame::SceneFrame(const cv::Mat& bgr, const vision::Projection& proj, const
   vision::PrepareColours(*ctx_, config);
 }
 
+SceneFrame::SceneFrame(const cv::Mat& bgr, const vision::Projection& proj, const vision::PipelineConfig& config, WithoutPose) {
+  frame_.bgr = bgr;
+  frame_.has_pose = false;
+  ctx_ = std::make_unique<vision::FrameContext>(frame_, proj);
+  vision::PrepareColours(*ctx_, config);
+  vision::PrepareField(*ctx_, config);
+}
+
 }  // namespace sv::test

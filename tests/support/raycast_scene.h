@@ -40,9 +40,14 @@ cv::Mat RayCastScene(const vision::Projection& proj, cv::Size size, const std::v
 
 // A rendered scene as one posed frame with the pipeline's colour masks, ready for a detector (the
 // context refers to the frame and projection held here).
+struct WithoutPose {};
+
 class SceneFrame {
  public:
   SceneFrame(const cv::Mat& bgr, const vision::Projection& proj, const vision::PipelineConfig& config = {});
+  // A foreign image instead: the frame has no pose, and the field boundary (field mask and polygon)
+  // is prepared too, as the pipeline does before its detectors.
+  SceneFrame(const cv::Mat& bgr, const vision::Projection& proj, const vision::PipelineConfig& config, WithoutPose);
   SceneFrame(const SceneFrame&) = delete;
   SceneFrame& operator=(const SceneFrame&) = delete;
   vision::FrameContext& ctx() { return *ctx_; }

@@ -21,7 +21,6 @@ class PipelinesBySize {
   const Pipeline& For(cv::Size size);
   // True when frames of `size` get the pinhole stand-in, not the given camera.
   bool IsStandIn(cv::Size size) const { return !camera_ || camera_->image_size() != size; }
-  double stand_in_hfov_rad() const { return stand_in_hfov_rad_; }
 
  private:
   std::optional<CameraModel> camera_;

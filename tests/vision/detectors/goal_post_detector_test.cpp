@@ -571,15 +571,10 @@ class NoPoseGoalTest : public ::testing::Test {
   }
 
   GoalPostResult Detect(const GoalPostOptions& o) {
-    Frame f;
-    f.bgr = bgr_;
-    f.has_pose = false;
-    FrameContext ctx(f, proj_);
     PipelineConfig config;
     config.goal_posts = o;
-    PrepareColours(ctx, config);
-    PrepareField(ctx, config);
-    return DetectGoalPosts(ctx, o);
+    test::SceneFrame scene(bgr_, proj_, config, test::WithoutPose{});
+    return DetectGoalPosts(scene.ctx(), o);
   }
 
   static bool PostAt(const GoalPostResult& r, double x) {

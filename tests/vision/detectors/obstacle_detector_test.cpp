@@ -435,15 +435,10 @@ class NoPoseObstacleTest : public ::testing::Test {
   }
 
   ObstacleResult Detect(const ObstacleOptions& o) const {
-    Frame f;
-    f.bgr = bgr_;
-    f.has_pose = false;
-    FrameContext ctx(f, proj_);
     PipelineConfig config;
     config.obstacles = o;
-    PrepareColours(ctx, config);
-    PrepareField(ctx, config);
-    return DetectObstacles(ctx, o);
+    test::SceneFrame scene(bgr_, proj_, config, test::WithoutPose{});
+    return DetectObstacles(scene.ctx(), o);
   }
 
   Projection proj_;
