@@ -196,7 +196,7 @@ vision::Result<CorrespondenceSet> ParseCorrespondences(const std::string& text, 
 
 vision::Result<CorrespondenceSet> ReadCorrespondenceFile(const std::filesystem::path& path) {
   auto text = vision::ReadWholeFile(path);
-  if (!text) return Error{text.error()};
+  if (!text) return text.failure();
   return ParseCorrespondences(text.value(), path.string());
 }
 
@@ -249,7 +249,7 @@ std::vector<KinematicSample> ToKinematicSamples(const std::vector<Correspondence
 
 vision::Result<KinematicProblem> LoadKinematicProblem(const std::filesystem::path& file) {
   auto set = ReadCorrespondenceFile(file);
-  if (!set) return Error{set.error()};
+  if (!set) return set.failure();
   const std::filesystem::path base = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
   auto resolve = [&](const std::filesystem::path& p) { return p.is_absolute() ? p : base / p; };
   const std::filesystem::path camera_path = resolve(set->camera);

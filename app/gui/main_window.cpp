@@ -20,9 +20,7 @@
 #include "vision/pipeline/pipeline.h"
 #include "vision/pipeline/pipelines_by_size.h"
 #include "vision/synth/synth_recording.h"
-#include "vision/io/file_sources.h"
-#include "vision/io/reconnecting_source.h"
-#include "vision/io/v4l2_camera_source.h"
+#include "vision/io/open_frame_source.h"
 #include "widgets/image_conversion.h"
 
 namespace sv::app {
@@ -85,38 +83,15 @@ void MainWindow::BuildMenus() {
 bool MainWindow::OpenInput(const QString& input, bool interactive) {
   if (worker_) worker_->Stop();
   worker_.reset();
+  vision::OpenInputOptions options;
+  options.loop = true;
+  auto opened = vision::OpenFrameSource(input.toStdString(), options);
   std::unique_ptr<vision::FrameSource> source;
-  std::string error;
+  std::string error = opened.error();
   std::optional<vision::CameraModel> model;  // the input's own camera, when it has one
-  const std::string in = input.toStdString();
-  if (input.startsWith("camera:") || input.startsWith("/dev/video")) {
-    vision::V4l2CameraOptions o;
-    o.device = input.startsWith("camera:") ? in.substr(7) : in;
-    source = std::make_unique<vision::ReconnectingSource>(
-        [o]() -> vision::Result<std::unique_ptr<vision::FrameSource>> {
-          auto cam = vision::V4l2CameraSource::Open(o);
-          if (!cam) return vision::Error{cam.error()};
-          return std::unique_ptr<vision::FrameSource>(std::move(cam).value());
-        },
-        "camera " + vision::V4l2DevicePath(o.device));
-  } else if (vision::IsRecordingFolder(in)) {
-    auto s = vision::RecordingSource::Open(in, /*loop=*/true);
-    if (s) {
-      model = (*s)->recording().camera;
-      source = std::move(s).value();
-    } else {
-      error = s.error();
-    }
-  } else if (QFileInfo(input).isDir()) {
-    vision::FileSourceOptions o;
-    o.loop = true;
-    auto s = vision::ImageFolderSource::Open(in, o);
-    if (s) source = std::move(s).value(); else error = s.error();
-  } else {
-    vision::FileSourceOptions o;
-    o.loop = true;
-    auto s = vision::VideoFileSource::Open(in, o);
-    if (s) source = std::move(s).value(); else error = s.error();
+  if (opened) {
+    model = opened->camera;
+    source = std::move(opened).value().source;
   }
   if (!source) {
     status_->setText(QString::fromStdString(error));

@@ -64,13 +64,13 @@ std::string DistortionModelName(const CameraModel& camera) {
 
 Result<CameraFile> ReadCameraFile(const std::filesystem::path& path) {
   auto text = ReadWholeFile(path);
-  if (!text) return Error{text.error()};
+  if (!text) return text.failure();
   return ParseCameraFile(text.value(), path.string());
 }
 
 Result<CameraFile> ParseCameraFile(const std::string& text, const std::string& name) {
   auto doc = YamlDocument::Parse(text, name);
-  if (!doc) return Error{doc.error()};
+  if (!doc) return doc.failure();
   YamlReader r(doc->root(), name);
   const bool ros = r.Has("camera_matrix") && !IsOpenCvMatrix(doc->root()["camera_matrix"]);
   CameraParameters p;
@@ -108,7 +108,7 @@ Result<CameraFile> ParseCameraFile(const std::string& text, const std::string& n
     // Written by OpenCV's sample; we keep the file readable but do not use them.
     r.Ignore({"flags", "fix_aspect_ratio", "extrinsic_parameters", "image_points", "grid_points"});
   }
-  if (Status s = r.Finish(); !s) return Error{s.error()};
+  if (Status s = r.Finish(); !s) return s.failure();
   if (p.model == DistortionModel::kFisheye && p.distortion.size() != 4)
     return Error{name + ": distortion_coefficients: the fisheye model takes 4 numbers (k1 k2 k3 k4), got " + std::to_string(p.distortion.size())};
   auto camera = CameraModel::Create(p);

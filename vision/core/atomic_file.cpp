@@ -16,22 +16,30 @@ std::string Describe(const std::filesystem::path& path, const std::string& what)
   return path.string() + ": " + what;
 }
 
+Error WriteError(const std::filesystem::path& path, const std::string& why) {
+  return CodedError(ErrorCode::kCannotWrite, Describe(path, why), {path.string(), why});
+}
+
+Error ReadError(const std::filesystem::path& path, const std::string& why) {
+  return CodedError(ErrorCode::kCannotRead, Describe(path, why), {path.string(), why});
+}
+
 }  // namespace
 
 Status WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
-    return Error{Describe(path, "folder " + dir.string() + " does not exist")};
+    return WriteError(path, "folder " + dir.string() + " does not exist");
   std::string tmpl = (dir / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) return Error{Describe(path, std::string("cannot create a file: ") + std::strerror(errno))};
+  if (fd < 0) return WriteError(path, std::string("cannot create a file: ") + std::strerror(errno));
 
   auto fail = [&](const char* stage) -> Status {
     const std::string why = std::strerror(errno);
     ::close(fd);
     ::unlink(tmpl.c_str());
-    return Error{Describe(path, std::string(stage) + ": " + why)};
+    return WriteError(path, std::string(stage) + ": " + why);
   };
   const char* data = content.data();
   size_t left = content.size();
@@ -49,25 +57,27 @@ Status WriteFileAtomically(const std::filesystem::path& path, std::string_view c
   ::fchmod(fd, 0644);
   if (::close(fd) != 0) {
     ::unlink(tmpl.c_str());
-    return Error{Describe(path, std::string("cannot close: ") + std::strerror(errno))};
+    return WriteError(path, std::string("cannot close: ") + std::strerror(errno));
   }
   if (::rename(tmpl.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     ::unlink(tmpl.c_str());
-    return Error{Describe(path, "cannot replace: " + why)};
+    return WriteError(path, "cannot replace: " + why);
   }
   return Ok();
 }
 
 Result<std::string> ReadWholeFile(const std::filesystem::path& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return Error{Describe(path, "no such file")};
-  if (std::filesystem::is_directory(path, ec)) return Error{Describe(path, "is a folder, not a file")};
+  if (!std::filesystem::exists(path, ec))
+    return CodedError(ErrorCode::kNoSuchFile, Describe(path, "no such file"), {path.string()});
+  if (std::filesystem::is_directory(path, ec))
+    return CodedError(ErrorCode::kIsAFolder, Describe(path, "is a folder, not a file"), {path.string()});
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{Describe(path, std::string("cannot open: ") + std::strerror(errno))};
+  if (!in) return ReadError(path, std::string("cannot open: ") + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
-  if (in.bad()) return Error{Describe(path, "read error")};
+  if (in.bad()) return ReadError(path, "read error");
   return ss.str();
 }
 

@@ -83,7 +83,7 @@ void JsonReader::Each(const Json& obj, const std::string& key, const std::functi
 
 Status ReadJsonLines(const std::filesystem::path& file, const std::function<Status(const Json&, int line)>& record) {
   auto text = ReadWholeFile(file);
-  if (!text) return Error{text.error()};
+  if (!text) return text.failure();
   std::istringstream lines(text.value());
   std::string line;
   int n = 0;

@@ -5,14 +5,45 @@
 #include <string>
 #include <utility>
 #include <variant>
+#include <vector>
 
 #include "vision/core/error.h"
 
 namespace sv::vision {
 
+// What kind of problem an Error is, so that a GUI can say it in the user's language: each code
+// has a message template there whose %1, %2, ... are `args` in order (the input first); `message`
+// is the English text, shown wherever a code has no template (kUnspecified).
+enum class ErrorCode {
+  kUnspecified,
+  kNoSuchFile,        // path
+  kNoSuchFolder,      // path
+  kNotAFolder,        // path
+  kIsAFolder,         // path (a file was expected)
+  kCannotRead,        // path, reason
+  kCannotWrite,       // path, reason
+  kEmptyFile,         // path
+  kNotParsable,       // path, detail (what the parser said, English)
+  kBadValue,          // where ("file: section.key"), detail (English)
+  kUnknownKey,        // where
+  kNoImages,          // folder
+  kCannotDecodeImage, // path
+  kCannotOpenVideo,   // path
+  kNoCameraDevice,    // device
+  kCannotOpenCamera,  // device, reason
+  kUnknownInput,      // input
+};
+
 struct Error {
   std::string message;
+  ErrorCode code = ErrorCode::kUnspecified;
+  std::vector<std::string> args;  // the code's arguments (see ErrorCode)
 };
+
+// An Error with a code: `message` in English, `args` for the translated form.
+inline Error CodedError(ErrorCode code, std::string message, std::vector<std::string> args) {
+  return Error{std::move(message), code, std::move(args)};
+}
 
 template <typename T>
 class [[nodiscard]] Result {
@@ -42,6 +73,11 @@ class [[nodiscard]] Result {
   const std::string& error() const {
     static const std::string kNone;
     return ok() ? kNone : std::get<Error>(state_).message;
+  }
+  // The whole error (code and arguments too); a default Error when ok().
+  const Error& failure() const {
+    static const Error kNone;
+    return ok() ? kNone : std::get<Error>(state_);
   }
 
  private:

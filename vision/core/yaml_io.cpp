@@ -29,7 +29,7 @@ bool IsNumber(const cv::FileNode& n) { return n.isInt() || n.isReal(); }
 
 Result<YamlDocument> YamlDocument::Open(const std::filesystem::path& path) {
   auto text = ReadWholeFile(path);
-  if (!text) return Error{text.error()};
+  if (!text) return text.failure();
   return Parse(text.value(), path.string());
 }
 
@@ -38,16 +38,19 @@ Result<YamlDocument> YamlDocument::Parse(const std::string& text, const std::str
   const bool has_directive = text.rfind("%YAML", 0) == 0;
   const std::string source = has_directive ? text : "%YAML:1.0\n" + text;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-    return Error{name + ": empty file"};
+    return CodedError(ErrorCode::kEmptyFile, name + ": empty file", {name});
   YamlDocument doc;
   doc.name_ = name;
   try {
     doc.storage_ = std::make_shared<cv::FileStorage>(
         source, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_AUTO);
-    if (!doc.storage_->isOpened()) return Error{name + ": not a YAML file OpenCV can read"};
-    if (!doc.storage_->root().isMap()) return Error{name + ": expected a mapping of keys at the top"};
+    if (!doc.storage_->isOpened())
+      return CodedError(ErrorCode::kNotParsable, name + ": not a YAML file OpenCV can read", {name, "not a YAML file OpenCV can read"});
+    if (!doc.storage_->root().isMap())
+      return CodedError(ErrorCode::kNotParsable, name + ": expected a mapping of keys at the top", {name, "expected a mapping of keys at the top"});
   } catch (const cv::Exception& e) {
-    return Error{name + ": " + DescribeParseError(e, has_directive ? 0 : 1)};
+    const std::string why = DescribeParseError(e, has_directive ? 0 : 1);
+    return CodedError(ErrorCode::kNotParsable, name + ": " + why, {name, why});
   }
   return doc;
 }
@@ -58,7 +61,7 @@ YamlReader::YamlReader(cv::FileNode node, std::string context)
 std::string YamlReader::Where(const std::string& key) const { return context_ + ": " + key; }
 
 void YamlReader::Fail(const std::string& key, const std::string& problem) {
-  if (!first_error_) first_error_ = Where(key) + ": " + problem;
+  if (!first_error_) first_error_ = CodedError(ErrorCode::kBadValue, Where(key) + ": " + problem, {Where(key), problem});
 }
 
 bool YamlReader::Has(const std::string& key) const {
@@ -210,16 +213,16 @@ std::optional<YamlReader> YamlReader::Child(const std::string& key) {
 }
 
 void YamlReader::Absorb(const Status& status) {
-  if (!status.ok() && !first_error_) first_error_ = status.error();
+  if (!status.ok() && !first_error_) first_error_ = status.failure();
 }
 
 void YamlReader::Ignore(const std::vector<std::string>& keys) { known_.insert(keys.begin(), keys.end()); }
 
 Status YamlReader::Finish() {
-  if (first_error_) return Error{*first_error_};
+  if (first_error_) return *first_error_;
   if (node_.isMap()) {
     for (const std::string& key : node_.keys())
-      if (!known_.count(key)) return Error{Where(key) + ": unknown key"};
+      if (!known_.count(key)) return CodedError(ErrorCode::kUnknownKey, Where(key) + ": unknown key", {Where(key)});
   }
   return Ok();
 }

@@ -80,7 +80,7 @@ class YamlReader {
   cv::FileNode node_;
   std::string context_;
   std::set<std::string> known_;
-  std::optional<std::string> first_error_;
+  std::optional<Error> first_error_;
 };
 
 // Formats a number so that reading it back gives the same double (17 significant digits).

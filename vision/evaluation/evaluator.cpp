@@ -42,11 +42,11 @@ Result<std::vector<DetectionsLine>> ReadDetectionsJsonl(const std::filesystem::p
   std::vector<DetectionsLine> out;
   const Status read = ReadJsonLines(file, [&](const Json& j, int line) -> Status {
     auto d = DetectionsFromJson(j);
-    if (!d) return Error{d.error()};
+    if (!d) return d.failure();
     out.push_back({line, std::move(d).value()});
     return Ok();
   });
-  if (!read) return Error{read.error()};
+  if (!read) return read.failure();
   return out;
 }
 
@@ -57,14 +57,14 @@ Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
   SV_REQUIRE(options.Check(&why), why);
 
   auto recording = ReadRecording(recording_folder);
-  if (!recording) return Error{recording.error()};
+  if (!recording) return recording.failure();
   const Recording& rec = recording.value();
   const std::string folder_name = recording_folder.string();
   const std::filesystem::path truth_path = recording_folder / "ground_truth.jsonl";
   if (!rec.has_ground_truth)
     return Error{folder_name + ": no ground truth (ground_truth.jsonl); only rendered recordings can be scored"};
   auto truth_read = ReadGroundTruth(recording_folder.string());
-  if (!truth_read) return Error{truth_read.error()};
+  if (!truth_read) return truth_read.failure();
   const std::vector<FrameTruth>& truth = truth_read.value();
   if (truth.empty()) return Error{truth_path.string() + ": no frames"};
 
@@ -80,7 +80,7 @@ Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
   }
 
   auto lines = ReadDetectionsJsonl(detections_file);
-  if (!lines) return Error{lines.error()};
+  if (!lines) return lines.failure();
   std::map<int64_t, const DetectionsLine*> detections_of;
   auto line_error = [&](const DetectionsLine& l, const std::string& what) {
     return Error{detections_file.string() + ":" + std::to_string(l.line) + ": frame " +

@@ -23,13 +23,13 @@ std::string Vector3(const Eigen::Vector3d& v) {
 
 Result<RobotConfig> ReadRobotConfig(const std::filesystem::path& path) {
   auto text = ReadWholeFile(path);
-  if (!text) return Error{text.error()};
+  if (!text) return text.failure();
   return ParseRobotConfig(text.value(), path.string());
 }
 
 Result<RobotConfig> ParseRobotConfig(const std::string& text, const std::string& name) {
   auto doc = YamlDocument::Parse(text, name);
-  if (!doc) return Error{doc.error()};
+  if (!doc) return doc.failure();
   YamlReader r(doc->root(), name);
   RobotConfig c;
   RobotDescription& d = c.description;
@@ -44,7 +44,7 @@ Result<RobotConfig> ParseRobotConfig(const std::string& text, const std::string&
   r.Get("head_pitch_max_rad", d.head_pitch_max_rad, -M_PI, M_PI);
   GetVector3(r, "offset_translation_m", c.offset.translation_m);
   GetVector3(r, "offset_rotation_rad", c.offset.rotation_rad);
-  if (Status s = r.Finish(); !s) return Error{s.error()};
+  if (Status s = r.Finish(); !s) return s.failure();
   std::string why;
   if (!d.Check(&why)) return Error{name + ": " + why};
   if (c.offset.translation_m.norm() > 0.5) return Error{name + ": offset_translation_m: larger than 0.5 m, not an offset"};

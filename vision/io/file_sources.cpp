@@ -76,13 +76,15 @@ Result<std::unique_ptr<ImageFolderSource>> ImageFolderSource::Open(const std::fi
   std::string why;
   SV_REQUIRE(options.Check(&why), why);
   std::error_code ec;
-  if (!std::filesystem::exists(folder, ec)) return Error{folder.string() + ": no such folder"};
-  if (!std::filesystem::is_directory(folder, ec)) return Error{folder.string() + ": not a folder"};
+  const std::string name = folder.string();
+  if (!std::filesystem::exists(folder, ec)) return CodedError(ErrorCode::kNoSuchFolder, name + ": no such folder", {name});
+  if (!std::filesystem::is_directory(folder, ec)) return CodedError(ErrorCode::kNotAFolder, name + ": not a folder", {name});
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
     if (entry.is_regular_file() && IsImageFile(entry.path())) files.push_back(entry.path());
   if (ec) return Error{folder.string() + ": cannot list: " + ec.message()};
-  if (files.empty()) return Error{folder.string() + ": no images (png, jpg, bmp, ppm, tif) in this folder"};
+  if (files.empty())
+    return CodedError(ErrorCode::kNoImages, name + ": no images (png, jpg, bmp, ppm, tif) in this folder", {name});
   std::sort(files.begin(), files.end(), [](const auto& x, const auto& y) {
     return NaturalLess(x.filename().string(), y.filename().string());
   });
@@ -107,6 +109,13 @@ ReadResult ImageFolderSource::Read(Frame& frame) {
   return {ReadStatus::kFrame, "", {}};
 }
 
+bool ImageFolderSource::Seek(int64_t index) {
+  if (index < 0 || index >= static_cast<int64_t>(files_.size())) return false;
+  next_ = static_cast<size_t>(index);
+  count_ = index;  // stamps follow the position: frame i at i / fps
+  return true;
+}
+
 std::string ImageFolderSource::Describe() const {
   return "folder " + folder_.string() + " (" + std::to_string(files_.size()) + " images)";
 }
@@ -119,11 +128,26 @@ Result<std::unique_ptr<VideoFileSource>> VideoFileSource::Open(const std::filesy
   std::string why;
   SV_REQUIRE(options.Check(&why), why);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) return Error{file.string() + ": no such video file"};
+  if (!std::filesystem::is_regular_file(file, ec))
+    return CodedError(ErrorCode::kNoSuchFile, file.string() + ": no such video file", {file.string()});
   std::unique_ptr<VideoFileSource> s(new VideoFileSource(file, options));
   if (!s->capture_.open(file.string(), cv::CAP_ANY) || !s->capture_.isOpened())
-    return Error{file.string() + ": cannot open as a video (unknown format or codec)"};
+    return CodedError(ErrorCode::kCannotOpenVideo, file.string() + ": cannot open as a video (unknown format or codec)", {file.string()});
+  const double count = s->capture_.get(cv::CAP_PROP_FRAME_COUNT);
+  if (count >= 1 && count < 1e9) s->frame_count_ = static_cast<int64_t>(count);
   return s;
+}
+
+std::optional<int64_t> VideoFileSource::FrameCount() const {
+  if (frame_count_ <= 0) return std::nullopt;
+  return frame_count_;
+}
+
+bool VideoFileSource::Seek(int64_t index) {
+  if (frame_count_ <= 0 || index < 0 || index >= frame_count_) return false;
+  if (!capture_.set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(index))) return false;
+  index_ = index;
+  return true;
 }
 
 ReadResult VideoFileSource::Read(Frame& frame) {

@@ -27,6 +27,8 @@ class ImageFolderSource final : public FrameSource {
                                                          const FileSourceOptions& options = {});
   ReadResult Read(Frame& frame) override;
   std::string Describe() const override;
+  std::optional<int64_t> FrameCount() const override { return static_cast<int64_t>(files_.size()); }
+  bool Seek(int64_t index) override;
   const std::vector<std::filesystem::path>& files() const { return files_; }
 
  private:
@@ -44,6 +46,9 @@ class VideoFileSource final : public FrameSource {
                                                        const FileSourceOptions& options = {});
   ReadResult Read(Frame& frame) override;
   std::string Describe() const override;
+  // Known when the container states its frame count (most files do; some streams do not).
+  std::optional<int64_t> FrameCount() const override;
+  bool Seek(int64_t index) override;
 
  private:
   VideoFileSource(std::filesystem::path file, FileSourceOptions options);
@@ -51,6 +56,7 @@ class VideoFileSource final : public FrameSource {
   FileSourceOptions options_;
   cv::VideoCapture capture_;
   int64_t index_ = 0;
+  int64_t frame_count_ = 0;  // from the container; 0: unknown
 };
 
 // Natural order: digit runs compare as numbers.

@@ -3,6 +3,8 @@
 // Read() never blocks for long and never throws on bad data: every outcome is a ReadResult the
 // caller (the GUI's worker, the CLI loop) acts on.
 #include <chrono>
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "vision/io/frame.h"
@@ -30,6 +32,14 @@ class FrameSource {
   virtual ReadResult Read(Frame& frame) = 0;
   // "folder /path (120 images)", "camera /dev/video0": for status lines.
   virtual std::string Describe() const = 0;
+
+  // Sources over files can be positioned (the GUI's seek slider and step back); live ones cannot.
+  // The number of frames, when the source knows it and can Seek; nullopt for live sources.
+  virtual std::optional<int64_t> FrameCount() const { return std::nullopt; }
+  // The next Read returns frame `index` (0-based, < FrameCount()); false, and no change, when the
+  // source cannot seek or the index is out of range.
+  virtual bool Seek(int64_t /*index*/) { return false; }
+  bool seekable() const { return FrameCount().has_value(); }
 };
 
 }  // namespace sv::vision

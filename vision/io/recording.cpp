@@ -83,7 +83,7 @@ Result<RecordedFrame> RecordedFrameFromJson(const Json& j) {
   if (!j.is_object()) return Error{"expected a JSON object"};
   RecordedFrame f;
   auto index = NumberAt(j, "index", "");
-  if (!index) return Error{index.error()};
+  if (!index) return index.failure();
   f.index = static_cast<int64_t>(index.value());
   const Json* file = j.Find("file");
   if (!file || !file->is_string() || file->as_string().empty()) return Error{"file: expected the frame's file name"};
@@ -91,7 +91,7 @@ Result<RecordedFrame> RecordedFrameFromJson(const Json& j) {
   if (f.file.find("..") != std::string::npos || (!f.file.empty() && f.file[0] == '/'))
     return Error{"file: must be a path inside the recording folder"};
   auto stamp = NumberAt(j, "stamp_s", "");
-  if (!stamp) return Error{stamp.error()};
+  if (!stamp) return stamp.failure();
   f.stamp_s = stamp.value();
   if (const Json* l = j.Find("lighting"); l && l->is_string()) f.lighting = l->as_string();
   if (const Json* b = j.Find("motion_blur"); b && b->is_bool()) f.motion_blur = b->as_bool();
@@ -99,9 +99,9 @@ Result<RecordedFrame> RecordedFrameFromJson(const Json& j) {
     if (!p->is_object()) return Error{"robot_pose: expected an object"};
     FieldPose pose;
     auto x = NumberAt(*p, "x_m", "robot_pose."), y = NumberAt(*p, "y_m", "robot_pose."), t = NumberAt(*p, "theta_rad", "robot_pose.");
-    if (!x) return Error{x.error()};
-    if (!y) return Error{y.error()};
-    if (!t) return Error{t.error()};
+    if (!x) return x.failure();
+    if (!y) return y.failure();
+    if (!t) return t.failure();
     pose.x_m = x.value();
     pose.y_m = y.value();
     pose.theta_rad = t.value();
@@ -114,16 +114,16 @@ Result<RecordedFrame> RecordedFrameFromJson(const Json& j) {
                             {"torso_pitch_rad", &s.torso_pitch_rad}, {"torso_height_m", &s.torso_height_m},
                             {"head_yaw_rad", &s.head_yaw_rad}, {"head_pitch_rad", &s.head_pitch_rad}}) {
       auto v = NumberAt(*k, key, "kinematics.");
-      if (!v) return Error{v.error()};
+      if (!v) return v.failure();
       *dst = v.value();
     }
     f.kinematics = s;
   }
   auto torso = IsometryFromJson(j.Find("T_ego_torso"), "T_ego_torso");
-  if (!torso) return Error{torso.error()};
+  if (!torso) return torso.failure();
   f.ego_from_torso = torso.value();
   auto cam = IsometryFromJson(j.Find("T_ego_camera"), "T_ego_camera");
-  if (!cam) return Error{cam.error()};
+  if (!cam) return cam.failure();
   f.ego_from_camera = cam.value();
   return f;
 }
@@ -139,7 +139,7 @@ Result<Recording> ReadRecording(const std::filesystem::path& folder) {
   if (!std::filesystem::is_directory(folder, ec)) return Error{name + ": no such recording folder"};
   if (!IsRecordingFolder(folder)) return Error{name + ": not a recording (no recording.json)"};
   auto header_text = ReadWholeFile(folder / "recording.json");
-  if (!header_text) return Error{header_text.error()};
+  if (!header_text) return header_text.failure();
   auto header = Json::Parse(header_text.value());
   if (!header) return Error{(folder / "recording.json").string() + ": " + header.error()};
   const Json* fmt = header->Find("format");
@@ -150,11 +150,11 @@ Result<Recording> ReadRecording(const std::filesystem::path& folder) {
     return Error{(folder / "recording.json").string() + ": version: expected " + std::to_string(kRecordingVersion)};
 
   auto camera = ReadCameraFile(folder / "camera.yaml");
-  if (!camera) return Error{camera.error()};
+  if (!camera) return camera.failure();
   RobotConfig robot;
   if (std::filesystem::exists(folder / "robot.yaml", ec)) {
     auto r = ReadRobotConfig(folder / "robot.yaml");
-    if (!r) return Error{r.error()};
+    if (!r) return r.failure();
     robot = r.value();
   }
   Recording rec{folder, {}, camera->camera, robot, {}, false};
@@ -167,11 +167,11 @@ Result<Recording> ReadRecording(const std::filesystem::path& folder) {
 
   const Status meta = ReadJsonLines(folder / "metadata.jsonl", [&](const Json& j, int) -> Status {
     auto f = RecordedFrameFromJson(j);
-    if (!f) return Error{f.error()};
+    if (!f) return f.failure();
     rec.frames.push_back(std::move(f).value());
     return Ok();
   });
-  if (!meta) return Error{meta.error()};
+  if (!meta) return meta.failure();
   if (rec.frames.empty()) return Error{(folder / "metadata.jsonl").string() + ": no frames"};
   rec.has_ground_truth = std::filesystem::is_regular_file(folder / "ground_truth.jsonl", ec);
   return rec;
@@ -192,11 +192,11 @@ Result<std::unique_ptr<RecordingWriter>> RecordingWriter::Create(const std::file
   std::filesystem::create_directories(folder / "frames", ec);
   if (ec) return Error{folder.string() + ": cannot create the folder: " + ec.message()};
   std::unique_ptr<RecordingWriter> w(new RecordingWriter(folder, std::move(header)));
-  if (Status s = WriteCameraFile(folder / "camera.yaml", camera); !s) return Error{s.error()};
-  if (Status s = WriteRobotConfig(folder / "robot.yaml", robot); !s) return Error{s.error()};
+  if (Status s = WriteCameraFile(folder / "camera.yaml", camera); !s) return s.failure();
+  if (Status s = WriteRobotConfig(folder / "robot.yaml", robot); !s) return s.failure();
   w->metadata_ = std::fopen((folder / "metadata.jsonl").c_str(), "wb");
   if (!w->metadata_) return Error{(folder / "metadata.jsonl").string() + ": cannot create"};
-  if (Status s = w->WriteHeader(); !s) return Error{s.error()};
+  if (Status s = w->WriteHeader(); !s) return s.failure();
   return w;
 }
 
@@ -234,7 +234,7 @@ Status RecordingWriter::Finish() {
 
 Result<std::unique_ptr<RecordingSource>> RecordingSource::Open(const std::filesystem::path& folder, bool loop) {
   auto rec = ReadRecording(folder);
-  if (!rec) return Error{rec.error()};
+  if (!rec) return rec.failure();
   return std::unique_ptr<RecordingSource>(new RecordingSource(std::move(rec).value(), loop));
 }
 
@@ -258,9 +258,9 @@ ReadResult RecordingSource::Read(Frame& frame) {
   return {ReadStatus::kFrame, "", {}};
 }
 
-bool RecordingSource::Seek(size_t index) {
-  if (index >= recording_.frames.size()) return false;
-  next_ = index;
+bool RecordingSource::Seek(int64_t index) {
+  if (index < 0 || index >= static_cast<int64_t>(recording_.frames.size())) return false;
+  next_ = static_cast<size_t>(index);
   return true;
 }
 

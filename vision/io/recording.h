@@ -93,9 +93,10 @@ class RecordingSource final : public FrameSource {
   static Result<std::unique_ptr<RecordingSource>> Open(const std::filesystem::path& folder, bool loop = false);
   ReadResult Read(Frame& frame) override;
   std::string Describe() const override;
-  const Recording& recording() const { return recording_; }
+  std::optional<int64_t> FrameCount() const override { return static_cast<int64_t>(recording_.frames.size()); }
   // The next Read returns frame `index` (of recording().frames); false, and no change, past the end.
-  bool Seek(size_t index);
+  bool Seek(int64_t index) override;
+  const Recording& recording() const { return recording_; }
 
  private:
   explicit RecordingSource(Recording recording, bool loop) : recording_(std::move(recording)), loop_(loop) {}

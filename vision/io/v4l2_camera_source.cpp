@@ -33,13 +33,15 @@ Result<std::unique_ptr<V4l2CameraSource>> V4l2CameraSource::Open(const V4l2Camer
   if (!options.Check(&why)) return Error{"camera options: " + why};
   std::unique_ptr<V4l2CameraSource> s(new V4l2CameraSource(options));
   struct stat st{};
-  if (::stat(s->path_.c_str(), &st) != 0) return Error{s->path_ + ": no such camera device (is it plugged in?)"};
+  if (::stat(s->path_.c_str(), &st) != 0)
+    return CodedError(ErrorCode::kNoCameraDevice, s->path_ + ": no such camera device (is it plugged in?)", {s->path_});
   if (!S_ISCHR(st.st_mode)) return Error{s->path_ + ": not a video device"};
   // OpenCV's V4L2 backend waits this long in select() for a frame (default 10 s); a lost camera
   // must be noticed sooner. Read once by OpenCV, so it is set before the first open.
   ::setenv("OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT", std::to_string(options.read_timeout_s).c_str(), 0);
   if (!s->capture_.open(s->path_, cv::CAP_V4L2) || !s->capture_.isOpened())
-    return Error{s->path_ + ": cannot open the camera (busy, or no permission: is the user in the 'video' group?)"};
+    return CodedError(ErrorCode::kCannotOpenCamera, s->path_ + ": cannot open the camera (busy, or no permission: is the user in the 'video' group?)",
+                      {s->path_, "busy, or no permission: is the user in the 'video' group?"});
 
   auto set = [&](int prop, double value, const std::string& what) {
     if (!s->capture_.set(prop, value)) s->warnings_.push_back(what + ": refused by the device");

@@ -298,18 +298,18 @@ bool PipelineConfig::Check(std::string* why) const {
 
 Result<PipelineConfig> ReadPipelineConfig(const std::filesystem::path& path) {
   auto text = ReadWholeFile(path);
-  if (!text) return Error{text.error()};
+  if (!text) return text.failure();
   return ParsePipelineConfig(text.value(), path.string());
 }
 
 Result<PipelineConfig> ParsePipelineConfig(const std::string& text, const std::string& name, const PipelineConfig& defaults) {
   auto doc = YamlDocument::Parse(text, name);
-  if (!doc) return Error{doc.error()};
+  if (!doc) return doc.failure();
   YamlReader r(doc->root(), name);
   PipelineConfig c = defaults;
   ReadVisitor v(r);
   VisitConfig(c, v);
-  if (Status s = r.Finish(); !s) return Error{s.error()};
+  if (Status s = r.Finish(); !s) return s.failure();
   std::string why;
   if (!c.Check(&why)) return Error{name + ": " + why};
   return c;

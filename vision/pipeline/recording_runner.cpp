@@ -27,7 +27,7 @@ Result<RecordingRun> RunOverSource(Source& source, int64_t total, Process&& proc
       return Error{r.message};
     } else {
       Result<Detections> d = process(frame);
-      if (!d) return Error{d.error()};
+      if (!d) return d.failure();
       run.detections.push_back(std::move(d).value());
     }
     if (progress && !progress(done, total)) return Error{"cancelled"};
@@ -42,7 +42,7 @@ Result<RecordingRun> RunPipelineOnRecording(const std::filesystem::path& folder,
   std::string why;
   if (!config.Check(&why)) return Error{"pipeline config: " + why};
   auto source = RecordingSource::Open(folder);
-  if (!source) return Error{source.error()};
+  if (!source) return source.failure();
   const Pipeline pipeline(Camera((*source)->recording().camera), config);
   const auto total = static_cast<int64_t>((*source)->recording().frames.size());
   return RunOverSource(**source, total, [&](const Frame& frame) -> Result<Detections> {
@@ -59,7 +59,7 @@ Result<RecordingRun> RunPipelineOnImages(const std::filesystem::path& folder, co
   std::string why;
   if (!config.Check(&why)) return Error{"pipeline config: " + why};
   auto source = ImageFolderSource::Open(folder);
-  if (!source) return Error{source.error()};
+  if (!source) return source.failure();
   PipelinesBySize pipelines(camera, config, fallback_hfov_rad);
   const auto total = static_cast<int64_t>((*source)->files().size());
   return RunOverSource(**source, total, [&](const Frame& frame) -> Result<Detections> {

@@ -188,11 +188,11 @@ Result<std::vector<FrameTruth>> ReadGroundTruth(const std::string& folder) {
   std::vector<FrameTruth> out;
   const Status read = ReadJsonLines(std::filesystem::path(folder) / "ground_truth.jsonl", [&](const Json& j, int) -> Status {
     auto t = FrameTruthFromJson(j);
-    if (!t) return Error{t.error()};
+    if (!t) return t.failure();
     out.push_back(std::move(t).value());
     return Ok();
   });
-  if (!read) return Error{read.error()};
+  if (!read) return read.failure();
   return out;
 }
 

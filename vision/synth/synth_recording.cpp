@@ -60,7 +60,7 @@ Result<SynthSummary> WriteSynthRecording(const SynthOptions& o, const SynthProgr
   summary.lightings = sequence.LightingsPresent();
   for (const Lighting l : summary.lightings) header.lightings.push_back(ToString(l));
   auto writer = RecordingWriter::Create(o.out, o.camera, o.robot, header);
-  if (!writer) return Error{writer.error()};
+  if (!writer) return writer.failure();
 
   std::error_code ec;
   const std::filesystem::path labels = o.out / "labels" / "field";
@@ -87,7 +87,7 @@ Result<SynthSummary> WriteSynthRecording(const SynthOptions& o, const SynthProgr
     if (Status s = WriteFileAtomically(o.out / truth.field_boundary.mask_file,
                                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
         !s)
-      return Error{s.error()};
+      return s.failure();
     const std::string line = ToJson(truth).Dump() + "\n";
     if (std::fwrite(line.data(), 1, line.size(), truth_file.get()) != line.size() || std::fflush(truth_file.get()) != 0)
       return Error{truth_path.string() + ": cannot write (disk full?)"};
@@ -100,14 +100,14 @@ Result<SynthSummary> WriteSynthRecording(const SynthOptions& o, const SynthProgr
     meta.kinematics = spec.kinematics;
     meta.ego_from_torso = spec.ego_from_torso;
     meta.ego_from_camera = spec.ego_from_camera;
-    if (Status s = writer.value()->Append(image.bgr, meta, o.png_compression); !s) return Error{s.error()};
+    if (Status s = writer.value()->Append(image.bgr, meta, o.png_compression); !s) return s.failure();
     summary.frames_written = i + 1;
     if (progress && !progress(i + 1, o.frames) && i + 1 < o.frames) {
       summary.cancelled = true;
       break;
     }
   }
-  if (Status s = writer.value()->Finish(); !s) return Error{s.error()};
+  if (Status s = writer.value()->Finish(); !s) return s.failure();
   return summary;
 }
 

@@ -1,4 +1,4 @@
-// overlay: runs the pipeline over a recording (or a folder of foreign images, which have no pose)
+// overlay: runs the pipeline over a recording (or a folder of foreign images or a video, which have no pose)
 // and writes each frame with its detections drawn (vision/pipeline/overlay.h) as PNG, to look at
 // what the pipeline sees.
 #include <filesystem>
@@ -11,7 +11,7 @@
 #include "app/cli/commands.h"
 #include "vision/camera/camera_file.h"
 #include "vision/core/atomic_file.h"
-#include "vision/io/file_sources.h"
+#include "vision/io/open_frame_source.h"
 #include "vision/io/recording.h"
 #include "vision/pipeline/overlay.h"
 #include "vision/pipeline/pipeline.h"
@@ -51,7 +51,7 @@ int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
   CliArgs args("overlay",
                {{"--out", "DIR", "folder for the annotated PNGs (created); required"},
                 {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
-                {"--camera", "FILE", "image folders: camera file for images of its size"},
+                {"--camera", "FILE", "image folders and videos: camera file for images of its size"},
                 {"--hfov-deg", "DEG", "image folders: field of view of the pinhole stand-in for other sizes (default 70)"},
                 {"--truth", "", "rendered recordings: also draw what is expected observable (white, thin)"},
                 {"--first", "N", "first frame index (default 0)"},
@@ -73,17 +73,13 @@ int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
     if (!t) throw UsageError("overlay: --truth: " + t.error());
     truth = std::move(t).value();
   }
-  if (vision::IsRecordingFolder(in)) {
-    auto rec = vision::RecordingSource::Open(in);
-    if (!rec) throw UsageError(rec.error());
-    camera = (*rec)->recording().camera;
-    source = std::move(rec).value();
-  } else {
-    auto images = vision::ImageFolderSource::Open(in);
-    if (!images) throw UsageError(images.error());
-    if (args.Value("--camera")) camera = LoadCameraOrDefault(args);
-    source = std::move(images).value();
-  }
+  if (vision::IsCameraInput(in.string()))
+    throw UsageError("overlay: " + in.string() + ": expected a recording, an image folder or a video, not a camera");
+  auto opened = vision::OpenFrameSource(in.string());
+  if (!opened) throw UsageError(opened.error());
+  camera = opened->camera;
+  source = std::move(opened).value().source;
+  if (!camera && args.Value("--camera")) camera = LoadCameraOrDefault(args);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw UsageError("overlay: " + out_dir.string() + ": cannot create: " + ec.message());

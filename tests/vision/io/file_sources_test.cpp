@@ -77,6 +77,30 @@ TEST(FileSourcesTest, LoopStartsAgain) {
   for (int i = 0; i < 5; ++i) EXPECT_EQ((*src)->Read(f).status, ReadStatus::kFrame);
 }
 
+TEST(FileSourcesTest, ImageFolderSeeksToAFrameAndStampsFollowThePosition) {
+  test::ScratchDir dir;
+  for (int i = 0; i < 5; ++i) cv::imwrite((dir / ("f" + std::to_string(i) + ".png")).string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(i, 0, 0)));
+  FileSourceOptions o;
+  o.fps = 10.0;
+  auto src = ImageFolderSource::Open(dir.path(), o);
+  ASSERT_TRUE(src.ok());
+  ASSERT_EQ((*src)->FrameCount(), 5);
+  EXPECT_TRUE((*src)->seekable());
+  ASSERT_TRUE((*src)->Seek(3));
+  Frame f;
+  ASSERT_EQ((*src)->Read(f).status, ReadStatus::kFrame);
+  EXPECT_EQ(f.index, 3);
+  EXPECT_EQ(f.bgr.at<cv::Vec3b>(0, 0)[0], 3);
+  EXPECT_NEAR(f.stamp_s, 0.3, 1e-12);
+  ASSERT_TRUE((*src)->Seek(0));
+  ASSERT_EQ((*src)->Read(f).status, ReadStatus::kFrame);
+  EXPECT_EQ(f.index, 0);
+  EXPECT_FALSE((*src)->Seek(5));   // past the end: no change
+  EXPECT_FALSE((*src)->Seek(-1));
+  ASSERT_EQ((*src)->Read(f).status, ReadStatus::kFrame);
+  EXPECT_EQ(f.index, 1);
+}
+
 TEST(FileSourcesTest, VideoFileRoundTrip) {
   test::ScratchDir dir;
   const std::string path = (dir / "clip.avi").string();
@@ -97,6 +121,13 @@ TEST(FileSourcesTest, VideoFileRoundTrip) {
     ++n;
   }
   EXPECT_EQ(n, 12);
+  // Seekable: the container states its frame count.
+  ASSERT_EQ((*src)->FrameCount(), 12);
+  ASSERT_TRUE((*src)->Seek(7));
+  ASSERT_EQ((*src)->Read(f).status, ReadStatus::kFrame);
+  EXPECT_EQ(f.index, 7);
+  EXPECT_NEAR(f.bgr.at<cv::Vec3b>(0, 0)[0], 140, 12);  // frame 7's blue (MJPG is lossy)
+  EXPECT_FALSE((*src)->Seek(12));
   test::WriteText(dir / "fake.avi", "not a video");
   auto bad = VideoFileSource::Open(dir / "fake.avi");
   ASSERT_FALSE(bad.ok());
