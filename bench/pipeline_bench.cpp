@@ -10,7 +10,7 @@
 #include "vision/core/frame_heap.h"
 #include "vision/detectors/probabilistic_hough.h"
 #include "vision/io/recording.h"
-#include "vision/pipeline/frame_context.h"
+#include "vision/percepts/frame_context.h"
 #include "vision/pipeline/pipeline.h"
 #include "vision/synth/synth_recording.h"
 

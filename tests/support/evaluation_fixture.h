@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "vision/geometry/field_model.h"
-#include "vision/pipeline/detections.h"
+#include "vision/percepts/detections.h"
 #include "vision/synth/ground_truth.h"
 
 namespace sv::test {

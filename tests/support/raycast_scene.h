@@ -10,7 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "vision/geometry/projection.h"
-#include "vision/pipeline/frame_context.h"
+#include "vision/percepts/frame_context.h"
 #include "vision/pipeline/pipeline_config.h"
 
 namespace sv::test {

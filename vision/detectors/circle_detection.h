@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "vision/detectors/segment_geometry.h"
+#include "vision/geometry/segment_geometry.h"
 
 namespace sv::vision {
 

@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "vision/pipeline/frame_context.h"
+#include "vision/percepts/frame_context.h"
 
 namespace sv::vision {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "vision/pipeline/detections.h"
-#include "vision/pipeline/frame_context.h"
+#include "vision/percepts/detections.h"
+#include "vision/percepts/frame_context.h"
 
 namespace sv::vision {
 

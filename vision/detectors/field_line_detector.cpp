@@ -109,8 +109,9 @@ bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& value, const cv::M
   return out.v_w >= o.min_v_w && out.v_g >= o.min_v_g && out.v_e >= o.min_v_e;
 }
 
-FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions& o) {
+FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions& o, cv::Mat* field_edges_out) {
   FieldLineResult out;
+  if (field_edges_out) field_edges_out->release();
   if (ctx.field_mask.empty()) return out;
   // Work inside the field boundary's bounding box only (plus the blur's and Canny's reach).
   const cv::Rect image(0, 0, ctx.field_mask.cols, ctx.field_mask.rows);
@@ -135,6 +136,10 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
     cv::bitwise_and(edges(roi), field_edges, field_edges);
   } else {
     cv::bitwise_and(edges(roi), ctx.field_mask(roi), field_edges);
+  }
+  if (field_edges_out) {
+    *field_edges_out = cv::Mat::zeros(ctx.field_mask.size(), CV_8U);
+    field_edges.copyTo((*field_edges_out)(roi));
   }
   std::vector<cv::Vec4i> segments;
   ProbabilisticHough(field_edges, segments, o.hough_rho_px, o.hough_theta_deg * M_PI / 180.0, o.hough_threshold,

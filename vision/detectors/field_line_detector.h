@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "vision/detectors/segment_merging.h"
-#include "vision/pipeline/detections.h"
-#include "vision/pipeline/frame_context.h"
+#include "vision/percepts/detections.h"
+#include "vision/percepts/frame_context.h"
 
 namespace sv::vision {
 
@@ -58,7 +58,9 @@ struct FieldLineResult {
 };
 
 // Reads ctx.planes[2] (V), ctx.green_mask, ctx.white_mask, ctx.field_mask, ctx.projection.
-FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions& options);
+// With `field_edges` (for the GUI's edge view): Canny's edges inside the eroded field, as the Hough
+// transform saw them, CV_8U 0/255 of the image's size (an empty Mat when the stage had no field).
+FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions& options, cv::Mat* field_edges = nullptr);
 
 // The three checks of one image segment (exposed for tests): fills v_w, v_g, v_e; false when the
 // segment cannot be put on the ground (above the horizon, beyond max_distance_m).

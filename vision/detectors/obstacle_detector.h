@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "vision/detectors/body_mask.h"
-#include "vision/pipeline/detections.h"
-#include "vision/pipeline/frame_context.h"
+#include "vision/percepts/detections.h"
+#include "vision/percepts/frame_context.h"
 
 namespace sv::vision {
 

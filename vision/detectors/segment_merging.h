@@ -3,7 +3,7 @@
 // post candidates in the normalized image plane).
 #include <vector>
 
-#include "vision/detectors/segment_geometry.h"
+#include "vision/geometry/segment_geometry.h"
 
 namespace sv::vision {
 

@@ -16,7 +16,7 @@
 #include "vision/evaluation/evaluation_options.h"
 #include "vision/evaluation/feature_score.h"
 #include "vision/evaluation/frame_scorer.h"
-#include "vision/pipeline/detections.h"
+#include "vision/percepts/detections.h"
 
 namespace sv::vision {
 

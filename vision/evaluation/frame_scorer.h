@@ -21,7 +21,7 @@
 #include "vision/evaluation/evaluation_options.h"
 #include "vision/evaluation/feature_score.h"
 #include "vision/geometry/field_model.h"
-#include "vision/pipeline/detections.h"
+#include "vision/percepts/detections.h"
 #include "vision/synth/ground_truth.h"
 
 namespace sv::vision {

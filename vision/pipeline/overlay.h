@@ -5,7 +5,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "vision/geometry/projection.h"
-#include "vision/pipeline/detections.h"
+#include "vision/percepts/detections.h"
 
 namespace sv::vision {
 

@@ -1,7 +1,8 @@
 #pragma once
 // Pipeline: one frame (BGR image, timestamp, T_ego_camera) in, one Detections value out. Runs the
-// detectors in the paper's order (field boundary, ball, lines, circle, goal posts, obstacles) on
-// one thread, converting to HSV once, and records each stage's wall time.
+// stage table (pipeline_stages.h: the detectors in the paper's order, field boundary, ball, lines,
+// circle, goal posts, obstacles) on one thread, converting to HSV once, and records each stage's
+// wall time.
 #include <memory>
 #include <optional>
 
@@ -9,32 +10,23 @@
 #include "vision/detectors/field_boundary_detector.h"
 #include "vision/detectors/field_line_detector.h"
 #include "vision/io/frame.h"
-#include "vision/pipeline/detections.h"
-#include "vision/pipeline/frame_context.h"
+#include "vision/percepts/detections.h"
+#include "vision/percepts/frame_context.h"
 #include "vision/pipeline/pipeline_config.h"
+#include "vision/pipeline/pipeline_stages.h"
+#include "vision/pipeline/pipeline_trace.h"
 
 namespace sv::vision {
-
-// The first stage, shared by every detector: the frame to HSV once, its planes, and the user's
-// green, white and black masks (for tests and benchmarks that run one detector on its own).
-void PrepareColours(FrameContext& ctx, const PipelineConfig& config);
-// The second: the field boundary, whose mask and polygon move into the context for the stages
-// after it (the returned result keeps the detection and the hull), and the white mask relative to
-// that field's brightness (RelativeWhiteOptions).
-FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config);
-
-// The fourth: the centre circle from the field-line stage's result (Algorithm 1 over the short
-// merged lines and, beyond the paper, the unmerged segments, each candidate checked against the
-// image; CentreCircleOptions), with eq. (2).
-std::optional<CircleDetection> DetectCentreCircle(const FrameContext& ctx, const FieldLineResult& lines, const PipelineConfig& config);
 
 class Pipeline {
  public:
   // The config is checked here (a bad one is a contract violation: check it with Check() first).
   Pipeline(Camera camera, PipelineConfig config);
 
-  // The frame must be CV_8UC3 of the camera's size.
-  Detections Process(const Frame& frame) const;
+  // The frame must be CV_8UC3 of the camera's size, its pose (if any) finite. With `trace`, the
+  // frame context's masks, the line stage's edges and every stage's time are handed out too
+  // (pipeline_trace.h); without one nothing extra is copied or computed.
+  Detections Process(const Frame& frame, PipelineTrace* trace = nullptr) const;
 
   const Camera& camera() const { return camera_; }
   const PipelineConfig& config() const { return config_; }

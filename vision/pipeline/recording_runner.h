@@ -9,7 +9,7 @@
 
 #include "vision/camera/camera_model.h"
 #include "vision/core/result.h"
-#include "vision/pipeline/detections.h"
+#include "vision/percepts/detections.h"
 #include "vision/pipeline/pipeline_config.h"
 
 namespace sv::vision {

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "vision/core/json_reader.h"
-#include "vision/pipeline/detections.h"
+#include "vision/percepts/detections.h"
 
 namespace sv::vision {
 namespace {

@@ -18,7 +18,7 @@
 #include "vision/detectors/obstacle_detector.h"
 #include "vision/evaluation/evaluator.h"
 #include "vision/io/recording.h"
-#include "vision/pipeline/frame_context.h"
+#include "vision/percepts/frame_context.h"
 #include "vision/pipeline/recording_runner.h"
 #include "vision/synth/synth_recording.h"
 

@@ -1,4 +1,4 @@
-#include "vision/detectors/segment_geometry.h"
+#include "vision/geometry/segment_geometry.h"
 
 #include <algorithm>
 #include <cmath>

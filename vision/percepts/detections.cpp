@@ -1,4 +1,4 @@
-#include "vision/pipeline/detections.h"
+#include "vision/percepts/detections.h"
 
 namespace sv::vision {
 

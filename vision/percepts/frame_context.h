@@ -1,14 +1,14 @@
 #pragma once
 // The shared per-frame state the detectors read (DESIGN.md, "Data flow of one frame"): the frame,
-// its projection, the HSV image converted once, and the colour masks. The pipeline fills the field
-// boundary's (and the field lines') outputs in after that stage; every detector sees the context
-// as const.
+// its projection, the HSV image converted once, and the colour masks. The pipeline's stage table
+// (vision/pipeline/pipeline_stages.h) fills each stage's outputs in after it; every detector sees
+// the context as const.
 #include <array>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
 
-#include "vision/detectors/segment_geometry.h"
+#include "vision/geometry/segment_geometry.h"
 #include "vision/geometry/projection.h"
 #include "vision/io/frame.h"
 

@@ -1,0 +1,147 @@
+#include "vision/pipeline/pipeline_stages.h"
+
+#include <algorithm>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/detectors/circle_detection.h"
+#include "vision/detectors/circle_evidence.h"
+#include "vision/detectors/goal_post_detector.h"
+#include "vision/detectors/obstacle_detector.h"
+#include "vision/detectors/paper_probabilities.h"
+
+namespace sv::vision {
+namespace {
+
+// Lowers white's v_min to RelativeWhiteOptions::factor times the field's median V (see there).
+void AdaptWhiteToTheField(FrameContext& ctx, const PipelineConfig& config) {
+  cv::Mat grass;
+  cv::bitwise_and(ctx.green_mask, ctx.field_mask, grass);
+  const int channels[] = {0};
+  const int bins[] = {256};
+  const float range[] = {0, 256};
+  const float* ranges[] = {range};
+  cv::Mat hist;
+  cv::calcHist(&ctx.planes[2], 1, channels, grass, hist, 1, bins, ranges);
+  const double total = cv::sum(hist)[0];
+  if (total < 100) return;
+  double seen = 0;
+  int median = 0;
+  for (; median < 255 && seen + hist.at<float>(median) < total / 2; ++median) seen += hist.at<float>(median);
+  const int v_min = std::clamp(static_cast<int>(config.relative_white.factor * median), config.relative_white.v_floor, config.white.v_min);
+  if (v_min >= config.white.v_min) return;
+  HsvRange white = config.white;
+  white.v_min = v_min;
+  InRange(ctx.planes, white, ctx.white_relative_mask);
+}
+
+// The rows' functions, in table order.
+
+void ColoursStage(StageState& s, const PipelineConfig& config) { PrepareColours(s.ctx, config); }
+
+// Its mask and polygon become part of the context for the others.
+void FieldBoundaryStage(StageState& s, const PipelineConfig& config) { s.out.field_boundary = PrepareField(s.ctx, config).detection; }
+
+// On the ground: not without a pose.
+void LinesStage(StageState& s, const PipelineConfig& config) {
+  if (!s.ctx.frame.has_pose) {
+    if (s.line_edges) s.line_edges->release();
+    return;
+  }
+  s.lines = DetectFieldLines(s.ctx, config.field_lines, s.line_edges);
+  for (const LineDetection& l : s.lines.lines) s.ctx.field_lines_m.push_back({l.a_m, l.b_m});
+  s.out.lines = s.lines.Reported(config.field_lines);
+}
+
+void CircleStage(StageState& s, const PipelineConfig& config) { s.out.centre_circle = DetectCentreCircle(s.ctx, s.lines, config); }
+
+void GoalPostsStage(StageState& s, const PipelineConfig& config) { s.out.goal_posts = DetectGoalPosts(s.ctx, config.goal_posts).posts; }
+
+// Without a pose in image space only (obstacle_detector.h).
+void ObstaclesStage(StageState& s, const PipelineConfig& config) { s.out.obstacles = DetectObstacles(s.ctx, config.obstacles).obstacles; }
+
+// A "post" standing on a robot is its white body: known only once the robots are (it needs the
+// robots' distances, so with a pose only).
+void PostsOnRobotsStage(StageState& s, const PipelineConfig& config) {
+  if (s.ctx.frame.has_pose) DropPostsOnRobots(s.out.goal_posts, s.out.obstacles, s.ctx.projection, config.goal_posts);
+}
+
+}  // namespace
+
+const std::vector<PipelineStage>& PipelineStages() {
+  static const std::vector<PipelineStage> kStages = {
+      {"hsv", kSlotFrame, kSlotColours, &StageTimes::hsv_ms, ColoursStage},
+      {"field boundary", kSlotFrame | kSlotColours, kSlotField, &StageTimes::field_boundary_ms, FieldBoundaryStage},
+      {"lines", kSlotFrame | kSlotColours | kSlotField, kSlotLines, &StageTimes::lines_ms, LinesStage},
+      {"circle", kSlotFrame | kSlotColours | kSlotField | kSlotLines, kSlotCircle, &StageTimes::circle_ms, CircleStage},
+      {"goal posts", kSlotFrame | kSlotColours | kSlotField | kSlotLines, kSlotGoalPosts, &StageTimes::goal_posts_ms, GoalPostsStage},
+      {"obstacles", kSlotFrame | kSlotColours | kSlotField, kSlotObstacles, &StageTimes::obstacles_ms, ObstaclesStage},
+      {"posts on robots", kSlotFrame | kSlotGoalPosts | kSlotObstacles, kSlotGoalPosts, &StageTimes::obstacles_ms, PostsOnRobotsStage},
+  };
+  return kStages;
+}
+
+void PrepareColours(FrameContext& ctx, const PipelineConfig& config) {
+  cv::cvtColor(ctx.frame.bgr, ctx.hsv, cv::COLOR_BGR2HSV);
+  cv::split(ctx.hsv, ctx.planes);
+  InRange(ctx.planes, config.green, ctx.green_mask);
+  InRange(ctx.planes, config.white, ctx.white_mask);
+  InRange(ctx.planes, config.black, ctx.black_mask);
+}
+
+FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config) {
+  FieldBoundaryResult field = DetectFieldBoundary(ctx, config.field_boundary);
+  ctx.field_mask = std::move(field.field_mask);
+  ctx.field_polygon = std::move(field.polygon);
+  if (config.relative_white.enabled && !ctx.field_mask.empty()) AdaptWhiteToTheField(ctx, config);
+  return field;
+}
+
+std::optional<CircleDetection> DetectCentreCircle(const FrameContext& ctx, const FieldLineResult& lines, const PipelineConfig& config) {
+  const CentreCircleOptions& cc = config.centre_circle;
+  // The short merged lines (the paper), then the accepted segments before merging.
+  std::vector<Segment2> short_lines;
+  std::vector<const LineDetection*> short_sources;
+  for (const LineDetection& l : lines.lines)
+    if (l.length_m() < cc.max_segment_length_m) {
+      short_lines.push_back({l.a_m, l.b_m});
+      short_sources.push_back(&l);
+    }
+  std::vector<LineDetection> unmerged;  // the accepted segments' ground ends and check counts
+  if (cc.unmerged_segments) {
+    unmerged.reserve(lines.accepted.size());
+    for (const LineCandidate& a : lines.accepted) {
+      if (a.ground.Length() >= cc.max_segment_length_m) continue;
+      LineDetection& d = unmerged.emplace_back();  // reserved: the addresses stay valid
+      d.a_m = a.ground.a;
+      d.b_m = a.ground.b;
+      d.v_g = a.v_g;
+      d.v_e = a.v_e;
+      short_lines.push_back(a.ground);
+      short_sources.push_back(&d);
+    }
+  }
+  CircleCheck shows;
+  if (cc.check_image)
+    shows = [&](const Eigen::Vector2d& c) { return CircleEvidenceInImage(ctx, c, cc.fit.radius_m, cc.evidence).Shows(cc.evidence); };
+  const auto fit = DetectCircle(short_lines, cc.fit, shows);
+  if (!fit) return std::nullopt;
+  CircleDetection c;
+  c.center_m = fit->center;
+  c.points = static_cast<int>(fit->points.size());
+  std::vector<double> vg, ve;
+  for (int i : fit->segments) {
+    vg.push_back(short_sources[static_cast<size_t>(i)]->v_g);
+    ve.push_back(short_sources[static_cast<size_t>(i)]->v_e);
+  }
+  const double vm = 2.0 * config.field_lines.check_points;
+  c.probability = CircleProbability(vg, ve, vm, vm, fit->spread_m, cc.fit.radius_m);
+  if (const auto px = ctx.projection.EgoToPixel({c.center_m.x(), c.center_m.y(), 0.0});
+      px && ctx.projection.camera().model().InImage(*px)) {
+    c.center_px = *px;
+    c.center_in_image = true;
+  }
+  return c;
+}
+
+}  // namespace sv::vision
