@@ -32,9 +32,20 @@ sv_add_test_suite(sv_app_tests ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp ${CMAK
 add_dependencies(sv_app_tests soccer-vision-cli)
 
 if(SV_BUILD_GUI)
-  file(GLOB_RECURSE SV_WIDGETS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp)
-  if(SV_WIDGETS_TEST_SOURCES)
-    set(SV_SUITE_LIBS sv_widgets)
-    sv_add_test_suite(sv_widgets_tests ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp)
-  endif()
+  # The GUI tests (widgets/ and the main window, offscreen) have a main of their own that makes the
+  # QApplication; widgets_test_support.cpp holds it.
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  set(SV_SUITE_LIBS sv_gui Qt6::Test opencv_imgcodecs)
+  sv_add_test_suite(sv_widgets_tests ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/widgets/widgets_test_support.cpp
+                    ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/cli_runner.cpp
+                    ${CMAKE_CURRENT_SOURCE_DIR}/support/fault_injecting_source.cpp)
+  set_target_properties(sv_widgets_tests PROPERTIES AUTOMOC ON)
+  add_dependencies(sv_widgets_tests soccer-vision soccer-vision-cli)
+  target_compile_definitions(sv_widgets_tests PRIVATE SV_GUI_PATH="$<TARGET_FILE:soccer-vision>")
+endif()
+
+if(SV_BUILD_GUI)
+  # The German translation is complete: lupdate over the sources finds nothing new or unfinished.
+  add_test(NAME TranslationsTest.GermanIsComplete
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_translations.sh $<TARGET_FILE:Qt6::lupdate>)
 endif()

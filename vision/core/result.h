@@ -35,6 +35,10 @@ enum class ErrorCode {
 };
 
 struct Error {
+  Error() = default;
+  explicit Error(std::string english) : message(std::move(english)) {}
+  Error(ErrorCode c, std::string english, std::vector<std::string> arguments)
+      : message(std::move(english)), code(c), args(std::move(arguments)) {}
   std::string message;
   ErrorCode code = ErrorCode::kUnspecified;
   std::vector<std::string> args;  // the code's arguments (see ErrorCode)
@@ -42,7 +46,7 @@ struct Error {
 
 // An Error with a code: `message` in English, `args` for the translated form.
 inline Error CodedError(ErrorCode code, std::string message, std::vector<std::string> args) {
-  return Error{std::move(message), code, std::move(args)};
+  return Error(code, std::move(message), std::move(args));
 }
 
 template <typename T>

@@ -22,7 +22,7 @@ bool IsCameraInput(const std::string& input) {
 
 Result<OpenedInput> OpenFrameSource(const std::string& input, const OpenInputOptions& options) {
   OpenedInput out;
-  if (input.empty()) return CodedError(ErrorCode::kUnknownInput, "no input given", {input});
+  if (input.empty()) return CodedError(ErrorCode::kUnknownInput, "no input given", {});
   if (IsCameraInput(input)) {
     V4l2CameraOptions o = options.camera;
     o.device = input.rfind("camera:", 0) == 0 ? input.substr(7) : input;

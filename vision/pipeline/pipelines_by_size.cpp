@@ -11,4 +11,10 @@ const Pipeline& PipelinesBySize::For(cv::Size size) {
   return *p;
 }
 
+void PipelinesBySize::SetConfig(PipelineConfig config) {
+  config_ = std::move(config);
+  for (auto& [size, pipeline] : pipelines_)
+    if (pipeline) pipeline = std::make_unique<Pipeline>(pipeline->camera(), config_);
+}
+
 }  // namespace sv::vision

@@ -19,6 +19,10 @@ class PipelinesBySize {
 
   // The pipeline for frames of `size`.
   const Pipeline& For(cv::Size size);
+  // From now on every pipeline runs with `config` (already checked). The cameras and their lookup
+  // tables are kept: this is cheap.
+  void SetConfig(PipelineConfig config);
+  const PipelineConfig& config() const { return config_; }
   // True when frames of `size` get the pinhole stand-in, not the given camera.
   bool IsStandIn(cv::Size size) const { return !camera_ || camera_->image_size() != size; }
 

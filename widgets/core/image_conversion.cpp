@@ -1,4 +1,4 @@
-#include "widgets/image_conversion.h"
+#include "widgets/core/image_conversion.h"
 
 #include <opencv2/imgproc.hpp>
 
