@@ -1,5 +1,5 @@
 #pragma once
-// Where the chessboard corners of a set of views fell in the image: what a user needs to know to
+// Where the board points of a set of views fell in the image: what a user needs to know to
 // take the views still missing (a lens is only calibrated where corners were seen; the rational
 // model extrapolates badly beyond them, worst in a wide-angle image's corners).
 //
@@ -10,13 +10,16 @@
 //    across the free image width/height), size (sqrt of board area over image area) and skew
 //    (how far the board's top-right angle is from 90 deg, 0..1); each bar's progress is the range
 //    the views span over the range ROS asks for (X 0.7, Y 0.7, size 0.4, skew 0.5; size and skew
-//    count from 0), capped at 1.
+//    count from 0), capped at 1. For a view of part of a board (ChArUco), the four corners ROS
+//    takes are those of the grid rectangle its points span, mapped into the image by the
+//    homography of its points.
+#include <array>
 #include <opencv2/core/types.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "calibration/chessboard.h"
-#include "calibration/chessboard_detector.h"
+#include "calibration/board.h"
 
 namespace sv::calibration {
 
@@ -50,9 +53,13 @@ struct Coverage {
   }
 };
 
-// Views must all be of one image size and carry board.corner_count() corners (contract).
-Coverage ComputeCoverage(const std::vector<ChessboardView>& views, const ChessboardSpec& board,
+// Views must all be of one image size and carry valid ids of `board` (contract).
+Coverage ComputeCoverage(const std::vector<BoardView>& views, const BoardSpec& board,
                          const CoverageOptions& options = {});
-ViewPoseMeasure MeasureViewPose(const ChessboardView& view, const ChessboardSpec& board);
+ViewPoseMeasure MeasureViewPose(const BoardView& view, const BoardSpec& board);
+// The four image points ROS measures a view by (top-left, top-right, bottom-right, bottom-left of
+// the board's grid of points, or of the part a partial view spans); nullopt for a partial view
+// whose points do not span a rectangle of at least 2x2 points.
+std::optional<std::array<cv::Point2d, 4>> OutsideCorners(const BoardView& view, const BoardSpec& board);
 
 }  // namespace sv::calibration

@@ -3,13 +3,14 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <set>
+#include <sstream>
 
 #include "vision/core/error.h"
 
 namespace sv::calibration {
 namespace {
-
-constexpr const char* kParameterNames[] = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
 
 std::string SizeText(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
@@ -21,22 +22,6 @@ std::string Summarize(const std::vector<RejectedView>& rejected, size_t max = 5)
   if (rejected.size() > max) s += ", and " + std::to_string(rejected.size() - max) + " more";
   return s;
 }
-
-double RmsOf(const std::vector<cv::Point2f>& measured, const std::vector<cv::Point2f>& predicted) {
-  double sum = 0.0;
-  for (size_t i = 0; i < measured.size(); ++i) {
-    const cv::Point2f d = measured[i] - predicted[i];
-    sum += d.x * d.x + d.y * d.y;
-  }
-  return std::sqrt(sum / static_cast<double>(measured.size()));
-}
-
-struct Fit {
-  vision::CameraParameters params;
-  std::vector<double> std_devs;  // OpenCV order: fx fy cx cy k1 k2 p1 p2 k3 k4 k5 k6 ...; empty for fisheye
-  std::vector<double> per_view;  // RMS per view, px
-  std::vector<std::string> notes;
-};
 
 // True when the model can undistort every pixel of the image border (and so, the radial map being
 // monotone, the whole image).
@@ -53,99 +38,82 @@ bool CoversImage(const vision::CameraParameters& p) {
   return camera.Undistort(Eigen::Vector2d(w - 1, h - 1)).ok();
 }
 
-Fit FitPinhole(const std::vector<std::vector<cv::Point3f>>& object_points,
-               const std::vector<std::vector<cv::Point2f>>& image_points, cv::Size size,
-               const IntrinsicOptions& options, const cv::TermCriteria& criteria, int extra_flags) {
-  int flags = extra_flags;
-  if (options.model == IntrinsicModel::kRational) flags |= cv::CALIB_RATIONAL_MODEL;
-  cv::Mat k = cv::Mat::eye(3, 3, CV_64F);
-  if (options.fix_aspect_ratio) {
-    flags |= cv::CALIB_FIX_ASPECT_RATIO;
-    k.at<double>(0, 0) = options.aspect_ratio;  // OpenCV keeps fx/fy of the input matrix
+// Why a partial view cannot constrain the solve (empty when it can): too few points, or all on
+// one row or column of the board (no homography to start from).
+std::string PartialViewProblem(const BoardView& v, const BoardSpec& board) {
+  if (v.ids.size() < 4) return "only " + std::to_string(v.ids.size()) + " points (at least 4 needed)";
+  const int w = board.point_grid().width;
+  std::set<int> rows, cols;
+  for (const int id : v.ids) {
+    rows.insert(id / w);
+    cols.insert(id % w);
   }
-  cv::Mat d, sd_intrinsics, sd_extrinsics, errors;
-  std::vector<cv::Mat> rvecs, tvecs;
-  cv::calibrateCamera(object_points, image_points, size, k, d, rvecs, tvecs, sd_intrinsics, sd_extrinsics, errors,
-                      flags, criteria);
-  Fit fit;
-  vision::CameraParameters& p = fit.params;
-  p.image_size = size;
-  p.fx = k.at<double>(0, 0);
-  p.fy = k.at<double>(1, 1);
-  p.cx = k.at<double>(0, 2);
-  p.cy = k.at<double>(1, 2);
-  p.model = vision::DistortionModel::kRational;
-  const int n = options.model == IntrinsicModel::kRational ? 8 : 5;
-  d = d.reshape(1, 1);
-  for (int i = 0; i < n; ++i) p.distortion.push_back(i < d.cols ? d.at<double>(0, i) : 0.0);
-  sd_intrinsics = sd_intrinsics.reshape(1, 1);
-  for (int i = 0; i < sd_intrinsics.cols; ++i) fit.std_devs.push_back(sd_intrinsics.at<double>(0, i));
-  errors = errors.reshape(1, 1);
-  for (int i = 0; i < errors.cols; ++i) fit.per_view.push_back(errors.at<double>(0, i));
-  return fit;
+  if (rows.size() < 2 || cols.size() < 2) return "all points on one line of the board";
+  return {};
 }
 
-Fit FitFisheye(const std::vector<cv::Point3f>& board_points, const std::vector<std::vector<cv::Point2f>>& image_points,
-               cv::Size size, const cv::TermCriteria& criteria) {
-  std::vector<cv::Mat> obj, img;
-  const int n = static_cast<int>(board_points.size());
-  for (const auto& view : image_points) {
-    cv::Mat o(1, n, CV_64FC3), m(1, n, CV_64FC2);
-    for (int k = 0; k < n; ++k) {
-      const cv::Point3f& b = board_points[static_cast<size_t>(k)];
-      o.at<cv::Vec3d>(0, k) = {b.x, b.y, b.z};
-      m.at<cv::Vec2d>(0, k) = {view[static_cast<size_t>(k)].x, view[static_cast<size_t>(k)].y};
-    }
-    obj.push_back(o);
-    img.push_back(m);
+FitInput InputOf(const std::vector<BoardView>& views, const BoardSpec& board) {
+  FitInput in;
+  in.size = views.front().image_size;
+  for (const BoardView& v : views) {
+    in.object.push_back(v.ObjectPoints(board));
+    in.image.push_back(v.corners);
   }
-  cv::Matx33d k = cv::Matx33d::eye();
-  cv::Vec4d d;
-  std::vector<cv::Vec3d> rvecs, tvecs;
-  cv::fisheye::calibrate(obj, img, size, k, d, rvecs, tvecs,
-                         cv::fisheye::CALIB_RECOMPUTE_EXTRINSIC | cv::fisheye::CALIB_FIX_SKEW, criteria);
-  Fit fit;
-  vision::CameraParameters& p = fit.params;
-  p.image_size = size;
-  p.fx = k(0, 0);
-  p.fy = k(1, 1);
-  p.cx = k(0, 2);
-  p.cy = k(1, 2);
-  p.model = vision::DistortionModel::kFisheye;
-  p.distortion = {d[0], d[1], d[2], d[3]};
-  for (size_t i = 0; i < img.size(); ++i) {
-    cv::Mat projected;
-    cv::fisheye::projectPoints(obj[i], projected, rvecs[i], tvecs[i], k, d);
-    std::vector<cv::Point2f> predicted;
-    for (int j = 0; j < projected.cols; ++j) {
-      const cv::Vec2d q = projected.at<cv::Vec2d>(0, j);
-      predicted.emplace_back(static_cast<float>(q[0]), static_cast<float>(q[1]));
+  return in;
+}
+
+FitSettings SettingsOf(const IntrinsicOptions& o) {
+  FitSettings s;
+  s.model = o.model;
+  s.fix_aspect_ratio = o.fix_aspect_ratio;
+  s.aspect_ratio = o.aspect_ratio;
+  s.zero_tangential = o.zero_tangential;
+  s.max_iterations = o.max_iterations;
+  return s;
+}
+
+struct Solved {
+  IntrinsicFit fit;
+  FitSettings settings;
+  std::vector<std::string> notes;
+};
+
+// The solve, with the rational model's refit: the rational model is degenerate when its numerator
+// and denominator share a factor (1 + e r^2): the data cannot fix e, and noise can put the common
+// root, a pole, inside the image, where the model then cannot be inverted. Refit without k3 and
+// k6 (which removes that freedom) and keep the refit when it covers the image and the first fit
+// did not.
+vision::Result<Solved> Solve(const FitInput& in, const IntrinsicOptions& options, const JobCallbacks& callbacks,
+                             double from, double to) {
+  Solved out;
+  out.settings = SettingsOf(options);
+  const double mid = options.model == IntrinsicModel::kRational ? from + 0.7 * (to - from) : to;
+  auto fit = FitIntrinsics(in, out.settings, callbacks, from, mid);
+  if (!fit) return fit.failure();
+  out.fit = std::move(fit).value();
+  if (options.model == IntrinsicModel::kRational && !CoversImage(out.fit.params)) {
+    FitSettings refit_settings = out.settings;
+    refit_settings.fix_k3_k6 = true;
+    auto refit = FitIntrinsics(in, refit_settings, callbacks, mid, to);
+    if (!refit && refit.error() == kCancelledMessage) return refit.failure();
+    if (refit && CoversImage(refit->params)) {
+      out.fit = std::move(refit).value();
+      out.settings = refit_settings;
+      out.notes.push_back(
+          "rational model refitted with k3 = k6 = 0: the full fit put a pole of the model inside the image "
+          "(more views near the image corners help)");
     }
-    fit.per_view.push_back(RmsOf(image_points[i], predicted));
   }
-  return fit;
+  return out;
+}
+
+size_t PointCount(const std::vector<BoardView>& views) {
+  size_t n = 0;
+  for (const BoardView& v : views) n += v.ids.size();
+  return n;
 }
 
 }  // namespace
-
-const char* ToString(IntrinsicModel model) {
-  switch (model) {
-    case IntrinsicModel::kRational:
-      return "rational";
-    case IntrinsicModel::kPlumbBob:
-      return "plumb_bob";
-    case IntrinsicModel::kFisheye:
-      return "fisheye";
-  }
-  return "?";
-}
-
-std::optional<IntrinsicModel> ParseIntrinsicModel(const std::string& name) {
-  if (name == "rational") return IntrinsicModel::kRational;
-  if (name == "plumb_bob") return IntrinsicModel::kPlumbBob;
-  if (name == "fisheye") return IntrinsicModel::kFisheye;
-  return std::nullopt;
-}
 
 bool IntrinsicOptions::Check(std::string* why) const {
   auto fail = [&](const char* m) {
@@ -155,20 +123,31 @@ bool IntrinsicOptions::Check(std::string* why) const {
   if (!board.Check(why)) return false;
   if (fix_aspect_ratio && model == IntrinsicModel::kFisheye)
     return fail("fix_aspect_ratio: not supported by the fisheye model (cv::fisheye has no such flag)");
+  if (zero_tangential && model == IntrinsicModel::kFisheye)
+    return fail("zero_tangential: the fisheye model has no tangential coefficients");
   if (!(aspect_ratio >= 0.2 && aspect_ratio <= 5.0)) return fail("aspect_ratio: must be in [0.2, 5]");
   if (min_views < 1 || min_views > 10000) return fail("min_views: must be in [1, 10000]");
   if (max_iterations < 1 || max_iterations > 10000) return fail("max_iterations: must be in [1, 10000]");
+  if (lens_passes < 0 || lens_passes > 10) return fail("lens_passes: must be in [0, 10]");
+  if (!(undetermined_effect_px > 0.0 && undetermined_effect_px <= 1000.0))
+    return fail("undetermined_effect_px: must be in (0, 1000]");
   if (!detection.Check(why)) return false;
   if (!coverage.Check(why)) return false;
+  if (!uncertainty.Check(why)) return false;
   return true;
 }
 
 vision::CalibrationRecord IntrinsicCalibration::Record(const std::string& time) const {
   vision::CalibrationRecord r;
   r.calibration_time = time;
-  r.board_width = board.inner_corners.width;
-  r.board_height = board.inner_corners.height;
+  r.board_width = board.grid.width;
+  r.board_height = board.grid.height;
   r.square_size = board.square_size_m;
+  r.board_kind = ToString(board.kind);
+  if (board.kind == BoardKind::kCharuco) {
+    r.marker_size = board.marker_size_m;
+    r.dictionary = board.dictionary;
+  }
   if (fix_aspect_ratio) r.aspect_ratio = aspect_ratio;
   r.avg_reprojection_error = rms_px;
   r.per_view_reprojection_errors = per_view_rms_px;
@@ -176,116 +155,181 @@ vision::CalibrationRecord IntrinsicCalibration::Record(const std::string& time) 
   return r;
 }
 
-vision::Result<IntrinsicCalibration> CalibrateIntrinsics(const std::vector<ChessboardView>& views,
-                                                         const IntrinsicOptions& options,
+std::string IntrinsicCalibration::UndeterminedText() const {
+  std::ostringstream s;
+  s.precision(2);
+  for (size_t i = 0; i < undetermined.size(); ++i)
+    s << (i ? ", " : "") << undetermined[i].name << " (" << undetermined[i].value << " +- " << undetermined[i].std_dev << ")";
+  return s.str();
+}
+
+std::optional<IntrinsicModel> IntrinsicCalibration::SimplerModel() const {
+  if (undetermined.empty()) return std::nullopt;
+  if (model == IntrinsicModel::kRational) return IntrinsicModel::kPlumbBob;
+  return std::nullopt;
+}
+
+vision::Result<IntrinsicCalibration> CalibrateIntrinsics(std::vector<BoardView> views, const IntrinsicOptions& options,
                                                          std::vector<RejectedView> rejected,
-                                                         const JobCallbacks& callbacks) {
+                                                         const JobCallbacks& callbacks, const std::vector<cv::Mat>& images) {
   std::string why;
   SV_REQUIRE(options.Check(&why), why);
-  if (static_cast<int>(views.size()) < options.min_views) {
-    std::string m = "calibration needs at least " + std::to_string(options.min_views) + " views with a " +
-                    SizeText(options.board.inner_corners) + " chessboard, got " + std::to_string(views.size());
+  SV_REQUIRE(images.empty() || images.size() == views.size(), "one image per view");
+  const BoardSpec& board = options.board;
+  // Partial views that cannot constrain the solve are rejected by name; whole boards must be whole.
+  std::vector<BoardView> used;
+  std::vector<cv::Mat> used_images;
+  for (size_t i = 0; i < views.size(); ++i) {
+    BoardView& v = views[i];
+    SV_REQUIRE(v.corners.size() == v.ids.size(), v.name + ": corners and ids differ in number");
+    if (board.needs_whole_board()) {
+      SV_REQUIRE(v.complete(board), v.name + ": wrong point count or order for a " + board.Name());
+    } else if (const std::string problem = PartialViewProblem(v, board); !problem.empty()) {
+      rejected.push_back({v.name, ViewStatus::kNoBoard, problem});
+      continue;
+    }
+    used.push_back(std::move(v));
+    if (!images.empty()) used_images.push_back(images[i]);
+  }
+  if (static_cast<int>(used.size()) < options.min_views) {
+    std::string m = "calibration needs at least " + std::to_string(options.min_views) + " views with a " + board.Name() +
+                    " board, got " + std::to_string(used.size());
     if (!rejected.empty()) m += "; rejected: " + Summarize(rejected);
     return vision::Error{m};
   }
-  const cv::Size size = views.front().image_size;
-  for (const ChessboardView& v : views) {
-    SV_REQUIRE(v.image_size == size, v.name + ": views of different image sizes");
-    SV_REQUIRE(static_cast<int>(v.corners.size()) == options.board.corner_count(), v.name + ": wrong corner count");
-  }
+  const cv::Size size = used.front().image_size;
+  for (const BoardView& v : used) SV_REQUIRE(v.image_size == size, v.name + ": views of different image sizes");
   if (callbacks.Cancelled()) return vision::Error{kCancelledMessage};
   callbacks.Report(0.0, "calibrating");
 
-  const std::vector<cv::Point3f> board_points = options.board.ObjectPoints();
-  std::vector<std::vector<cv::Point3f>> object_points(views.size(), board_points);
-  std::vector<std::vector<cv::Point2f>> image_points;
-  for (const ChessboardView& v : views) image_points.push_back(v.corners);
-  const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, options.max_iterations,
-                                  std::numeric_limits<double>::epsilon());
-
-  Fit fit;
-  try {
-    if (options.model == IntrinsicModel::kFisheye) {
-      fit = FitFisheye(board_points, image_points, size, criteria);
-    } else {
-      fit = FitPinhole(object_points, image_points, size, options, criteria, 0);
-      // The rational model is degenerate when its numerator and denominator share a factor
-      // (1 + e r^2): the data cannot fix e, and noise can put the common root, a pole, inside the
-      // image, where the model then cannot be inverted. Refit without k3 and k6 (which removes
-      // that freedom) and keep the refit when it covers the image and the first fit did not.
-      if (options.model == IntrinsicModel::kRational && !CoversImage(fit.params)) {
-        Fit refit =
-            FitPinhole(object_points, image_points, size, options, criteria, cv::CALIB_FIX_K3 | cv::CALIB_FIX_K6);
-        if (CoversImage(refit.params)) {
-          fit = std::move(refit);
-          fit.notes.push_back(
-              "rational model refitted with k3 = k6 = 0: the full fit put a pole of the model inside the image "
-              "(more views near the image corners help)");
+  const bool relocate = board.kind == BoardKind::kCharuco && !used_images.empty() && options.lens_passes > 0;
+  const double solve_share = relocate ? 1.0 / (options.lens_passes + 1) : 0.9;
+  auto solved = Solve(InputOf(used, board), options, callbacks, 0.0, solve_share * 0.9);
+  if (!solved) return solved.failure();
+  std::vector<std::string> notes = solved->notes;
+  int passes = 0;
+  if (relocate) {
+    // Locate the corners through the calibrated lens and solve again while that finds more corners
+    // (always once: the corners are refined from better predictions even where none are added).
+    const BoardPattern pattern(board);
+    for (int pass = 1; pass <= options.lens_passes; ++pass) {
+      const size_t before = PointCount(used);
+      const vision::CameraModel lens(solved->fit.params);
+      std::vector<BoardView> next = used;
+      for (size_t i = 0; i < used.size(); ++i) {
+        if (callbacks.Cancelled()) return vision::Error{kCancelledMessage};
+        ViewDetection d = DetectBoard(used_images[i], used[i].name, pattern, options.detection, size, &lens);
+        if (d.found() && PartialViewProblem(d.view, board).empty()) {
+          d.view.name = used[i].name;
+          next[i] = std::move(d.view);
         }
       }
+      const size_t after = PointCount(next);
+      if (pass > 1 && after <= before) break;
+      used = std::move(next);
+      const double from = solve_share * pass;
+      auto again = Solve(InputOf(used, board), options, callbacks, from * 0.9, (from + solve_share) * 0.9);
+      if (!again) return again.failure();
+      solved = std::move(again);
+      notes = solved->notes;
+      passes = pass;
     }
-  } catch (const cv::Exception& e) {
-    return vision::Error{std::string("the chessboard calibration failed (OpenCV: ") + e.err + ")"};
   }
-  const vision::CameraParameters& p = fit.params;
-  const std::vector<double>& std_devs = fit.std_devs;
-  const std::vector<double>& per_view = fit.per_view;
 
-  auto camera = vision::CameraModel::Create(p);
+  const IntrinsicFit& fit = solved->fit;
+  auto camera = vision::CameraModel::Create(fit.params);
   if (!camera) return vision::Error{"the calibration gave an unusable camera: " + camera.error()};
   IntrinsicCalibration out(std::move(camera).value());
   out.model = options.model;
-  out.board = options.board;
+  out.board = board;
   out.fix_aspect_ratio = options.fix_aspect_ratio;
   out.aspect_ratio = options.aspect_ratio;
-  double sum2 = 0.0, count = 0.0;
-  for (size_t i = 0; i < views.size(); ++i) {
-    out.view_names.push_back(views[i].name);
-    out.per_view_rms_px.push_back(per_view[i]);
-    sum2 += per_view[i] * per_view[i] * static_cast<double>(views[i].corners.size());
-    count += static_cast<double>(views[i].corners.size());
+  out.zero_tangential = options.zero_tangential;
+  out.lens_passes = passes;
+  out.fit = fit;
+  const FitInput in = InputOf(used, board);
+  double sum2 = 0.0;
+  size_t count = 0;
+  for (size_t i = 0; i < used.size(); ++i) {
+    const ViewJacobian j = JacobianOfView(fit, options.model, in.object[i], in.image[i], i);
+    std::vector<cv::Point2f> residuals;
+    double view2 = 0.0;
+    for (Eigen::Index k = 0; k + 1 < j.residuals.size(); k += 2) {
+      residuals.emplace_back(static_cast<float>(j.residuals(k)), static_cast<float>(j.residuals(k + 1)));
+      view2 += j.residuals(k) * j.residuals(k) + j.residuals(k + 1) * j.residuals(k + 1);
+    }
+    sum2 += view2;
+    count += residuals.size();
+    out.view_names.push_back(used[i].name);
+    out.per_view_rms_px.push_back(std::sqrt(view2 / static_cast<double>(residuals.size())));
+    out.residuals_px.push_back(std::move(residuals));
+    cv::Mat r;
+    cv::Rodrigues(fit.rvecs[i], r);
+    Eigen::Matrix3d rot;
+    cv::cv2eigen(r, rot);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = rot;
+    pose.translation() = Eigen::Vector3d(fit.tvecs[i][0], fit.tvecs[i][1], fit.tvecs[i][2]);
+    out.camera_from_board.push_back(pose);
   }
-  out.rms_px = std::sqrt(sum2 / count);
+  out.rms_px = std::sqrt(sum2 / static_cast<double>(count));
+  callbacks.Report(0.92, "uncertainty");
+  out.covariance = ComputeCovariance(fit, solved->settings, in);
+  const std::vector<double> sd = out.covariance.StdDevs();
+  const Eigen::MatrixXd free_map = FreeParameterMap(solved->settings, options.aspect_ratio);
+  const vision::CameraParameters& p = fit.params;
   const std::vector<double> values = {p.fx, p.fy, p.cx, p.cy};
-  const size_t n_params = 4 + p.distortion.size();
-  for (size_t i = 0; i < n_params; ++i) {
-    // OpenCV's distortion order k1 k2 p1 p2 k3 k4 k5 k6 equals the names' order after fx..cy;
-    // fisheye's k1..k4 take the names k1 k2 k3 k4.
-    std::string name = kParameterNames[i];
-    if (options.model == IntrinsicModel::kFisheye && i >= 4) name = "k" + std::to_string(i - 3);
-    const double value = i < 4 ? values[i] : p.distortion[i - 4];
-    const double sd = i < std_devs.size() ? std_devs[i] : std::numeric_limits<double>::quiet_NaN();
-    out.parameters.push_back({name, value, sd});
+  const std::vector<std::string> names = ParameterNames(options.model);
+  for (size_t i = 0; i < names.size(); ++i) {
+    const bool fixed = free_map.row(static_cast<Eigen::Index>(i)).isZero();
+    out.parameters.push_back({names[i], i < 4 ? values[i] : p.distortion[i - 4], sd[i], fixed});
   }
-  out.notes = fit.notes;
+  if (out.covariance.ok) {
+    out.undetermined = UndeterminedParameters(out.covariance, out.camera, options.undetermined_effect_px);
+    out.uncertainty = ComputeProjectionUncertainty(out.covariance, fit, out.camera, options.uncertainty);
+  } else {
+    notes.push_back("the views do not fix every parameter (a singular solve): no standard deviations");
+  }
+  if (passes > 0)
+    notes.push_back("ChArUco corners located through the calibrated lens (" + std::to_string(passes) + " pass" +
+                    (passes > 1 ? "es" : "") + ")");
+  out.notes = std::move(notes);
   out.rejected = std::move(rejected);
-  out.coverage = ComputeCoverage(views, options.board, options.coverage);
+  out.coverage = ComputeCoverage(used, board, options.coverage);
+  out.views = std::move(used);
   callbacks.Report(1.0, "done");
   return out;
 }
 
 vision::Result<IntrinsicCalibration> CalibrateIntrinsicsFromFiles(const std::vector<std::filesystem::path>& images,
                                                                   const IntrinsicOptions& options,
-                                                                  const JobCallbacks& callbacks) {
+                                                                  const JobCallbacks& callbacks,
+                                                                  const vision::CameraModel* lens) {
   std::string why;
   SV_REQUIRE(options.Check(&why), why);
-  std::vector<ChessboardView> views;
+  const BoardPattern pattern(options.board);
+  const bool keep_images = options.board.kind == BoardKind::kCharuco && options.lens_passes > 0;
+  std::vector<BoardView> views;
+  std::vector<cv::Mat> greys;
   std::vector<RejectedView> rejected;
   std::optional<cv::Size> size;
   for (size_t i = 0; i < images.size(); ++i) {
     if (callbacks.Cancelled()) return vision::Error{kCancelledMessage};
-    callbacks.Report(0.9 * static_cast<double>(i) / static_cast<double>(images.size()), "detecting corners");
-    ViewDetection d = DetectChessboardFile(images[i], options.board, options.detection, size);
+    callbacks.Report(0.5 * static_cast<double>(i) / static_cast<double>(images.size()), "detecting");
+    cv::Mat grey;
+    ViewDetection d = DetectBoardFile(images[i], pattern, options.detection, size, lens, keep_images ? &grey : nullptr);
     if (d.status != ViewStatus::kUnreadable && !size) size = d.view.image_size;
-    if (d.found())
+    if (d.found()) {
       views.push_back(std::move(d.view));
-    else
+      if (keep_images) greys.push_back(grey);
+    } else {
       rejected.push_back({d.view.name, d.status, d.why});
+    }
   }
   JobCallbacks solve = callbacks;
   if (callbacks.progress)
-    solve.progress = [&callbacks](double f, const std::string& stage) { callbacks.Report(0.9 + 0.1 * f, stage); };
-  return CalibrateIntrinsics(views, options, std::move(rejected), solve);
+    solve.progress = [&callbacks](double f, const std::string& stage) { callbacks.Report(0.5 + 0.5 * f, stage); };
+  return CalibrateIntrinsics(std::move(views), options, std::move(rejected), solve, greys);
 }
 
 }  // namespace sv::calibration

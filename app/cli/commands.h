@@ -27,6 +27,7 @@ int RunConfigDefaults(const Argv& args, std::ostream& out, std::ostream& err);
 int RunEvaluate(const Argv& args, std::ostream& out, std::ostream& err);
 int RunSynth(const Argv& args, std::ostream& out, std::ostream& err);
 int RunCalibrateIntrinsics(const Argv& args, std::ostream& out, std::ostream& err);
+int RunBoard(const Argv& args, std::ostream& out, std::ostream& err);
 int RunCalibrateKinematics(const Argv& args, std::ostream& out, std::ostream& err);
 int RunCalibrateLines(const Argv& args, std::ostream& out, std::ostream& err);
 

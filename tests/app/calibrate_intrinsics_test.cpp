@@ -6,7 +6,8 @@
 #include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 
-#include "calibration/chessboard_renderer.h"
+#include "calibration/board_poses.h"
+#include "calibration/board_renderer.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
 #include "vision/camera/camera_file.h"
@@ -30,10 +31,10 @@ vision::CameraModel TruthCamera() {
 
 // Writes `count` rendered 7x5 boards (3 cm squares) into dir; returns their paths.
 std::vector<std::string> RenderBoards(const fs::path& dir, int count) {
-  calibration::ChessboardSpec board;
-  board.inner_corners = {7, 5};
+  calibration::BoardSpec board;
+  board.grid = {7, 5};
   board.square_size_m = 0.03;
-  const calibration::ChessboardRenderer renderer(TruthCamera(), board);
+  const calibration::BoardRenderer renderer(TruthCamera(), board);
   std::vector<std::string> files;
   const auto poses = calibration::PlanCalibrationPoses(renderer, count, 4);
   for (size_t i = 0; i < poses.size(); ++i) {

@@ -1,5 +1,5 @@
 // Chessboard intrinsics against ground truth: boards rendered through a known camera
-// (calibration/chessboard_renderer.h) must give that camera back.
+// (calibration/board_renderer.h) must give that camera back.
 #include "calibration/intrinsic_calibration.h"
 
 #include <gtest/gtest.h>
@@ -10,16 +10,17 @@
 #include <opencv2/imgproc.hpp>
 
 #include "calibration/camera_difference.h"
-#include "calibration/chessboard_renderer.h"
+#include "calibration/board_poses.h"
+#include "calibration/board_renderer.h"
 #include "tests/support/test_paths.h"
 #include "vision/camera/camera.h"
 
 namespace sv::calibration {
 namespace {
 
-ChessboardSpec Board96() {
-  ChessboardSpec b;
-  b.inner_corners = {9, 6};
+BoardSpec Board96() {
+  BoardSpec b;
+  b.grid = {9, 6};
   b.square_size_m = 0.03;
   return b;
 }
@@ -47,20 +48,21 @@ vision::CameraModel SmallCamera(vision::DistortionModel model, std::vector<doubl
 }
 
 struct Rendered {
-  std::vector<ChessboardView> views;
+  std::vector<BoardView> views;
   std::vector<RejectedView> rejected;
   std::vector<cv::Mat> images;
 };
 
-Rendered RenderAndDetect(const vision::CameraModel& camera, const ChessboardSpec& board, int count, uint32_t seed,
+Rendered RenderAndDetect(const vision::CameraModel& camera, const BoardSpec& board, int count, uint32_t seed,
                          bool keep_images = false) {
-  const ChessboardRenderer renderer(camera, board);
+  const BoardRenderer renderer(camera, board);
+  const BoardPattern pattern(board);
   const auto poses = PlanCalibrationPoses(renderer, count, seed);
   EXPECT_EQ(static_cast<int>(poses.size()), count);
   Rendered out;
   for (size_t i = 0; i < poses.size(); ++i) {
     const cv::Mat image = renderer.Render(poses[i], static_cast<uint32_t>(i + 1));
-    ViewDetection d = DetectChessboard(image, "view " + std::to_string(i), board);
+    ViewDetection d = DetectBoard(image, "view " + std::to_string(i), pattern);
     if (d.found())
       out.views.push_back(std::move(d.view));
     else
@@ -88,9 +90,9 @@ void Report(const char* what, const vision::CameraModel& truth, const IntrinsicC
       d.worst_pixel.y());
 }
 
-std::vector<cv::Point2f> AllCorners(const std::vector<ChessboardView>& views) {
+std::vector<cv::Point2f> AllCorners(const std::vector<BoardView>& views) {
   std::vector<cv::Point2f> all;
-  for (const ChessboardView& v : views) all.insert(all.end(), v.corners.begin(), v.corners.end());
+  for (const BoardView& v : views) all.insert(all.end(), v.corners.begin(), v.corners.end());
   return all;
 }
 
@@ -143,8 +145,8 @@ TEST(IntrinsicCalibrationTest, RecoversTheProjectsWideAngleLens) {
 TEST(IntrinsicCalibrationTest, PlumbBobAndFixedAspectRatio) {
   const vision::CameraModel truth =
       SmallCamera(vision::DistortionModel::kRational, {-0.28, 0.09, 0.0004, -0.0003, -0.012});
-  ChessboardSpec board;
-  board.inner_corners = {7, 5};
+  BoardSpec board;
+  board.grid = {7, 5};
   board.square_size_m = 0.03;
   const Rendered set = RenderAndDetect(truth, board, 15, 11);
   const std::vector<cv::Point2f> seen = ConvexRegion(AllCorners(set.views));
@@ -174,8 +176,8 @@ TEST(IntrinsicCalibrationTest, PlumbBobAndFixedAspectRatio) {
 
 TEST(IntrinsicCalibrationTest, Fisheye) {
   const vision::CameraModel truth = SmallCamera(vision::DistortionModel::kFisheye, {0.05, -0.02, 0.01, -0.002});
-  ChessboardSpec board;
-  board.inner_corners = {7, 5};
+  BoardSpec board;
+  board.grid = {7, 5};
   board.square_size_m = 0.03;
   const Rendered set = RenderAndDetect(truth, board, 15, 5);
   const std::vector<cv::Point2f> seen = ConvexRegion(AllCorners(set.views));
@@ -192,16 +194,18 @@ TEST(IntrinsicCalibrationTest, Fisheye) {
   EXPECT_LE(d.max_px, 1.0);  // 320x240, 7x5 board: see PlumbBobAndFixedAspectRatio
   ASSERT_EQ(r->parameters.size(), 8u);
   EXPECT_EQ(r->parameters[4].name, "k1");
-  EXPECT_TRUE(std::isnan(r->parameters[4].std_dev));  // cv::fisheye gives no standard deviations
+  // cv::fisheye gives no standard deviations; the solve's covariance does, for every model.
+  for (const EstimatedParameter& e : r->parameters) EXPECT_TRUE(std::isfinite(e.std_dev) && e.std_dev > 0) << e.name;
+  EXPECT_LT(std::abs(r->camera.fx() - truth.fx()), 5 * r->parameters[0].std_dev + 0.3);
   EXPECT_LT(r->rms_px, 0.2);
 }
 
 TEST(IntrinsicCalibrationTest, BadImagesAreReportedByNameAndNeverStopTheRun) {
   const vision::CameraModel camera = SmallCamera(vision::DistortionModel::kRational, {-0.2, 0.05, 0, 0, 0});
-  ChessboardSpec board;
-  board.inner_corners = {7, 5};
+  BoardSpec board;
+  board.grid = {7, 5};
   board.square_size_m = 0.03;
-  const ChessboardRenderer renderer(camera, board);
+  const BoardRenderer renderer(camera, board);
   const auto poses = PlanCalibrationPoses(renderer, 8, 2);
   test::ScratchDir dir;
   std::vector<std::filesystem::path> files;

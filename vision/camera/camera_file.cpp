@@ -101,6 +101,12 @@ Result<CameraFile> ParseCameraFile(const std::string& text, const std::string& n
     if (r.Has("board_width")) { r.Get("board_width", i, 2, 1000); rec.board_width = i; }
     if (r.Has("board_height")) { r.Get("board_height", i, 2, 1000); rec.board_height = i; }
     if (r.Has("square_size")) { r.Get("square_size", d, 1e-6, 100.0); rec.square_size = d; }
+    r.Get("board_kind", rec.board_kind);
+    if (!rec.board_kind.empty() && rec.board_kind != "chessboard" && rec.board_kind != "circles" &&
+        rec.board_kind != "acircles" && rec.board_kind != "charuco")
+      r.Fail("board_kind", "expected chessboard, circles, acircles or charuco, got '" + rec.board_kind + "'");
+    if (r.Has("marker_size")) { r.Get("marker_size", d, 1e-6, 100.0); rec.marker_size = d; }
+    r.Get("dictionary", rec.dictionary);
     if (r.Has("aspectRatio")) { r.Get("aspectRatio", d, 1e-3, 1e3); rec.aspect_ratio = d; }
     if (r.Has("avg_reprojection_error")) { r.Get("avg_reprojection_error", d, 0.0, 1e6); rec.avg_reprojection_error = d; }
     if (r.Has("nr_of_frames")) { r.Get("nr_of_frames", i, 0, 1000000); rec.nr_of_frames = i; }
@@ -127,6 +133,9 @@ std::string FormatOpenCvCameraFile(const CameraModel& camera, const CalibrationR
   if (rec.board_width) s << "board_width: " << *rec.board_width << "\n";
   if (rec.board_height) s << "board_height: " << *rec.board_height << "\n";
   if (rec.square_size) s << "square_size: " << FormatDouble(*rec.square_size) << "\n";
+  if (!rec.board_kind.empty()) s << "board_kind: " << rec.board_kind << "\n";
+  if (rec.marker_size) s << "marker_size: " << FormatDouble(*rec.marker_size) << "\n";
+  if (!rec.dictionary.empty()) s << "dictionary: " << rec.dictionary << "\n";
   if (rec.aspect_ratio) s << "aspectRatio: " << FormatDouble(*rec.aspect_ratio) << "\n";
   s << "distortion_model: " << DistortionModelName(camera) << "\n";
   s << Matrix("camera_matrix", 3, 3, {p.fx, 0, p.cx, 0, p.fy, p.cy, 0, 0, 1});

@@ -20,8 +20,11 @@ namespace sv::vision {
 // What a chessboard calibration adds to the camera file; all optional.
 struct CalibrationRecord {
   std::string calibration_time;                 // free text, e.g. "2026-12-13 10:42:00"
-  std::optional<int> board_width, board_height;  // inner corners
-  std::optional<double> square_size;             // m
+  std::optional<int> board_width, board_height;  // the board's grid (chessboard: inner corners; see board_kind)
+  std::optional<double> square_size;             // m (circle grids: the spacing)
+  std::string board_kind;                        // "chessboard", "circles", "acircles", "charuco"; empty: not recorded
+  std::optional<double> marker_size;             // ChArUco: marker side, m
+  std::string dictionary;                        // ChArUco: ArUco dictionary name
   std::optional<double> aspect_ratio;            // fx/fy when it was fixed
   std::optional<double> avg_reprojection_error;  // px (RMS)
   std::vector<double> per_view_reprojection_errors;  // px

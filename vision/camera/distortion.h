@@ -20,9 +20,11 @@ enum class DistortionModel { kRational, kFisheye };
 inline constexpr int kNumDistortionCoefficients = 8;
 using DistortionCoefficients = std::array<double, kNumDistortionCoefficients>;
 
-// Radial scale s(r^2), so that x_hat = a s + tangential terms. T is double or ceres::Jet.
-template <typename T>
-T RadialScale(DistortionModel model, const DistortionCoefficients& c, const T& r2) {
+// Radial scale s(r^2), so that x_hat = a s + tangential terms. T is double or ceres::Jet; the
+// coefficients `c` (c[0] .. c[7], OpenCV's order) are doubles (a DistortionCoefficients), or of
+// type T themselves (an intrinsic calibration solving for them).
+template <typename T, typename C = DistortionCoefficients>
+T RadialScale(DistortionModel model, const C& c, const T& r2) {
   using std::atan;
   using std::sqrt;
   if (model == DistortionModel::kRational) {
@@ -40,13 +42,12 @@ T RadialScale(DistortionModel model, const DistortionCoefficients& c, const T& r
 }
 
 // Normalized (a, b) -> distorted normalized (x_hat, y_hat): the paper's equations.
-template <typename T>
-void DistortNormalized(DistortionModel model, const DistortionCoefficients& c, const T& a, const T& b,
-                       T& x_hat, T& y_hat) {
+template <typename T, typename C = DistortionCoefficients>
+void DistortNormalized(DistortionModel model, const C& c, const T& a, const T& b, T& x_hat, T& y_hat) {
   const T r2 = a * a + b * b;
   const T s = RadialScale(model, c, r2);
   if (model == DistortionModel::kRational) {
-    const double p1 = c[2], p2 = c[3];
+    const auto p1 = c[2], p2 = c[3];
     x_hat = a * s + 2.0 * p1 * a * b + p2 * (r2 + 2.0 * a * a);
     y_hat = b * s + 2.0 * p2 * a * b + p1 * (r2 + 2.0 * b * b);
   } else {

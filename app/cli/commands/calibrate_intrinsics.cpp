@@ -1,7 +1,8 @@
-// calibrate-intrinsics: chessboard calibration of the camera intrinsics from image files
-// (calibration/intrinsic_calibration.h), written as the camera file (OpenCV FileStorage YAML) and
-// optionally exported as ROS camera_info. Images without a board, unreadable files and images of
-// another size are listed by name and left out; the run goes on with the others.
+// calibrate-intrinsics: calibration of the camera intrinsics from image files of a board (a
+// chessboard, a circle grid or a ChArUco board; calibration/intrinsic_calibration.h), written as
+// the camera file (OpenCV FileStorage YAML) and optionally exported as ROS camera_info. Images
+// without a board, unreadable files and images of another size are listed by name and left out;
+// the run goes on with the others. Parameters the views do not determine are named in a warning.
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -11,26 +12,13 @@
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "app/cli/board_args.h"
 #include "calibration/intrinsic_calibration.h"
 #include "vision/camera/camera_file.h"
 #include "vision/core/json.h"
 
 namespace sv::app {
 namespace {
-
-cv::Size ParseBoard(const std::string& v) {
-  const size_t x = v.find('x');
-  auto number = [&](const std::string& s) {
-    if (s.empty() || s.size() > 3 || s.find_first_not_of("0123456789") != std::string::npos) return -1;
-    return std::stoi(s);
-  };
-  const int cols = x == std::string::npos ? -1 : number(v.substr(0, x));
-  const int rows = x == std::string::npos ? -1 : number(v.substr(x + 1));
-  if (cols < 2 || rows < 2 || cols > 100 || rows > 100)
-    throw UsageError("calibrate-intrinsics: --board: expected COLSxROWS inner corners, each 2..100 (e.g. 9x6), got '" +
-                     v + "'");
-  return {cols, rows};
-}
 
 std::string Now() {
   const std::time_t t = std::time(nullptr);
@@ -60,26 +48,25 @@ vision::Json CoverageJson(const calibration::Coverage& c) {
 }  // namespace
 
 int RunCalibrateIntrinsics(const Argv& argv, std::ostream& out, std::ostream&) {
-  CliArgs args("calibrate-intrinsics",
-               {{"--board", "COLSxROWS", "inner corners of the chessboard, e.g. 9x6 (required)"},
-                {"--square", "METRES", "side of one square, m, (0, 1] (required)"},
-                {"--model", "M", "rational (k1..k6, p1, p2; default), plumb_bob (5 coefficients) or fisheye"},
-                {"--fix-aspect", "", "keep fx/fy = 1"},
-                {"--out", "FILE", "camera file to write (OpenCV FileStorage YAML) (required)"},
-                {"--ros", "FILE", "also export ROS camera_info YAML"},
-                {"--json", "", "print one JSON object"}},
-               "IMAGE...");
+  std::vector<CliArgs::Option> declared = BoardOptions();
+  declared.insert(declared.end(),
+                  {{"--model", "M", "rational (k1..k6, p1, p2; default), plumb_bob (5 coefficients) or fisheye"},
+                   {"--fix-aspect", "", "keep fx/fy = 1"},
+                   {"--zero-tangential", "", "hold p1 = p2 = 0"},
+                   {"--out", "FILE", "camera file to write (OpenCV FileStorage YAML) (required)"},
+                   {"--ros", "FILE", "also export ROS camera_info YAML"},
+                   {"--json", "", "print one JSON object"}});
+  CliArgs args("calibrate-intrinsics", declared, "IMAGE...");
   if (!args.ParseOrHelp(argv, out)) return 0;
   calibration::IntrinsicOptions options;
-  options.board.inner_corners = ParseBoard(args.Required("--board"));
-  args.Required("--square");
-  options.board.square_size_m = args.Number("--square", 0.0, 1e-6, 1.0);
+  options.board = ParseBoardArgs(args, "calibrate-intrinsics");
   const std::string model = args.Value("--model", "rational");
   const auto parsed = calibration::ParseIntrinsicModel(model);
   if (!parsed)
     throw UsageError("calibrate-intrinsics: --model: expected rational, plumb_bob or fisheye, got '" + model + "'");
   options.model = *parsed;
   options.fix_aspect_ratio = args.Flag("--fix-aspect");
+  options.zero_tangential = args.Flag("--zero-tangential");
   const std::string out_path = args.Required("--out");
   const auto ros_path = args.Value("--ros");
   if (args.positionals().empty()) throw UsageError("calibrate-intrinsics: no images given (see --help)");
@@ -130,6 +117,23 @@ int RunCalibrateIntrinsics(const Argv& argv, std::ostream& out, std::ostream&) {
     for (const calibration::EstimatedParameter& e : r.parameters)
       sd.Set(e.name, std::isfinite(e.std_dev) ? vision::Json(e.std_dev) : vision::Json());
     j.Set("std_dev", std::move(sd));
+    vision::Json undetermined = vision::Json::MakeArray();
+    for (const calibration::UndeterminedParameter& u : r.undetermined) {
+      vision::Json o = vision::Json::MakeObject();
+      o.Set("name", u.name);
+      o.Set("value", u.value);
+      o.Set("std_dev", u.std_dev);
+      o.Set("effect_px", u.effect_px);
+      undetermined.Push(std::move(o));
+    }
+    j.Set("undetermined", std::move(undetermined));
+    j.Set("board", r.board.Name());
+    size_t points = 0;
+    for (const calibration::BoardView& v : r.views) points += v.ids.size();
+    j.Set("points", points);
+    j.Set("lens_passes", r.lens_passes);
+    j.Set("uncertainty_max_px", r.uncertainty.Max());
+    j.Set("uncertainty_mean_px", r.uncertainty.Mean());
     j.Set("coverage", CoverageJson(r.coverage));
     j.Set("notes", vision::Json::ArrayOf(r.notes));
     j.Set("out", out_path);
@@ -139,12 +143,15 @@ int RunCalibrateIntrinsics(const Argv& argv, std::ostream& out, std::ostream&) {
   }
   out << std::fixed << std::setprecision(3);
   out << "calibrated " << calibration::ToString(r.model) << " model from " << r.view_names.size() << " of "
-      << images.size() << " images (" << p.image_size.width << "x" << p.image_size.height << "): RMS " << r.rms_px
+      << images.size() << " images of a " << r.board.Name() << " (" << p.image_size.width << "x" << p.image_size.height << "): RMS " << r.rms_px
       << " px\n";
   for (const calibration::EstimatedParameter& e : r.parameters) {
     out << "  " << std::left << std::setw(3) << e.name << std::right << std::setw(14) << std::setprecision(6)
         << e.value;
-    if (std::isfinite(e.std_dev)) out << "  +- " << std::setprecision(6) << e.std_dev;
+    if (e.fixed)
+      out << "  (held)";
+    else if (std::isfinite(e.std_dev))
+      out << "  +- " << std::setprecision(6) << e.std_dev;
     out << "\n";
   }
   out << std::setprecision(3);
@@ -168,6 +175,15 @@ int RunCalibrateIntrinsics(const Argv& argv, std::ostream& out, std::ostream&) {
     out << "\n";
   }
   for (const std::string& n : r.notes) out << "note: " << n << "\n";
+  if (!r.undetermined.empty()) {
+    out << "warning: the views do not determine " << r.UndeterminedText();
+    if (const auto simpler = r.SimplerModel())
+      out << "; the simpler model may do: --model " << calibration::ToString(*simpler);
+    out << "\n";
+  }
+  if (!r.uncertainty.sigma_px.empty())
+    out << "projection uncertainty (1 sigma, at infinity): mean " << std::setprecision(3) << r.uncertainty.Mean()
+        << " px, largest " << r.uncertainty.Max() << " px\n";
   out << "wrote " << out_path << (ros_path ? " and " + *ros_path : std::string()) << "\n";
   return 0;
 }

@@ -1,0 +1,251 @@
+#include "calibration/charuco_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <opencv2/aruco.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "vision/core/error.h"
+
+namespace sv::calibration {
+namespace {
+
+double Side(const std::vector<cv::Point2f>& quad) {
+  double sum = 0.0;
+  for (size_t k = 0; k < 4; ++k) sum += cv::norm(quad[k] - quad[(k + 1) % 4]);
+  return sum / 4.0;
+}
+
+cv::Point2d Apply(const cv::Matx33d& h, const cv::Point2d& p) {
+  const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1.0);
+  return {q[0] / q[2], q[1] / q[2]};
+}
+
+}  // namespace
+
+bool CharucoOptions::Check(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (min_corners < 4 || min_corners > 10000) return fail("min_corners: must be in [4, 10000]");
+  if (max_subpix_half_window_px < 1 || max_subpix_half_window_px > 30)
+    return fail("max_subpix_half_window_px: must be in [1, 30]");
+  return true;
+}
+
+CharucoDetection DetectCharuco(const cv::Mat& grey, const BoardPattern& pattern, const CharucoOptions& options,
+                               const vision::CameraModel* lens) {
+  std::string why;
+  SV_REQUIRE(options.Check(&why), why);
+  SV_REQUIRE(pattern.charuco(), "DetectCharuco needs a ChArUco board");
+  SV_REQUIRE(grey.type() == CV_8UC1, "DetectCharuco takes an 8-bit grey image");
+  SV_REQUIRE(!lens || lens->image_size() == grey.size(), "the lens is for another image size");
+  const BoardSpec& board = pattern.board();
+  const cv::Ptr<cv::aruco::CharucoBoard>& cb = pattern.charuco();
+  CharucoDetection out;
+
+  const cv::Ptr<cv::aruco::DetectorParameters> params = cv::aruco::DetectorParameters::create();
+  std::vector<std::vector<cv::Point2f>> found_corners, rejected;
+  std::vector<int> found_ids;
+  cv::aruco::detectMarkers(grey, cb->dictionary, found_corners, found_ids, params, rejected);
+  // Only the board's own markers, each once (a repeated id is a false detection of one of them).
+  std::map<int, int> board_marker;  // dictionary id -> index into cb->objPoints
+  for (size_t i = 0; i < cb->ids.size(); ++i) board_marker[cb->ids[i]] = static_cast<int>(i);
+  std::map<int, int> count;
+  for (const int id : found_ids) ++count[id];
+  std::vector<int> marker_of_found;  // board marker index per kept detection
+  for (size_t i = 0; i < found_ids.size(); ++i) {
+    const auto it = board_marker.find(found_ids[i]);
+    if (it == board_marker.end() || count[found_ids[i]] > 1) continue;
+    out.marker_corners.push_back(found_corners[i]);
+    out.marker_ids.push_back(found_ids[i]);
+    marker_of_found.push_back(it->second);
+  }
+  if (out.marker_ids.empty()) return out;
+
+  if (options.opencv_interpolation) {
+    out.method = "OpenCV interpolation";
+    std::vector<cv::Point2f> corners;
+    std::vector<int> ids;
+    cv::aruco::interpolateCornersCharuco(out.marker_corners, out.marker_ids, grey, cb, corners, ids);
+    std::vector<std::pair<int, cv::Point2f>> sorted;
+    for (size_t i = 0; i < ids.size(); ++i) sorted.emplace_back(ids[i], corners[i]);
+    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [id, c] : sorted) {
+      out.ids.push_back(id);
+      out.corners.push_back(c);
+    }
+    return out;
+  }
+
+  // Which found marker sits on each square, and each found marker's board-to-image homography.
+  const int w = board.grid.width;
+  const double s = board.square_size_m, m = board.marker_size_m;
+  std::vector<int> found_on_square(static_cast<size_t>(board.grid.area()), -1);
+  std::vector<cv::Matx33d> marker_h(out.marker_ids.size());
+  for (size_t f = 0; f < out.marker_ids.size(); ++f) {
+    const std::vector<cv::Point3f>& obj = cb->objPoints[static_cast<size_t>(marker_of_found[f])];
+    const int c = static_cast<int>(std::floor(obj[0].x / s)), r = static_cast<int>(std::floor(obj[0].y / s));
+    found_on_square[static_cast<size_t>(r * w + c)] = static_cast<int>(f);
+    std::vector<cv::Point2f> src;
+    for (const cv::Point3f& p : obj) src.emplace_back(p.x, p.y);
+    marker_h[f] = cv::getPerspectiveTransform(src, out.marker_corners[f]);
+  }
+
+  // Through the lens: one homography from the board plane to the normalized image plane.
+  std::optional<cv::Matx33d> normalized_h;
+  if (lens) {
+    std::vector<cv::Point2f> board_pts, normalized;
+    for (size_t f = 0; f < out.marker_ids.size(); ++f) {
+      const std::vector<cv::Point3f>& obj = cb->objPoints[static_cast<size_t>(marker_of_found[f])];
+      for (size_t k = 0; k < 4; ++k) {
+        const vision::UndistortResult n = lens->Undistort({out.marker_corners[f][k].x, out.marker_corners[f][k].y});
+        if (!n.ok()) continue;
+        board_pts.emplace_back(obj[k].x, obj[k].y);
+        normalized.emplace_back(static_cast<float>(n.normalized.x()), static_cast<float>(n.normalized.y()));
+      }
+    }
+    if (board_pts.size() >= 8) {
+      const cv::Mat h = cv::findHomography(board_pts, normalized, cv::RANSAC, 3.0 / lens->fx());
+      if (!h.empty()) normalized_h = cv::Matx33d(h);
+    }
+  }
+  out.method = normalized_h ? "markers + lens + cornerSubPix" : "markers + cornerSubPix";
+
+  const cv::Size corner_grid = board.point_grid();
+  const std::vector<cv::Point3f> object = board.ObjectPoints();
+  const int n_corners = corner_grid.area();
+  const double margin_m = (s - m) / 2.0;  // white margin between a corner and its markers, m
+  // Board point -> pixel through the lens (nullopt beyond the lens model).
+  auto through_lens = [&](const cv::Point2d& b) -> std::optional<cv::Point2d> {
+    const cv::Vec3d q = *normalized_h * cv::Vec3d(b.x, b.y, 1.0);
+    if (!(q[2] > 0.0)) return std::nullopt;
+    const Eigen::Vector2d n(q[0] / q[2], q[1] / q[2]);
+    if (!lens->IsInvertible(n)) return std::nullopt;
+    const Eigen::Vector2d px = lens->Distort(n);
+    return cv::Point2d(px.x(), px.y());
+  };
+  auto board_point = [&](int id) {
+    return cv::Point2d(object[static_cast<size_t>(id)].x, object[static_cast<size_t>(id)].y);
+  };
+  // Per corner: its prediction through the lens and the white margin around it there, px.
+  std::vector<std::optional<cv::Point2d>> lens_prediction(static_cast<size_t>(n_corners));
+  std::vector<double> lens_margin_px(static_cast<size_t>(n_corners), 0.0);
+  if (normalized_h)
+    for (int id = 0; id < n_corners; ++id) {
+      const auto centre = through_lens(board_point(id));
+      if (!centre) continue;
+      double margin = 1e9;
+      for (const cv::Point2d d : {cv::Point2d(margin_m, 0), cv::Point2d(-margin_m, 0), cv::Point2d(0, margin_m),
+                                  cv::Point2d(0, -margin_m)}) {
+        const auto q = through_lens(board_point(id) + d);
+        margin = q ? std::min(margin, cv::norm(*q - *centre)) : 0.0;
+      }
+      lens_prediction[static_cast<size_t>(id)] = centre;
+      lens_margin_px[static_cast<size_t>(id)] = margin;
+    }
+
+  std::vector<std::optional<cv::Point2f>> found(static_cast<size_t>(n_corners));
+  // Refines a predicted corner in the window its white margin allows; false when it cannot be
+  // refined there (too small, at the image edge) or the refinement runs off.
+  auto refine = [&](int id, cv::Point2d p, double margin_px) {
+    if (margin_px < 2.0) return false;
+    const int half = static_cast<int>(std::clamp(std::floor(margin_px - 1.0), 1.0, double(options.max_subpix_half_window_px)));
+    if (p.x < half + 1 || p.y < half + 1 || p.x > grey.cols - half - 2 || p.y > grey.rows - half - 2) return false;
+    std::vector<cv::Point2f> one{cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y))};
+    cv::cornerSubPix(grey, one, cv::Size(half, half), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 50, 1e-3));
+    if (cv::norm(cv::Point2d(one[0]) - p) > std::max(1.0, 0.5 * half)) return false;  // ran off: not this corner
+    found[static_cast<size_t>(id)] = one[0];
+    return true;
+  };
+
+  // Seeds: the corners next to a found marker.
+  for (int rr = 0; rr < corner_grid.height; ++rr)
+    for (int cc = 0; cc < corner_grid.width; ++cc) {
+      const int id = rr * corner_grid.width + cc;
+      // The squares around inner corner (cc, rr): (cc, rr) .. (cc + 1, rr + 1).
+      std::vector<int> adjacent;
+      for (int dr = 0; dr <= 1; ++dr)
+        for (int dc = 0; dc <= 1; ++dc) {
+          const int f = found_on_square[static_cast<size_t>((rr + dr) * w + cc + dc)];
+          if (f >= 0) adjacent.push_back(f);
+        }
+      if (adjacent.empty()) continue;
+      if (lens_prediction[static_cast<size_t>(id)]) {
+        refine(id, *lens_prediction[static_cast<size_t>(id)], lens_margin_px[static_cast<size_t>(id)]);
+        continue;
+      }
+      cv::Point2d p(0, 0);
+      double margin_px = 1e9;
+      for (const int f : adjacent) {
+        p += Apply(marker_h[static_cast<size_t>(f)], board_point(id));
+        margin_px = std::min(margin_px, Side(out.marker_corners[static_cast<size_t>(f)]) * margin_m / m);
+      }
+      refine(id, p * (1.0 / static_cast<double>(adjacent.size())), margin_px);
+    }
+
+  // Through the lens, the board grows from the seeds to the corners no found marker vouches for
+  // (near the image's edges the markers are cut off or too small to read): each is predicted
+  // through the lens, corrected by how far its found neighbours lie from their own predictions
+  // (the lens may be a first calibration, least sure there), and kept when the image shows the
+  // chessboard's saddle there: its two black squares darker than the white margins of the others.
+  for (bool grew = normalized_h.has_value(); grew;) {
+    grew = false;
+    for (int id = 0; id < n_corners; ++id) {
+      if (found[static_cast<size_t>(id)] || !lens_prediction[static_cast<size_t>(id)]) continue;
+      const int cc = id % corner_grid.width, rr = id / corner_grid.width;
+      cv::Point2d correction(0, 0);
+      int neighbours = 0;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int c2 = cc + dc, r2 = rr + dr;
+          if ((dr == 0 && dc == 0) || c2 < 0 || r2 < 0 || c2 >= corner_grid.width || r2 >= corner_grid.height) continue;
+          const size_t n = static_cast<size_t>(r2 * corner_grid.width + c2);
+          if (!found[n] || !lens_prediction[n]) continue;
+          correction += cv::Point2d(*found[n]) - *lens_prediction[n];
+          ++neighbours;
+        }
+      if (neighbours == 0) continue;
+      correction *= 1.0 / neighbours;
+      const cv::Point2d p = *lens_prediction[static_cast<size_t>(id)] + correction;
+      double dark = 0.0, light = 0.0;
+      bool inside = true;
+      for (int dr = 0; dr <= 1 && inside; ++dr)
+        for (int dc = 0; dc <= 1 && inside; ++dc) {
+          const cv::Point2d off((dc ? 0.5 : -0.5) * margin_m, (dr ? 0.5 : -0.5) * margin_m);
+          const auto q0 = through_lens(board_point(id) + off);
+          if (!q0) {
+            inside = false;
+            break;
+          }
+          const cv::Point2d q = *q0 + correction;
+          if (q.x < 0 || q.y < 0 || q.x > grey.cols - 1 || q.y > grey.rows - 1) {
+            inside = false;
+            break;
+          }
+          const double value = grey.at<uint8_t>(static_cast<int>(std::lround(q.y)), static_cast<int>(std::lround(q.x)));
+          const bool black_square = ((cc + dc + rr + dr) % 2) == 0;  // the board's square (0, 0) is black
+          (black_square ? dark : light) += value / 2.0;
+        }
+      if (!inside || light - dark < 30.0) continue;
+      if (refine(id, p, lens_margin_px[static_cast<size_t>(id)])) grew = true;
+    }
+  }
+
+  for (int id = 0; id < n_corners; ++id)
+    if (found[static_cast<size_t>(id)]) {
+      out.ids.push_back(id);
+      out.corners.push_back(*found[static_cast<size_t>(id)]);
+    }
+  if (static_cast<int>(out.ids.size()) < options.min_corners) {
+    out.corners.clear();
+    out.ids.clear();
+  }
+  return out;
+}
+
+}  // namespace sv::calibration
