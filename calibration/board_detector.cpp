@@ -24,6 +24,20 @@ std::optional<std::vector<cv::Point2f>> FindCircles(const cv::Mat& grey, const B
   std::vector<cv::Point2f> centres;
   if (!cv::findCirclesGrid(grey, board.grid, centres, flags, blobs) || static_cast<int>(centres.size()) != board.point_count())
     return std::nullopt;
+  // findCirclesGrid can return a centre where no circle is (seen on rendered views: 12 px off, on
+  // white paper): every centre must be darker than the middle of the grey levels around it.
+  const double spacing = cv::norm(centres[0] - centres[1]);
+  const int r = std::max(2, static_cast<int>(0.5 * spacing));
+  for (const cv::Point2f& c : centres) {
+    const cv::Rect around = cv::Rect(static_cast<int>(c.x) - r, static_cast<int>(c.y) - r, 2 * r + 1, 2 * r + 1) &
+                            cv::Rect(0, 0, grey.cols, grey.rows);
+    if (around.empty()) return std::nullopt;
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(grey(around), &lo, &hi);
+    const int u = std::clamp(static_cast<int>(std::lround(c.x)), 0, grey.cols - 1);
+    const int v = std::clamp(static_cast<int>(std::lround(c.y)), 0, grey.rows - 1);
+    if (grey.at<uint8_t>(v, u) > 0.5 * (lo + hi)) return std::nullopt;
+  }
   return centres;
 }
 

@@ -12,18 +12,69 @@
 namespace sv::calibration {
 namespace {
 
-double Side(const std::vector<cv::Point2f>& quad) {
-  double sum = 0.0;
-  for (size_t k = 0; k < 4; ++k) sum += cv::norm(quad[k] - quad[(k + 1) % 4]);
-  return sum / 4.0;
-}
-
 cv::Point2d Apply(const cv::Matx33d& h, const cv::Point2d& p) {
   const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1.0);
   return {q[0] / q[2], q[1] / q[2]};
 }
 
+float Sample(const cv::Mat& image, double x, double y) {
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
+  const float* a = image.ptr<float>(y0) + x0;
+  const float* b = image.ptr<float>(y0 + 1) + x0;
+  const float top = a[0] + fx * (a[1] - a[0]), bottom = b[0] + fx * (b[1] - b[0]);
+  return top + fy * (bottom - top);
+}
+
 }  // namespace
+
+std::optional<cv::Point2d> RefineSaddle(const cv::Mat& grey_f, cv::Point2d p, const cv::Matx22d& map, double square_m,
+                                        double margin_m, int max_half_window_px) {
+  SV_REQUIRE(grey_f.type() == CV_32F, "RefineSaddle takes a float image");
+  const cv::Matx22d to_board = map.inv();
+  if (!std::isfinite(to_board(0, 0))) return std::nullopt;
+  // The local scale: px per m along the board's shorter-imaged axis.
+  const double px_per_m = std::min(std::hypot(map(0, 0), map(1, 0)), std::hypot(map(0, 1), map(1, 1)));
+  const double square_px = square_m * px_per_m;
+  // The window reaches at most 0.4 of a square (the next corners are a square away along the
+  // edges), at least 2 px; pixels within 1.5 px of a marker (the blur) on both axes are left out.
+  // Near the image's edge the window shrinks to what the image holds.
+  const double edge = std::min({p.x, p.y, grey_f.cols - 1 - p.x, grey_f.rows - 1 - p.y});
+  const int half = std::min({max_half_window_px, static_cast<int>(std::floor(0.4 * square_px)),
+                             static_cast<int>(std::floor(edge)) - 3});
+  if (half < 2) return std::nullopt;
+  const double keep_m = margin_m - 1.5 / px_per_m;
+  const cv::Point2d start = p;
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    if (p.x < half + 2 || p.y < half + 2 || p.x > grey_f.cols - half - 3 || p.y > grey_f.rows - half - 3)
+      return std::nullopt;
+    double a00 = 0, a01 = 0, a11 = 0, b0 = 0, b1 = 0;
+    const double sigma2 = 2.0 * (0.5 * half) * (0.5 * half) + 1e-9;
+    for (int dy = -half; dy <= half; ++dy)
+      for (int dx = -half; dx <= half; ++dx) {
+        const cv::Vec2d off = to_board * cv::Vec2d(dx, dy);
+        if (std::abs(off[0]) > keep_m && std::abs(off[1]) > keep_m) continue;  // inside a square: a marker's place
+        const double x = p.x + dx, y = p.y + dy;
+        const double gx = 0.5 * (Sample(grey_f, x + 1, y) - Sample(grey_f, x - 1, y));
+        const double gy = 0.5 * (Sample(grey_f, x, y + 1) - Sample(grey_f, x, y - 1));
+        const double wgt = std::exp(-(dx * dx + dy * dy) / sigma2);
+        const double gxx = wgt * gx * gx, gxy = wgt * gx * gy, gyy = wgt * gy * gy;
+        a00 += gxx;
+        a01 += gxy;
+        a11 += gyy;
+        b0 += gxx * x + gxy * y;
+        b1 += gxy * x + gyy * y;
+      }
+    const double det = a00 * a11 - a01 * a01;
+    if (!(det > 1e-9 * (a00 + a11) * (a00 + a11))) return std::nullopt;  // no saddle: flat or one edge
+    const cv::Point2d next((a11 * b0 - a01 * b1) / det, (a00 * b1 - a01 * b0) / det);
+    const double step = cv::norm(next - p);
+    p = next;
+    if (cv::norm(p - start) > std::max(1.0, 0.5 * half)) return std::nullopt;  // ran off: not this corner
+    if (step < 1e-3) break;
+  }
+  return p;
+}
 
 bool CharucoOptions::Check(std::string* why) const {
   auto fail = [&](const char* m) {
@@ -31,8 +82,8 @@ bool CharucoOptions::Check(std::string* why) const {
     return false;
   };
   if (min_corners < 4 || min_corners > 10000) return fail("min_corners: must be in [4, 10000]");
-  if (max_subpix_half_window_px < 1 || max_subpix_half_window_px > 30)
-    return fail("max_subpix_half_window_px: must be in [1, 30]");
+  if (max_subpix_half_window_px < 2 || max_subpix_half_window_px > 30)
+    return fail("max_subpix_half_window_px: must be in [2, 30]");
   return true;
 }
 
@@ -131,35 +182,40 @@ CharucoDetection DetectCharuco(const cv::Mat& grey, const BoardPattern& pattern,
   auto board_point = [&](int id) {
     return cv::Point2d(object[static_cast<size_t>(id)].x, object[static_cast<size_t>(id)].y);
   };
-  // Per corner: its prediction through the lens and the white margin around it there, px.
+  // Per corner: its prediction through the lens and the lens' local map there (d pixel / d board).
   std::vector<std::optional<cv::Point2d>> lens_prediction(static_cast<size_t>(n_corners));
-  std::vector<double> lens_margin_px(static_cast<size_t>(n_corners), 0.0);
+  std::vector<cv::Matx22d> lens_map(static_cast<size_t>(n_corners));
   if (normalized_h)
     for (int id = 0; id < n_corners; ++id) {
       const auto centre = through_lens(board_point(id));
-      if (!centre) continue;
-      double margin = 1e9;
-      for (const cv::Point2d d : {cv::Point2d(margin_m, 0), cv::Point2d(-margin_m, 0), cv::Point2d(0, margin_m),
-                                  cv::Point2d(0, -margin_m)}) {
-        const auto q = through_lens(board_point(id) + d);
-        margin = q ? std::min(margin, cv::norm(*q - *centre)) : 0.0;
-      }
+      const auto xp = through_lens(board_point(id) + cv::Point2d(margin_m, 0)),
+                 xm = through_lens(board_point(id) - cv::Point2d(margin_m, 0)),
+                 yp = through_lens(board_point(id) + cv::Point2d(0, margin_m)),
+                 ym = through_lens(board_point(id) - cv::Point2d(0, margin_m));
+      if (!centre || !xp || !xm || !yp || !ym) continue;
       lens_prediction[static_cast<size_t>(id)] = centre;
-      lens_margin_px[static_cast<size_t>(id)] = margin;
+      const cv::Point2d dx = (*xp - *xm) * (0.5 / margin_m), dy = (*yp - *ym) * (0.5 / margin_m);
+      lens_map[static_cast<size_t>(id)] = cv::Matx22d(dx.x, dy.x, dx.y, dy.y);
     }
+  // A marker's map at a board point: the derivative of its homography.
+  auto marker_map = [&](int f, const cv::Point2d& b) {
+    const cv::Matx33d& h = marker_h[static_cast<size_t>(f)];
+    const double e = 1e-4;
+    const cv::Point2d dx = (Apply(h, b + cv::Point2d(e, 0)) - Apply(h, b - cv::Point2d(e, 0))) * (0.5 / e);
+    const cv::Point2d dy = (Apply(h, b + cv::Point2d(0, e)) - Apply(h, b - cv::Point2d(0, e))) * (0.5 / e);
+    return cv::Matx22d(dx.x, dy.x, dx.y, dy.y);
+  };
+  cv::Mat grey_f;
+  grey.convertTo(grey_f, CV_32F);
 
   std::vector<std::optional<cv::Point2f>> found(static_cast<size_t>(n_corners));
-  // Refines a predicted corner in the window its white margin allows; false when it cannot be
-  // refined there (too small, at the image edge) or the refinement runs off.
-  auto refine = [&](int id, cv::Point2d p, double margin_px) {
-    if (margin_px < 2.0) return false;
-    const int half = static_cast<int>(std::clamp(std::floor(margin_px - 1.0), 1.0, double(options.max_subpix_half_window_px)));
-    if (p.x < half + 1 || p.y < half + 1 || p.x > grey.cols - half - 2 || p.y > grey.rows - half - 2) return false;
-    std::vector<cv::Point2f> one{cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y))};
-    cv::cornerSubPix(grey, one, cv::Size(half, half), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 50, 1e-3));
-    if (cv::norm(cv::Point2d(one[0]) - p) > std::max(1.0, 0.5 * half)) return false;  // ran off: not this corner
-    found[static_cast<size_t>(id)] = one[0];
+  // Refines a predicted corner on the image's saddle (RefineSaddle) with the local map there;
+  // false when it cannot be refined (the squares too small, the image edge too close) or the
+  // refinement runs off.
+  auto refine = [&](int id, cv::Point2d p, const cv::Matx22d& map) {
+    const auto q = RefineSaddle(grey_f, p, map, s, margin_m, options.max_subpix_half_window_px);
+    if (!q) return false;
+    found[static_cast<size_t>(id)] = cv::Point2f(static_cast<float>(q->x), static_cast<float>(q->y));
     return true;
   };
 
@@ -176,16 +232,12 @@ CharucoDetection DetectCharuco(const cv::Mat& grey, const BoardPattern& pattern,
         }
       if (adjacent.empty()) continue;
       if (lens_prediction[static_cast<size_t>(id)]) {
-        refine(id, *lens_prediction[static_cast<size_t>(id)], lens_margin_px[static_cast<size_t>(id)]);
+        refine(id, *lens_prediction[static_cast<size_t>(id)], lens_map[static_cast<size_t>(id)]);
         continue;
       }
       cv::Point2d p(0, 0);
-      double margin_px = 1e9;
-      for (const int f : adjacent) {
-        p += Apply(marker_h[static_cast<size_t>(f)], board_point(id));
-        margin_px = std::min(margin_px, Side(out.marker_corners[static_cast<size_t>(f)]) * margin_m / m);
-      }
-      refine(id, p * (1.0 / static_cast<double>(adjacent.size())), margin_px);
+      for (const int f : adjacent) p += Apply(marker_h[static_cast<size_t>(f)], board_point(id));
+      refine(id, p * (1.0 / static_cast<double>(adjacent.size())), marker_map(adjacent.front(), board_point(id)));
     }
 
   // Through the lens, the board grows from the seeds to the corners no found marker vouches for
@@ -232,7 +284,7 @@ CharucoDetection DetectCharuco(const cv::Mat& grey, const BoardPattern& pattern,
           (black_square ? dark : light) += value / 2.0;
         }
       if (!inside || light - dark < 30.0) continue;
-      if (refine(id, p, lens_margin_px[static_cast<size_t>(id)])) grew = true;
+      if (refine(id, p, lens_map[static_cast<size_t>(id)])) grew = true;
     }
   }
 

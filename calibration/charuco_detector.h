@@ -11,12 +11,15 @@
 //    board corner is mapped through it and distorted by the lens;
 //  - without a lens: from the homography of the nearest found marker alone (its four corners are
 //    within a square of the corner, where the lens bends little).
-// The refinement window stays inside the white margin between the corner and the markers next to
-// it ((square - marker) / 2 on the board, measured in the image from the marker), so marker edges
-// never pull the corner; a refinement that moves far from the prediction, or ends where another
-// refined corner is, drops the corner. OpenCV's own cv::aruco::interpolateCornersCharuco (markers'
+// The refinement (RefineSaddle) is cv::cornerSubPix's criterion on a window cut to the cross of the
+// four squares' edges: the pixels where a marker could be (further than the white margin, (square -
+// marker) / 2, from the corner along both board axes, by the local map) are left out, so marker
+// edges never pull the corner while the window can span 0.4 of a square; a refinement that finds
+// no saddle or moves far from the prediction drops the corner. OpenCV's own cv::aruco::interpolateCornersCharuco (markers'
 // homographies without the lens, a fixed refinement window) can be asked for instead, to compare.
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/matx.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +30,7 @@ namespace sv::calibration {
 
 struct CharucoOptions {
   int min_corners = 8;                // fewer corners found: no board in the view; [4, 10000]
-  int max_subpix_half_window_px = 5;  // cornerSubPix half window cap, px; [1, 30]
+  int max_subpix_half_window_px = 8;  // refinement half window cap, px; [2, 30]
   bool opencv_interpolation = false;  // use cv::aruco::interpolateCornersCharuco (homographies, no lens)
   bool Check(std::string* why = nullptr) const;
 };
@@ -42,6 +45,13 @@ struct CharucoDetection {
 
 // `grey`: 8-bit, one channel. `lens`: the camera to predict corners through (its size must be the
 // image's), or null. The pattern must be a ChArUco board (contract).
+// Refines a chessboard corner near `p` in a float image: the point the window's gradients (Gaussian
+// weighted) are all orthogonal to, iterated; the window is at most 0.4 of a square (square_m times
+// the local scale of `map`, d pixel / d board in px per m) and max_half_window_px, and leaves out the
+// pixels further than margin_m from the corner along both board axes. nullopt where the squares are
+// too small (under 5 px), near the image edge, without a saddle, or when it runs off.
+std::optional<cv::Point2d> RefineSaddle(const cv::Mat& grey_f, cv::Point2d p, const cv::Matx22d& map, double square_m,
+                                        double margin_m, int max_half_window_px);
 CharucoDetection DetectCharuco(const cv::Mat& grey, const BoardPattern& pattern, const CharucoOptions& options = {},
                                const vision::CameraModel* lens = nullptr);
 

@@ -12,8 +12,6 @@
 namespace sv::calibration {
 namespace {
 
-std::string SizeText(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
-
 // "a.png (no board), b.png (unreadable), ..." for error messages; at most `max` names.
 std::string Summarize(const std::vector<RejectedView>& rejected, size_t max = 5) {
   std::string s;
@@ -131,6 +129,8 @@ bool IntrinsicOptions::Check(std::string* why) const {
   if (lens_passes < 0 || lens_passes > 10) return fail("lens_passes: must be in [0, 10]");
   if (!(undetermined_effect_px > 0.0 && undetermined_effect_px <= 1000.0))
     return fail("undetermined_effect_px: must be in (0, 1000]");
+  if (!(simpler_model_tolerance >= 0.0 && simpler_model_tolerance <= 10.0))
+    return fail("simpler_model_tolerance: must be in [0, 10]");
   if (!detection.Check(why)) return false;
   if (!coverage.Check(why)) return false;
   if (!uncertainty.Check(why)) return false;
@@ -164,8 +164,8 @@ std::string IntrinsicCalibration::UndeterminedText() const {
 }
 
 std::optional<IntrinsicModel> IntrinsicCalibration::SimplerModel() const {
-  if (undetermined.empty()) return std::nullopt;
-  if (model == IntrinsicModel::kRational) return IntrinsicModel::kPlumbBob;
+  if (undetermined.empty() || model != IntrinsicModel::kRational || !simpler_model_rms_px) return std::nullopt;
+  if (*simpler_model_rms_px <= (1.0 + simpler_model_tolerance) * rms_px) return IntrinsicModel::kPlumbBob;
   return std::nullopt;
 }
 
@@ -286,6 +286,13 @@ vision::Result<IntrinsicCalibration> CalibrateIntrinsics(std::vector<BoardView> 
   }
   if (out.covariance.ok) {
     out.undetermined = UndeterminedParameters(out.covariance, out.camera, options.undetermined_effect_px);
+    out.simpler_model_tolerance = options.simpler_model_tolerance;
+    if (!out.undetermined.empty() && options.model == IntrinsicModel::kRational) {
+      IntrinsicOptions simpler = options;
+      simpler.model = IntrinsicModel::kPlumbBob;
+      if (auto s = FitIntrinsics(in, SettingsOf(simpler), callbacks, 0.95, 0.97)) out.simpler_model_rms_px = s->solver_rms_px;
+      else if (s.error() == kCancelledMessage) return s.failure();
+    }
     out.uncertainty = ComputeProjectionUncertainty(out.covariance, fit, out.camera, options.uncertainty);
   } else {
     notes.push_back("the views do not fix every parameter (a singular solve): no standard deviations");

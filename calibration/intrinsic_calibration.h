@@ -47,6 +47,9 @@ struct IntrinsicOptions {
   // A parameter counts as undetermined when its standard deviation is at least its size and one
   // standard deviation of it alone moves the projection by more than this somewhere, px; (0, 1000]
   double undetermined_effect_px = 1.0;
+  // With undetermined parameters of the rational model, plumb_bob is fitted to the same views too
+  // and suggested when its RMS is at most this much (relative) above the rational fit's; [0, 10]
+  double simpler_model_tolerance = 0.05;
   DetectionOptions detection;     // point detection
   CoverageOptions coverage;       // the coverage grid
   UncertaintyOptions uncertainty; // the projection uncertainty map
@@ -91,13 +94,17 @@ struct IntrinsicCalibration {
   double aspect_ratio = 1.0;
   bool zero_tangential = false;
   int lens_passes = 0;                               // ChArUco: passes through the lens that were run
+  std::optional<double> simpler_model_rms_px;        // plumb_bob on the same views, when it was tried
+  double simpler_model_tolerance = 0.05;
 
   // What the camera file records of this calibration (camera_file.h); `time` is free text.
   vision::CalibrationRecord Record(const std::string& time = "") const;
   // "k1 (3.2 +- 16), k2 (...)": the undetermined parameters, or empty.
   std::string UndeterminedText() const;
-  // The simpler model to suggest when parameters are undetermined (plumb_bob for rational), or
-  // nullopt.
+  // The simpler model to suggest: plumb_bob, when the rational model's parameters are
+  // undetermined and plumb_bob fits the same views about as well (simpler_model_tolerance); else
+  // nullopt (the rational model's coefficients then trade off against each other while its
+  // projection is still determined: see the uncertainty).
   std::optional<IntrinsicModel> SimplerModel() const;
 };
 

@@ -61,3 +61,33 @@ TEST(CliTest, UnknownCommandsAndOptionsExitWithTwo) {
 
 }  // namespace
 }  // namespace sv
+
+namespace sv {
+namespace {
+
+// A fisheye lens whose image circle lies inside the frame: the tables stay small and say what
+// they cover; the table query still round-trips inside the image circle.
+TEST(BenchUndistortTest, FisheyeTablesAreBoundedAndTheRegionIsReported) {
+  const test::CliRun run = test::RunCli({"bench-undistort", "--lens", "fisheye", "--json", "--repeats", "1"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto j = vision::Json::Parse(run.out);
+  ASSERT_TRUE(j.ok()) << j.error();
+  EXPECT_LE(j->Find("table_bytes")->as_number(), 64.0 * 1048576);
+  EXPECT_GT(j->Find("load_ms")->as_number(), 0.0);
+  const vision::Json* region = j->Find("distortion_lut_region");
+  ASSERT_NE(region, nullptr);
+  EXPECT_TRUE(region->Find("clipped")->as_bool());
+  EXPECT_EQ(region->Find("max_off_axis_deg")->as_number(), 80.0);
+  EXPECT_GT(region->Find("image_off_axis_deg")->as_number(), 88.0);
+  EXPECT_LE(j->Find("lut_max_px")->as_number(), 0.01);
+  EXPECT_LT(j->Find("invertible_points")->as_number(), 960 * 600);  // the corners see nothing
+  const test::CliRun text = test::RunCli({"bench-undistort", "--lens", "fisheye", "--repeats", "1"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("the distortion table covers"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("bounded to 80 deg"), std::string::npos) << text.out;
+  test::ExpectUsageError({"bench-undistort", "--lens", "pinhole"}, "--lens");
+  test::ExpectUsageError({"bench-undistort", "--lens", "wide", "--camera", "x.yaml"}, "--camera or --lens");
+}
+
+}  // namespace
+}  // namespace sv

@@ -140,3 +140,80 @@ TEST(CalibrateIntrinsicsCommandTest, BadOptionsAndHopelessInputsExitWithTwo) {
 
 }  // namespace
 }  // namespace sv
+
+namespace sv {
+namespace {
+
+// A ChArUco board seen in part, through a 320x240 lens: --board charuco:7x5 with its square, marker
+// and dictionary; the corners are located again through the calibrated lens.
+TEST(CalibrateIntrinsicsCommandTest, ChArUcoViewsSeenInPart) {
+  test::ScratchDir dir;
+  calibration::BoardSpec board;
+  board.kind = calibration::BoardKind::kCharuco;
+  board.grid = {7, 5};
+  board.square_size_m = 0.04;
+  board.marker_size_m = 0.03;
+  board.dictionary = "DICT_5X5_50";
+  calibration::BoardRenderOptions render;
+  render.supersampling = 3;
+  const calibration::BoardRenderer renderer(TruthCamera(), board, render);
+  calibration::PartialPoseOptions poses_options;
+  poses_options.border_square_px = 36;
+  poses_options.inside_square_px = 32;
+  const auto poses = calibration::PlanPartialViewPoses(renderer, 14, 3, poses_options);
+  ASSERT_EQ(poses.size(), 14u);
+  std::vector<std::string> args = {"calibrate-intrinsics", "--board", "charuco:7x5", "--square", "0.04", "--marker", "0.03",
+                                   "--dict", "DICT_5X5_50", "--model", "plumb_bob", "--out", (dir / "c.yaml").string(), "--json"};
+  for (size_t i = 0; i < poses.size(); ++i) {
+    args.push_back((dir / ("v" + std::to_string(i) + ".png")).string());
+    ASSERT_TRUE(cv::imwrite(args.back(), renderer.Render(poses[i], static_cast<uint32_t>(i + 1))));
+  }
+  const test::CliRun run = test::RunCli(args);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto j = vision::Json::Parse(run.out);
+  ASSERT_TRUE(j.ok()) << j.error();
+  EXPECT_EQ(j->Find("board")->as_string(), "charuco:7x5");
+  EXPECT_GE(j->Find("views_used")->as_array().size(), 12u);
+  EXPECT_GE(j->Find("lens_passes")->as_number(), 1);
+  const vision::CameraModel truth = TruthCamera();
+  EXPECT_NEAR(j->Find("fx")->as_number(), truth.fx(), 0.005 * truth.fx());
+  EXPECT_NEAR(j->Find("cx")->as_number(), truth.cx(), 0.005 * truth.cx());
+  for (const char* p : {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3"})
+    EXPECT_TRUE(j->Find("std_dev")->Find(p)->is_number()) << p;
+  auto file = vision::ReadCameraFile(dir / "c.yaml");
+  ASSERT_TRUE(file.ok()) << file.error();
+  EXPECT_EQ(file->record.board_kind, "charuco");
+  EXPECT_EQ(file->record.marker_size, 0.03);
+  EXPECT_EQ(file->record.dictionary, "DICT_5X5_50");
+  EXPECT_EQ(file->record.board_width, 7);
+}
+
+TEST(CalibrateIntrinsicsCommandTest, BoardFormsAndTheirErrors) {
+  test::ScratchDir dir;
+  const std::string out = (dir / "c.yaml").string();
+  test::WriteText(dir / "broken.png", "not an image");
+  const std::string img = (dir / "broken.png").string();
+  auto run = [&](std::vector<std::string> board_args, const std::string& names) {
+    std::vector<std::string> a = {"calibrate-intrinsics"};
+    a.insert(a.end(), board_args.begin(), board_args.end());
+    a.insert(a.end(), {"--out", out, img});
+    test::ExpectUsageError(a, names);
+  };
+  run({"--board", "charuco:7x5", "--square", "0.04"}, "--marker is required");
+  run({"--board", "charuco:7x5", "--square", "0.04", "--marker", "0.05"}, "marker_size_m");
+  run({"--board", "charuco:7x5", "--square", "0.04", "--marker", "0.03", "--dict", "DICT_9X9_1"}, "unknown ArUco dictionary");
+  run({"--board", "charuco:2x5", "--square", "0.04", "--marker", "0.03"}, "--board");
+  run({"--board", "chessboard:9x6", "--square", "0.03", "--marker", "0.02"}, "--marker");
+  run({"--board", "squares:9x6", "--square", "0.03"}, "unknown board kind 'squares'");
+  run({"--board", "circles:4", "--square", "0.03"}, "--board");
+  // The forms that parse get as far as the images (all unreadable here).
+  for (const std::vector<std::string> ok : {std::vector<std::string>{"--board", "9x6", "--square", "0.03"},
+                                           {"--board", "chessboard:9x6", "--square", "0.03"},
+                                           {"--board", "circles:4x11", "--square", "0.03"},
+                                           {"--board", "acircles:4x11", "--square", "0.02"},
+                                           {"--board", "charuco:7x5", "--square", "0.04", "--marker", "0.03"}})
+    run(ok, "broken.png (unreadable)");
+}
+
+}  // namespace
+}  // namespace sv

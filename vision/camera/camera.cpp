@@ -33,6 +33,18 @@ CameraModel DefaultWideAngleCamera() {
   return CameraModel(p);
 }
 
+CameraModel ExampleFisheyeCamera() {
+  CameraParameters p;
+  p.image_size = {960, 600};
+  p.fx = 225.0;
+  p.fy = 225.5;
+  p.cx = 480.3;
+  p.cy = 299.1;
+  p.model = DistortionModel::kFisheye;
+  p.distortion = {0.02, -0.005, 0.001, -0.0002};
+  return CameraModel(p);
+}
+
 CameraModel PinholeCamera(cv::Size size, double horizontal_fov_rad) {
   SV_REQUIRE(horizontal_fov_rad > 0 && horizontal_fov_rad < M_PI, "horizontal_fov_rad must be in (0, pi)");
   CameraParameters p;

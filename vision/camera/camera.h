@@ -39,6 +39,8 @@ class Camera {
   // Wall time the two tables took to build, ms (measured once, in the constructor).
   double undistortion_lut_build_ms() const { return tables_->undistortion_build_ms; }
   double distortion_lut_build_ms() const { return tables_->distortion_build_ms; }
+  // Both tables' memory, bytes.
+  size_t table_bytes() const { return tables_->undistortion.bytes() + tables_->distortion.bytes(); }
 
  private:
   struct Tables {
@@ -54,6 +56,12 @@ class Camera {
 // the paper's Logitech C905 with a wide-angle lens. Fitted to a slightly compressed equidistant
 // projection; it is the default of the renderer and of every command that takes --camera.
 CameraModel DefaultWideAngleCamera();
+
+// A fisheye lens whose image circle lies inside the frame, of the kind a team brought to issue 19
+// (960x600, cv::fisheye model, fx 225 px: the image circle's radius is 358 px, 89 deg off the axis,
+// so the frame's corners see nothing): the case that made the distortion table unbounded. Not a
+// calibration of a real lens; the benchmark and the table tests use it.
+CameraModel ExampleFisheyeCamera();
 
 // A distortion-free pinhole camera of the given size and horizontal field of view (rad, in
 // (0, pi)), centred: the stand-in for images from a camera nobody calibrated.

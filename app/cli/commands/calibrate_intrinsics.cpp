@@ -127,6 +127,7 @@ int RunCalibrateIntrinsics(const Argv& argv, std::ostream& out, std::ostream&) {
       undetermined.Push(std::move(o));
     }
     j.Set("undetermined", std::move(undetermined));
+    j.Set("simpler_model", r.SimplerModel() ? vision::Json(calibration::ToString(*r.SimplerModel())) : vision::Json());
     j.Set("board", r.board.Name());
     size_t points = 0;
     for (const calibration::BoardView& v : r.views) points += v.ids.size();
@@ -178,7 +179,10 @@ int RunCalibrateIntrinsics(const Argv& argv, std::ostream& out, std::ostream&) {
   if (!r.undetermined.empty()) {
     out << "warning: the views do not determine " << r.UndeterminedText();
     if (const auto simpler = r.SimplerModel())
-      out << "; the simpler model may do: --model " << calibration::ToString(*simpler);
+      out << "; the simpler model fits as well (RMS " << std::setprecision(3) << *r.simpler_model_rms_px
+          << " px): --model " << calibration::ToString(*simpler);
+    else if (r.model == calibration::IntrinsicModel::kRational)
+      out << " (they trade off against each other; the projection's uncertainty below is what counts)";
     out << "\n";
   }
   if (!r.uncertainty.sigma_px.empty())
