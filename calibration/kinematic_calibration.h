@@ -5,8 +5,11 @@
 //  - kHillClimbing, the paper's method: a step per parameter; each round tries +step and -step on
 //    every parameter in turn and keeps any move that lowers the cost; a round without improvement
 //    halves every step; the search stops when a round at the smallest steps brings nothing.
-//  - kCeres: Levenberg-Marquardt (Ceres, dense QR) with automatic derivatives through the same
-//    functor, then parameter standard deviations from ceres::Covariance.
+//  - kCeres: Levenberg-Marquardt (Ceres, dense normal Cholesky) with automatic derivatives
+//    through the same functor.
+// Both then get the parameters' standard deviations from ceres::Covariance at their result (the
+// objective's curvature there, whichever solver found it). Any of the six offsets can be held at
+// its initial value, and a common scale of the focal lengths can be estimated with them.
 // The loss (both solvers): 0.5 sum rho(|r_i|^2) with rho the identity (kSquared) or Huber's
 // (kHuber, scale huber_px: quadratic below, linear above, so one mis-click of 100 px weighs like a
 // sample of a few px instead of dragging the offsets).
@@ -15,6 +18,8 @@
 // the camera or beyond the lens model, is skipped and named in the result. Fewer than
 // min_samples usable samples is an error.
 #include <Eigen/Core>
+#include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,9 +58,21 @@ struct KinematicOptions {
   double initial_step_rad = 0.01;  // rad; (0, 0.5]
   double min_step_m = 1e-7;        // m; (0, initial_step_m]
   double min_step_rad = 1e-7;      // rad; (0, initial_step_rad]
-  bool compute_covariance = true;  // Ceres: parameter standard deviations
+  bool compute_covariance = true;  // parameter standard deviations at the result (both solvers)
+  // Which offsets the solvers may change, [tx, ty, tz, roll, pitch, yaw]; the others keep their
+  // initial value. At least one parameter (these or the focal scale) must be free.
+  std::array<bool, 6> free = {true, true, true, true, true, true};
+  bool estimate_focal_scale = false;   // also solve for a common scale of fx and fy
+  double initial_focal_scale = 1.0;    // its start (and its value when not estimated); [0.5, 2]
+  double initial_step_scale = 0.01;    // hill-climbing step of the scale; (0, 0.5]
+  double min_step_scale = 1e-7;        // its smallest step; (0, initial_step_scale]
+  int free_count() const;              // free parameters (offsets and the scale)
   bool Check(std::string* why = nullptr) const;
 };
+
+// After every iteration (hill: every round, Ceres: every LM iteration; 0 is the start): the plain
+// RMS of |residual| over the used samples, px. Called on the solver's thread; keep it cheap.
+using KinematicIterationCallback = std::function<void(int iteration, double rms_px)>;
 
 struct SampleOutcome {
   std::string name;
@@ -73,14 +90,19 @@ struct KinematicCalibration {
   double rms_before_px = 0.0, rms_after_px = 0.0;                 // plain RMS of |residual| over the used samples
   std::vector<SampleOutcome> samples;                             // every input sample, in input order
   std::vector<double> residuals_px;                               // |residual| after, of the used samples, in order
-  // Standard deviations [tx, ty, tz (m), roll, pitch, yaw (rad)] from the covariance of the Ceres
-  // solution scaled by the residual variance (2 cost / (2n - 6)); absent for hill-climbing.
+  double focal_scale = 1.0;                                       // the focal-length scale (initial unless estimated)
+  // Standard deviations [tx, ty, tz (m), roll, pitch, yaw (rad)] from the covariance at the result
+  // scaled by the residual variance (2 cost / (2n - free)); 0 for a held parameter. Absent when not
+  // asked for, when too few samples or a degenerate set (one head pose, one place) leave it undefined.
   std::optional<Eigen::Matrix<double, 6, 1>> std_dev;
+  std::optional<double> focal_scale_std_dev;                      // likewise, when the scale was estimated
   int iterations = 0;               // hill: rounds; Ceres: LM iterations
   int evaluations = 0;              // evaluations of the whole objective (Ceres: residual + Jacobian evaluations)
   double seconds = 0.0;             // wall time of the solve, s (what the two solvers compare by)
-  double covariance_seconds = 0.0;  // wall time of the standard deviations after it (Ceres), s
+  double covariance_seconds = 0.0;  // wall time of the standard deviations after it, s
   int used_count() const;
+  // The used sample with the largest residual after the solve (index into samples); -1 for none.
+  int worst_sample() const;
 };
 
 // Calibrates from samples with a known camera. Options are checked (contract); bad data (too few
@@ -88,6 +110,7 @@ struct KinematicCalibration {
 vision::Result<KinematicCalibration> CalibrateKinematics(const vision::CameraModel& camera,
                                                          const std::vector<KinematicSample>& samples,
                                                          const KinematicOptions& options,
-                                                         const JobCallbacks& callbacks = {});
+                                                         const JobCallbacks& callbacks = {},
+                                                         const KinematicIterationCallback& on_iteration = {});
 
 }  // namespace sv::calibration

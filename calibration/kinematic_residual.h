@@ -4,11 +4,13 @@
 // differentiates (AutoDiffCostFunction, T = ceres::Jet) and what the hill-climber evaluates
 // (T = double), so both solvers minimise exactly the same function.
 //
-// Parameters (6): offset = [tx, ty, tz (m), roll, pitch, yaw (rad)] of
-//   T_ego_camera = T_ego_torso * T_offset * T_torso_camera,   T_offset = (Rz(yaw) Ry(pitch) Rx(roll), t).
+// Parameters (7): x = [tx, ty, tz (m), roll, pitch, yaw (rad), s], the offset of
+//   T_ego_camera = T_ego_torso * T_offset * T_torso_camera,   T_offset = (Rz(yaw) Ry(pitch) Rx(roll), t),
+// and a common scale s of the focal lengths (1: the camera file's; kinematic calibration keeps it
+// fixed unless asked to estimate it, for a lens whose focal length is not quite the calibrated one).
 // Residual (2): predicted pixel - clicked pixel, px, where the prediction maps the sample's ground
 // point into the camera (camera_from_ego = T_ego_camera^-1), forms (a, b) = (x/z, y/z) and applies
-// the paper's distortion equations (DistortNormalized) and u = cx + fx x_hat, v = cy + fy y_hat.
+// the paper's distortion equations (DistortNormalized) and u = cx + s fx x_hat, v = cy + s fy y_hat.
 #include <Eigen/Core>
 
 #include "calibration/kinematic_sample.h"
@@ -18,7 +20,8 @@
 
 namespace sv::calibration {
 
-inline constexpr int kNumOffsetParameters = 6;
+inline constexpr int kNumOffsetParameters = 6;      // tx, ty, tz, roll, pitch, yaw
+inline constexpr int kNumKinematicParameters = 7;   // and the focal-length scale
 inline constexpr double kMinDepthM = 1e-3;  // camera-frame z below which a point counts as behind the camera
 
 class KinematicResidual {
@@ -40,7 +43,7 @@ class KinematicResidual {
   // False where the ground point is behind the camera or beyond the lens model's invertible radius
   // (no pixel there): Ceres then rejects the step; the hill-climber counts the cost as infinite.
   template <typename T>
-  bool operator()(const T* const offset, T* residual) const {
+  bool operator()(const T* const offset, T* residual) const {  // offset: kNumKinematicParameters values
     const Eigen::Matrix<T, 3, 3> r = vision::RotationFromRollPitchYaw(offset[3], offset[4], offset[5]);
     const Eigen::Matrix<T, 3, 1> t(offset[0], offset[1], offset[2]);
     // Into the frame after the offset: T_offset^-1 p = R^T (p - t).
@@ -52,16 +55,17 @@ class KinematicResidual {
     if (!(a * a + b * b < T(max_radius2_))) return false;
     T x_hat, y_hat;
     vision::DistortNormalized(model_, coefficients_, a, b, x_hat, y_hat);
-    residual[0] = cx_ + fx_ * x_hat - pixel_.x();
-    residual[1] = cy_ + fy_ * y_hat - pixel_.y();
+    residual[0] = cx_ + offset[6] * fx_ * x_hat - pixel_.x();
+    residual[1] = cy_ + offset[6] * fy_ * y_hat - pixel_.y();
     return true;
   }
 
-  // The same with an offset value; the residual vector, or false as above.
-  bool Evaluate(const vision::KinematicOffset& offset, Eigen::Vector2d& residual) const {
-    const double x[kNumOffsetParameters] = {offset.translation_m.x(), offset.translation_m.y(),
-                                            offset.translation_m.z(), offset.rotation_rad.x(),
-                                            offset.rotation_rad.y(),  offset.rotation_rad.z()};
+  // The same with an offset value (and a focal-length scale); the residual vector, or false as above.
+  bool Evaluate(const vision::KinematicOffset& offset, Eigen::Vector2d& residual, double focal_scale = 1.0) const {
+    const double x[kNumKinematicParameters] = {offset.translation_m.x(), offset.translation_m.y(),
+                                               offset.translation_m.z(), offset.rotation_rad.x(),
+                                               offset.rotation_rad.y(),  offset.rotation_rad.z(),
+                                               focal_scale};
     return (*this)(x, residual.data());
   }
   // Camera-frame depth of the ground point at this offset, m (why a sample fails: behind or beyond).

@@ -44,6 +44,7 @@ TEST(KinematicCalibrationTest, BothSolversRecoverTheOffset) {
   ASSERT_EQ(samples.size(), 20u);
   const vision::CameraModel camera = vision::DefaultWideAngleCamera();
   double rms[2];
+  Eigen::Matrix<double, 6, 1> std_devs[2];
   for (const KinematicMethod method : {KinematicMethod::kHillClimbing, KinematicMethod::kCeres}) {
     KinematicOptions options;
     options.method = method;
@@ -60,21 +61,23 @@ TEST(KinematicCalibrationTest, BothSolversRecoverTheOffset) {
     ASSERT_EQ(r->residuals_px.size(), 20u);
     EXPECT_EQ(r->samples[3].name, "sample 3");
     rms[method == KinematicMethod::kCeres] = r->rms_after_px;
-    if (method == KinematicMethod::kCeres) {
-      ASSERT_TRUE(r->std_dev.has_value());
-      for (int i = 0; i < 6; ++i) EXPECT_GT((*r->std_dev)[i], 0.0);
-      // the true offset within 4 standard deviations of the estimate on every axis
-      const Eigen::Matrix<double, 6, 1> err =
-          (Eigen::Matrix<double, 6, 1>() << r->offset.translation_m - o.true_offset.translation_m,
-           r->offset.rotation_rad - o.true_offset.rotation_rad)
-              .finished();
-      for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(err[i]), 4.0 * (*r->std_dev)[i]) << "parameter " << i;
-    } else {
-      EXPECT_FALSE(r->std_dev.has_value());
-    }
+    // Both solvers get standard deviations from the covariance at their result.
+    ASSERT_TRUE(r->std_dev.has_value()) << ToString(method);
+    std_devs[method == KinematicMethod::kCeres] = *r->std_dev;
+    for (int i = 0; i < 6; ++i) EXPECT_GT((*r->std_dev)[i], 0.0);
+    // the true offset within 4 standard deviations of the estimate on every axis
+    const Eigen::Matrix<double, 6, 1> err =
+        (Eigen::Matrix<double, 6, 1>() << r->offset.translation_m - o.true_offset.translation_m,
+         r->offset.rotation_rad - o.true_offset.rotation_rad)
+            .finished();
+    for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(err[i]), 4.0 * (*r->std_dev)[i]) << "parameter " << i;
+    EXPECT_FALSE(r->focal_scale_std_dev.has_value());
+    EXPECT_EQ(r->focal_scale, 1.0);
   }
-  // One objective: Ceres reaches the hill-climber's RMS (or better).
+  // One objective: Ceres reaches the hill-climber's RMS (or better), and at (nearly) the same
+  // point the curvature, so the standard deviations, agree.
   EXPECT_LE(rms[1], rms[0] * 1.001);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(std_devs[0][i], std_devs[1][i], 0.05 * std_devs[1][i]) << "parameter " << i;
 }
 
 TEST(KinematicCalibrationTest, HuberLossShrugsOffAMisClick) {
@@ -222,6 +225,106 @@ TEST(KinematicCalibrationTest, DegenerateSamplesGetNoStandardDeviationsAndPrintN
   EXPECT_EQ(printed, "");  // Ceres' glog would report the rank-deficient covariance on stderr
 }
 
+TEST(KinematicCalibrationTest, HeldOffsetsKeepTheirInitialValueAndTheOthersAreStillFound) {
+  // The truth with zero roll: holding roll at 0, the five others are found; roll stays 0 exactly.
+  SyntheticSampleOptions o;
+  o.true_offset.rotation_rad.x() = 0.0;
+  const auto samples = Samples(o);
+  for (const KinematicMethod method : {KinematicMethod::kHillClimbing, KinematicMethod::kCeres}) {
+    KinematicOptions options;
+    options.method = method;
+    options.free[3] = false;
+    auto r = CalibrateKinematics(vision::DefaultWideAngleCamera(), samples, options);
+    ASSERT_TRUE(r.ok()) << r.error();
+    EXPECT_EQ(r->offset.rotation_rad.x(), 0.0) << ToString(method);
+    const Errors e = ErrorsOf(*r, o.true_offset);
+    EXPECT_LT(e.translation_m, 0.01) << ToString(method);
+    EXPECT_LT(e.rotation_deg, 0.3) << ToString(method);
+    ASSERT_TRUE(r->std_dev.has_value());
+    EXPECT_EQ((*r->std_dev)[3], 0.0) << "a held parameter has no spread";
+    EXPECT_GT((*r->std_dev)[4], 0.0);
+  }
+  // A held parameter that is wrong is not made up for by the others: the fit stays worse.
+  KinematicOptions wrong;
+  wrong.free = {true, true, true, true, true, false};  // yaw held at 0, truth 2.5 deg
+  SyntheticSampleOptions with_yaw;
+  auto held = CalibrateKinematics(vision::DefaultWideAngleCamera(), Samples(with_yaw), wrong);
+  auto all = CalibrateKinematics(vision::DefaultWideAngleCamera(), Samples(with_yaw), KinematicOptions{});
+  ASSERT_TRUE(held.ok() && all.ok());
+  EXPECT_EQ(held->offset.rotation_rad.z(), 0.0);
+  EXPECT_GT(held->rms_after_px, 2.0 * all->rms_after_px);
+}
+
+TEST(KinematicCalibrationTest, AFocalLengthScaleIsEstimatedWithTheOffsets) {
+  // Clicks made through a lens 3 % longer than the camera file says: with the scale free, both
+  // solvers find it and the offsets; without it, the offsets absorb what they can and the fit is worse.
+  SyntheticSampleOptions o;
+  o.pixel_noise_px = 0.3;
+  o.count = 30;
+  vision::CameraParameters p = vision::DefaultWideAngleCamera().parameters();
+  p.fx *= 1.03;
+  p.fy *= 1.03;
+  const vision::CameraModel longer(p);
+  const vision::RobotDescription robot;
+  const auto samples = ToKinematicSamples(MakeSyntheticSamples(longer, robot, o), robot);
+  for (const KinematicMethod method : {KinematicMethod::kHillClimbing, KinematicMethod::kCeres}) {
+    KinematicOptions options;
+    options.method = method;
+    options.estimate_focal_scale = true;
+    auto r = CalibrateKinematics(vision::DefaultWideAngleCamera(), samples, options);
+    ASSERT_TRUE(r.ok()) << r.error();
+    EXPECT_NEAR(r->focal_scale, 1.03, 0.003) << ToString(method);
+    const Errors e = ErrorsOf(*r, o.true_offset);
+    EXPECT_LT(e.translation_m, 0.01) << ToString(method);
+    EXPECT_LT(e.rotation_deg, 0.3) << ToString(method);
+    ASSERT_TRUE(r->focal_scale_std_dev.has_value());
+    EXPECT_GT(*r->focal_scale_std_dev, 0.0);
+    EXPECT_LT(std::abs(r->focal_scale - 1.03), 4.0 * *r->focal_scale_std_dev + 1e-4);
+    KinematicOptions fixed = options;
+    fixed.estimate_focal_scale = false;
+    auto f = CalibrateKinematics(vision::DefaultWideAngleCamera(), samples, fixed);
+    ASSERT_TRUE(f.ok());
+    EXPECT_EQ(f->focal_scale, 1.0);
+    EXPECT_GT(f->rms_after_px, 1.5 * r->rms_after_px) << ToString(method);
+  }
+}
+
+TEST(KinematicCalibrationTest, TheRmsOfEveryIterationIsReported) {
+  const auto samples = Samples(SyntheticSampleOptions{});
+  for (const KinematicMethod method : {KinematicMethod::kHillClimbing, KinematicMethod::kCeres}) {
+    KinematicOptions options;
+    options.method = method;
+    options.loss = RobustLoss::kSquared;  // then the RMS is the objective and cannot rise
+    std::vector<std::pair<int, double>> seen;
+    auto r = CalibrateKinematics(vision::DefaultWideAngleCamera(), samples, options, {},
+                                 [&](int i, double rms) { seen.emplace_back(i, rms); });
+    ASSERT_TRUE(r.ok()) << r.error();
+    ASSERT_GE(seen.size(), 3u) << ToString(method);
+    EXPECT_EQ(seen.front().first, 0);
+    EXPECT_NEAR(seen.front().second, r->rms_before_px, 1e-9 * r->rms_before_px) << ToString(method);
+    EXPECT_NEAR(seen.back().second, r->rms_after_px, 1e-6 * r->rms_before_px) << ToString(method);
+    EXPECT_EQ(seen.back().first, r->iterations) << ToString(method);
+    for (size_t i = 1; i < seen.size(); ++i) {
+      EXPECT_EQ(seen[i].first, seen[i - 1].first + 1);
+      EXPECT_LE(seen[i].second, seen[i - 1].second * (1.0 + 1e-12)) << ToString(method) << " iteration " << i;
+    }
+  }
+}
+
+TEST(KinematicCalibrationTest, TheWorstSampleIsTheMisClick) {
+  SyntheticSampleOptions o;
+  o.outliers = 1;
+  o.outlier_px = 40.0;
+  auto samples = Samples(o);
+  std::swap(samples[0], samples[7]);  // not first, so the index means something
+  auto r = CalibrateKinematics(vision::DefaultWideAngleCamera(), samples, KinematicOptions{});
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_EQ(r->worst_sample(), 7);
+  EXPECT_EQ(r->samples[7].name, "sample 0 (mis-click)");
+  KinematicCalibration none;
+  EXPECT_EQ(none.worst_sample(), -1);
+}
+
 TEST(KinematicCalibrationTest, OptionsNameTheBadField) {
   KinematicOptions o;
   std::string why;
@@ -233,6 +336,15 @@ TEST(KinematicCalibrationTest, OptionsNameTheBadField) {
   o.min_step_m = 1.0;
   EXPECT_FALSE(o.Check(&why));
   EXPECT_NE(why.find("min_step_m"), std::string::npos);
+  o = {};
+  o.free = {false, false, false, false, false, false};
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("free"), std::string::npos);
+  o.estimate_focal_scale = true;  // the scale alone is a problem too
+  EXPECT_TRUE(o.Check(&why)) << why;
+  o.initial_focal_scale = 3.0;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("initial_focal_scale"), std::string::npos);
   EXPECT_EQ(ParseKinematicMethod("hill"), KinematicMethod::kHillClimbing);
   EXPECT_FALSE(ParseKinematicMethod("newton").has_value());
   EXPECT_THROW(CalibrateKinematics(vision::DefaultWideAngleCamera(), {}, o), vision::ContractError);

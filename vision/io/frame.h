@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
 
+#include "vision/geometry/field_model.h"
 #include "vision/geometry/kinematics.h"
 
 namespace sv::vision {
@@ -23,6 +24,10 @@ struct Frame {
   bool has_pose = false;
   Eigen::Isometry3d ego_from_camera = Eigen::Isometry3d::Identity();
   std::optional<KinematicState> kinematics;  // the joint/IMU state behind ego_from_camera, if known
+  // T_ego_torso as recorded (IMU attitude, torso height), when the source has it; else it follows
+  // from `kinematics` (EgoFromTorso). Kinematic calibration needs it to apply other offsets.
+  std::optional<Eigen::Isometry3d> ego_from_torso;
+  std::optional<FieldPose> robot_pose;  // the ego frame in field coordinates, when the source knows it
 };
 
 }  // namespace sv::vision

@@ -5,17 +5,13 @@
 #include <iomanip>
 #include <ostream>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
 #include "calibration/line_calibration.h"
-#include "vision/camera/camera.h"
+#include "calibration/recording_line_frames.h"
 #include "vision/core/json.h"
-#include "vision/detectors/field_line_detector.h"
 #include "vision/geometry/robot_config.h"
 #include "vision/io/recording.h"
-#include "vision/pipeline/pipeline.h"
 
 namespace sv::app {
 int RunCalibrateLines(const Argv& argv, std::ostream& out, std::ostream& err) {
@@ -45,44 +41,10 @@ int RunCalibrateLines(const Argv& argv, std::ostream& out, std::ostream& err) {
   const auto out_path = args.Value("--out");
 
   // The frames with a known field pose and kinematics, and their checked line segments.
-  const vision::Camera camera(rec.camera);
-  std::vector<calibration::LineFrame> frames;
-  int without_pose = 0;
-  for (const vision::RecordedFrame& rf : rec.frames) {
-    if (rf.index < first || rf.index >= static_cast<int64_t>(first) + count) continue;
-    if (!rf.robot_pose || !rf.kinematics) {
-      ++without_pose;
-      continue;
-    }
-    vision::Frame frame;
-    frame.bgr = cv::imread((folder / rf.file).string(), cv::IMREAD_COLOR);
-    if (frame.bgr.empty()) {
-      err << "calibrate-lines: " << (folder / rf.file).string() << ": cannot read the image; skipped\n";
-      continue;
-    }
-    if (frame.bgr.size() != rec.camera.image_size()) {
-      err << "calibrate-lines: " << (folder / rf.file).string() << ": not the camera's image size; skipped\n";
-      continue;
-    }
-    frame.index = rf.index;
-    frame.has_pose = true;
-    frame.ego_from_camera = rf.ego_from_camera;
-    const vision::Projection projection(camera, frame.ego_from_camera);
-    vision::FrameContext ctx(frame, projection);
-    vision::PrepareColours(ctx, config);
-    vision::PrepareField(ctx, config);
-    const vision::FieldLineResult lines = vision::DetectFieldLines(ctx, config.field_lines);
-    calibration::LineFrame lf;
-    lf.name = rf.file;
-    lf.ego_from_torso = rf.ego_from_torso;
-    lf.torso_from_camera = vision::TorsoFromCamera(start.description, rf.kinematics->head_yaw_rad, rf.kinematics->head_pitch_rad);
-    lf.robot_pose = *rf.robot_pose;
-    for (const vision::LineCandidate& c : lines.accepted) lf.segments.push_back({c.a_px, c.b_px});
-    frames.push_back(std::move(lf));
-  }
-  if (frames.empty())
-    throw UsageError("calibrate-lines: " + folder.string() + ": no frame with a known field pose and kinematics in the range" +
-                     (without_pose > 0 ? " (" + std::to_string(without_pose) + " without)" : std::string()));
+  auto collected = calibration::LineFramesFromRecording(rec, start.description, config, first, count);
+  if (!collected) throw UsageError("calibrate-lines: " + collected.error());
+  for (const std::string& problem : collected->problems) err << "calibrate-lines: " << problem << "\n";
+  const std::vector<calibration::LineFrame>& frames = collected->frames;
 
   calibration::LineCalibrationOptions options;
   options.initial = start.offset;
