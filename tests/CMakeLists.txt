@@ -14,7 +14,7 @@ function(sv_add_test_suite name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE sv_test_support ${SV_SUITE_LIBS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${SV_SUITE_PROPERTIES})
 endfunction()
 
 set(SV_SUITE_LIBS sv_vision opencv_imgcodecs opencv_calib3d opencv_videoio)
@@ -36,12 +36,16 @@ if(SV_BUILD_GUI)
   # QApplication; widgets_test_support.cpp holds it.
   find_package(Qt6 REQUIRED COMPONENTS Test)
   set(SV_SUITE_LIBS sv_gui Qt6::Test opencv_imgcodecs)
+  # They measure the UI thread's longest stall (at most 50 ms): each runs alone, so another test
+  # process on the same cores does not stall it.
+  set(SV_SUITE_PROPERTIES RUN_SERIAL TRUE)
   sv_add_test_suite(sv_widgets_tests ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/widgets/widgets_test_support.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/cli_runner.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/support/fault_injecting_source.cpp)
   set_target_properties(sv_widgets_tests PROPERTIES AUTOMOC ON)
   add_dependencies(sv_widgets_tests soccer-vision soccer-vision-cli)
   target_compile_definitions(sv_widgets_tests PRIVATE SV_GUI_PATH="$<TARGET_FILE:soccer-vision>")
+  unset(SV_SUITE_PROPERTIES)
 endif()
 
 if(SV_BUILD_GUI)

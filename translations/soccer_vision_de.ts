@@ -91,10 +91,6 @@
         <translation>Sprache der Oberfläche: de oder en (Standard: die des Systems)</translation>
     </message>
     <message>
-        <source>raise this panel: pipeline, colours or parameters</source>
-        <translation>dieses Panel in den Vordergrund holen: pipeline, colours oder parameters</translation>
-    </message>
-    <message>
         <source>save a screenshot of the window and quit</source>
         <translation>ein Bildschirmfoto des Fensters speichern und beenden</translation>
     </message>
@@ -115,16 +111,20 @@
         <translation>--frames %1: eine Zahl von 1 bis 10000 erwartet</translation>
     </message>
     <message>
-        <source>--panel %1: no such panel (pipeline, colours, parameters)</source>
-        <translation>--panel %1: kein solches Panel (pipeline, colours, parameters)</translation>
-    </message>
-    <message>
         <source>The last camera file could not be read: %1</source>
         <translation>Die zuletzt benutzte Kameradatei konnte nicht gelesen werden: %1</translation>
     </message>
     <message>
         <source>The last pipeline config could not be read, the defaults are used: %1</source>
         <translation>Die zuletzt benutzte Pipeline-Konfiguration konnte nicht gelesen werden, es gelten die Standardwerte: %1</translation>
+    </message>
+    <message>
+        <source>raise this panel: pipeline, colours, parameters, samples, kinematics, intrinsics</source>
+        <translation>dieses Panel nach vorn holen: pipeline, colours, parameters, samples, kinematics, intrinsics</translation>
+    </message>
+    <message>
+        <source>--panel %1: no such panel (%2)</source>
+        <translation>--panel %1: kein solches Panel (%2)</translation>
     </message>
 </context>
 <context>
@@ -401,6 +401,14 @@
         <source>The pipeline config has unsaved changes. Save them first?</source>
         <translation>Die Pipeline-Konfiguration hat ungespeicherte Änderungen. Zuerst speichern?</translation>
     </message>
+    <message>
+        <source>&amp;Undo: %1</source>
+        <translation>&amp;Rückgängig: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo: %1</source>
+        <translation>&amp;Wiederherstellen: %1</translation>
+    </message>
 </context>
 <context>
     <name>sv::widgets::ColoursPanel</name>
@@ -560,6 +568,14 @@
         <source>Colours</source>
         <translation>Farben</translation>
     </message>
+    <message>
+        <source>Ball</source>
+        <translation>Ball</translation>
+    </message>
+    <message>
+        <source>The ball&apos;s main colour, whose outlines give the ball candidates (white; a venue with coloured balls sets its colour)</source>
+        <translation>Die Hauptfarbe des Balls, deren Umrisse die Ballkandidaten liefern (Weiß; ein Austragungsort mit farbigen Bällen legt seine Farbe fest)</translation>
+    </message>
 </context>
 <context>
     <name>sv::widgets::ConfigDocument</name>
@@ -582,6 +598,45 @@
     <message>
         <source>%1: cannot write (%2)</source>
         <translation>%1: kann nicht geschrieben werden (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>sv::widgets::CorrespondenceModel</name>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>Imported: the point in the robot&apos;s ego frame (its pose on the field is not known)</source>
+        <translation>Importiert: der Punkt im Ego-Koordinatensystem des Roboters (seine Pose auf dem Feld ist nicht bekannt)</translation>
+    </message>
+    <message>
+        <source>Distance from the clicked pixel to the field point projected with the result&apos;s offsets, px</source>
+        <translation>Abstand vom angeklickten Pixel zum Feldpunkt, projiziert mit den Versätzen des Ergebnisses, px</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Frame</source>
+        <translation>Bild</translation>
+    </message>
+    <message>
+        <source>Pixel (u, v)</source>
+        <translation>Pixel (u, v)</translation>
+    </message>
+    <message>
+        <source>Field point (x, y) m</source>
+        <translation>Feldpunkt (x, y) m</translation>
+    </message>
+    <message>
+        <source>Residual px</source>
+        <translation>Residuum px</translation>
     </message>
 </context>
 <context>
@@ -679,6 +734,542 @@
     <message>
         <source>No image</source>
         <translation>Kein Bild</translation>
+    </message>
+</context>
+<context>
+    <name>sv::widgets::KinematicsController</name>
+    <message>
+        <source>Centre mark</source>
+        <translation>Anstoßpunkt</translation>
+    </message>
+    <message>
+        <source>Penalty mark</source>
+        <translation>Strafstoßpunkt</translation>
+    </message>
+    <message>
+        <source>Corner</source>
+        <translation>Ecke</translation>
+    </message>
+    <message>
+        <source>Goal area corner</source>
+        <translation>Torraumecke</translation>
+    </message>
+    <message>
+        <source>Goal area meets goal line</source>
+        <translation>Torraum trifft Torlinie</translation>
+    </message>
+    <message>
+        <source>Halfway line meets touch line</source>
+        <translation>Mittellinie trifft Seitenlinie</translation>
+    </message>
+    <message>
+        <source>Centre circle crosses halfway line</source>
+        <translation>Mittelkreis schneidet Mittellinie</translation>
+    </message>
+    <message>
+        <source>Goal post base</source>
+        <translation>Torpfostenfuß</translation>
+    </message>
+    <message>
+        <source>, own half</source>
+        <translation>, eigene Hälfte</translation>
+    </message>
+    <message>
+        <source>, opponent half</source>
+        <translation>, gegnerische Hälfte</translation>
+    </message>
+    <message>
+        <source>, left</source>
+        <translation>, links</translation>
+    </message>
+    <message>
+        <source>, right</source>
+        <translation>, rechts</translation>
+    </message>
+    <message>
+        <source>This frame has no calibrated camera: open the camera file first.</source>
+        <translation>Dieses Bild hat keine kalibrierte Kamera: öffnen Sie zuerst die Kameradatei.</translation>
+    </message>
+    <message>
+        <source>This frame has no kinematics (head angles, IMU), so its clicks cannot calibrate the offsets.</source>
+        <translation>Dieses Bild hat keine Kinematik (Kopfwinkel, IMU), daher können seine Klicks die Versätze nicht kalibrieren.</translation>
+    </message>
+    <message>
+        <source>This frame&apos;s camera (%1x%2) is not the one of the other correspondences (%3x%4).</source>
+        <translation>Die Kamera dieses Bildes (%1x%2) ist nicht die der anderen Korrespondenzen (%3x%4).</translation>
+    </message>
+    <message>
+        <source>add %1</source>
+        <translation>%1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>delete %1</source>
+        <translation>%1 löschen</translation>
+    </message>
+    <message numerus="yes">
+        <source>delete %n correspondences</source>
+        <translation>
+            <numerusform>%n Korrespondenz löschen</numerusform>
+            <numerusform>%n Korrespondenzen löschen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>edit %1</source>
+        <translation>%1 bearbeiten</translation>
+    </message>
+    <message>
+        <source>clear the correspondences</source>
+        <translation>die Korrespondenzen löschen</translation>
+    </message>
+    <message>
+        <source>A solve is running.</source>
+        <translation>Es läuft bereits eine Berechnung.</translation>
+    </message>
+    <message>
+        <source>No correspondences yet: click a point in the image, then its place on the field.</source>
+        <translation>Noch keine Korrespondenzen: klicken Sie auf einen Punkt im Bild, dann auf seine Stelle auf dem Feld.</translation>
+    </message>
+    <message>
+        <source>The solver options are not valid: %1</source>
+        <translation>Die Optionen des Lösers sind ungültig: %1</translation>
+    </message>
+    <message>
+        <source>Calibration from field lines needs a recording with the robot&apos;s pose on the field.</source>
+        <translation>Die Kalibrierung anhand der Feldlinien braucht eine Aufnahme mit der Pose des Roboters auf dem Feld.</translation>
+    </message>
+    <message>
+        <source>The solve stopped with an error: %1</source>
+        <translation>Die Berechnung wurde mit einem Fehler beendet: %1</translation>
+    </message>
+    <message>
+        <source>The solve failed: %1</source>
+        <translation>Die Berechnung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Abgebrochen.</translation>
+    </message>
+    <message>
+        <source>The calibration from field lines failed: %1</source>
+        <translation>Die Kalibrierung anhand der Feldlinien ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>before: start offsets</source>
+        <translation>vorher: Startversätze</translation>
+    </message>
+    <message>
+        <source>after: solved from the clicks</source>
+        <translation>nachher: aus den Klicks berechnet</translation>
+    </message>
+    <message>
+        <source>after: solved from the field lines</source>
+        <translation>nachher: aus den Feldlinien berechnet</translation>
+    </message>
+    <message>
+        <source>%1: sample %2 gives T_torso_camera instead of head angles; the panel keeps head angles, so it cannot import it.</source>
+        <translation>%1: Messung %2 liefert T_torso_camera statt Kopfwinkeln; das Panel arbeitet mit Kopfwinkeln und kann sie daher nicht importieren.</translation>
+    </message>
+    <message>
+        <source>import %1</source>
+        <translation>%1 importieren</translation>
+    </message>
+    <message>
+        <source>Nothing to export yet.</source>
+        <translation>Noch nichts zu exportieren.</translation>
+    </message>
+</context>
+<context>
+    <name>sv::widgets::KinematicsPanel</name>
+    <message>
+        <source>Centre mark, facing the opponent goal</source>
+        <translation>Anstoßpunkt, Blick zum gegnerischen Tor</translation>
+    </message>
+    <message>
+        <source>Centre mark, facing the own goal</source>
+        <translation>Anstoßpunkt, Blick zum eigenen Tor</translation>
+    </message>
+    <message>
+        <source>Penalty mark, facing the opponent goal</source>
+        <translation>Strafstoßpunkt, Blick zum gegnerischen Tor</translation>
+    </message>
+    <message>
+        <source>Own penalty mark, facing the own goal</source>
+        <translation>Eigener Strafstoßpunkt, Blick zum eigenen Tor</translation>
+    </message>
+    <message>
+        <source>Right touch line, facing the centre</source>
+        <translation>Rechte Seitenlinie, Blick zur Mitte</translation>
+    </message>
+    <message>
+        <source>Left touch line, facing the centre</source>
+        <translation>Linke Seitenlinie, Blick zur Mitte</translation>
+    </message>
+    <message>
+        <source>Solved.</source>
+        <translation>Berechnet.</translation>
+    </message>
+    <message>
+        <source>Click the point in the image first, then its place on the field.</source>
+        <translation>Klicken Sie zuerst auf den Punkt im Bild, dann auf seine Stelle auf dem Feld.</translation>
+    </message>
+    <message>
+        <source>Correspondence %1 added: %2</source>
+        <translation>Korrespondenz %1 hinzugefügt: %2</translation>
+    </message>
+    <message>
+        <source>Open a robot config</source>
+        <translation>Roboterkonfiguration öffnen</translation>
+    </message>
+    <message>
+        <source>Robot configs (*.yaml *.yml);;All files (*)</source>
+        <translation>Roboterkonfigurationen (*.yaml *.yml);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Save the offsets into a robot config</source>
+        <translation>Versätze in einer Roboterkonfiguration speichern</translation>
+    </message>
+    <message>
+        <source>Robot configs (*.yaml *.yml)</source>
+        <translation>Roboterkonfigurationen (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>Offsets saved to %1</source>
+        <translation>Versätze gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Open a field file</source>
+        <translation>Felddatei öffnen</translation>
+    </message>
+    <message>
+        <source>Field files (*.yaml *.yml);;All files (*)</source>
+        <translation>Felddateien (*.yaml *.yml);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>That correspondence has no frame to go to in this input.</source>
+        <translation>Zu dieser Korrespondenz gibt es in dieser Eingabe kein Bild, zu dem gesprungen werden kann.</translation>
+    </message>
+    <message>
+        <source>Import correspondences</source>
+        <translation>Korrespondenzen importieren</translation>
+    </message>
+    <message>
+        <source>Correspondence files (*.json);;All files (*)</source>
+        <translation>Korrespondenzdateien (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n correspondences imported from %1</source>
+        <translation>
+            <numerusform>%n Korrespondenz aus %1 importiert</numerusform>
+            <numerusform>%n Korrespondenzen aus %1 importiert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export correspondences</source>
+        <translation>Korrespondenzen exportieren</translation>
+    </message>
+    <message>
+        <source>Correspondence files (*.json)</source>
+        <translation>Korrespondenzdateien (*.json)</translation>
+    </message>
+    <message>
+        <source>Correspondences exported to %1</source>
+        <translation>Korrespondenzen exportiert nach %1</translation>
+    </message>
+    <message>
+        <source>Cancel click</source>
+        <translation>Klick abbrechen</translation>
+    </message>
+    <message>
+        <source>Robot and field</source>
+        <translation>Roboter und Feld</translation>
+    </message>
+    <message>
+        <source>Robot config:</source>
+        <translation>Roboterkonfiguration:</translation>
+    </message>
+    <message>
+        <source>Open…</source>
+        <translation>Öffnen…</translation>
+    </message>
+    <message>
+        <source>Save offsets…</source>
+        <translation>Versätze speichern…</translation>
+    </message>
+    <message>
+        <source>Write the result&apos;s offsets (or the start offsets) into a robot config</source>
+        <translation>Die Versätze des Ergebnisses (oder die Startversätze) in eine Roboterkonfiguration schreiben</translation>
+    </message>
+    <message>
+        <source>Field:</source>
+        <translation>Feld:</translation>
+    </message>
+    <message>
+        <source>A field file with your venue&apos;s real dimensions (docs/formats.md)</source>
+        <translation>Eine Felddatei mit den tatsächlichen Maßen Ihres Austragungsorts (docs/formats.md)</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>heading</source>
+        <translation>Ausrichtung</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s position on the field, m (x towards the opponent goal, y to the left)</source>
+        <translation>Die Position des Roboters auf dem Feld, m (x zum gegnerischen Tor, y nach links)</translation>
+    </message>
+    <message>
+        <source>Place the robot at…</source>
+        <translation>Roboter aufstellen…</translation>
+    </message>
+    <message>
+        <source>Use the frame&apos;s pose</source>
+        <translation>Pose des Bildes verwenden</translation>
+    </message>
+    <message>
+        <source>Frames of recordings that know where the robot stood set the pose themselves</source>
+        <translation>Bilder aus Aufnahmen, die wissen, wo der Roboter stand, setzen die Pose selbst</translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation>Zoom</translation>
+    </message>
+    <message>
+        <source>Snap</source>
+        <translation>Einrasten</translation>
+    </message>
+    <message>
+        <source>A field click snaps to the nearest feature within this distance</source>
+        <translation>Ein Klick ins Feld rastet auf das nächste Merkmal innerhalb dieses Abstands ein</translation>
+    </message>
+    <message>
+        <source>Correspondences</source>
+        <translation>Korrespondenzen</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Go to frame</source>
+        <translation>Zum Bild springen</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Leeren</translation>
+    </message>
+    <message>
+        <source>Import…</source>
+        <translation>Importieren…</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exportieren…</translation>
+    </message>
+    <message>
+        <source>Solve</source>
+        <translation>Berechnen</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Methode</translation>
+    </message>
+    <message>
+        <source>Hill-climbing (the paper&apos;s)</source>
+        <translation>Hill-Climbing (wie im Paper)</translation>
+    </message>
+    <message>
+        <source>Ceres (Levenberg–Marquardt)</source>
+        <translation>Ceres (Levenberg–Marquardt)</translation>
+    </message>
+    <message>
+        <source>Loss</source>
+        <translation>Verlustfunktion</translation>
+    </message>
+    <message>
+        <source>Squared</source>
+        <translation>Quadratisch</translation>
+    </message>
+    <message>
+        <source>Huber</source>
+        <translation>Huber</translation>
+    </message>
+    <message>
+        <source>Residuals above this count linearly, so one mis-click cannot drag the offsets</source>
+        <translation>Residuen oberhalb dieses Werts zählen linear, sodass ein einzelner Fehlklick die Versätze nicht verziehen kann</translation>
+    </message>
+    <message>
+        <source>Free:</source>
+        <translation>Frei:</translation>
+    </message>
+    <message>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>Rollen</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>Nicken</translation>
+    </message>
+    <message>
+        <source>yaw</source>
+        <translation>Gieren</translation>
+    </message>
+    <message>
+        <source>focal scale</source>
+        <translation>Brennweitenfaktor</translation>
+    </message>
+    <message>
+        <source>Also solve for a common scale of the focal lengths (the lens&apos; focal length drifted)</source>
+        <translation>Zusätzlich einen gemeinsamen Faktor der Brennweiten bestimmen (die Brennweite des Objektivs ist gedriftet)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>From field lines</source>
+        <translation>Aus Feldlinien</translation>
+    </message>
+    <message>
+        <source>Calibrate automatically from the field lines the pipeline finds in the recording&apos;s frames (calibrate-lines)</source>
+        <translation>Automatisch anhand der Feldlinien kalibrieren, die die Pipeline in den Bildern der Aufnahme findet (calibrate-lines)</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>Iteration</translation>
+    </message>
+    <message>
+        <source>RMS px</source>
+        <translation>RMS px</translation>
+    </message>
+    <message>
+        <source>Use as start</source>
+        <translation>Als Start verwenden</translation>
+    </message>
+    <message>
+        <source>Start the next solve from this result (and draw it as &apos;before&apos;)</source>
+        <translation>Die nächste Berechnung von diesem Ergebnis aus starten (und es als &apos;vorher&apos; zeichnen)</translation>
+    </message>
+    <message>
+        <source>Lines before</source>
+        <translation>Linien vorher</translation>
+    </message>
+    <message>
+        <source>Lines after</source>
+        <translation>Linien nachher</translation>
+    </message>
+    <message>
+        <source>Now click the point&apos;s true place on the field diagram (it snaps to the nearest line crossing, mark or post). A click in the magnifier moves the image point first.</source>
+        <translation>Klicken Sie jetzt auf die wahre Stelle des Punkts im Felddiagramm (sie rastet auf die nächste Linienkreuzung, Markierung oder den nächsten Pfosten ein). Ein Klick in die Lupe verschiebt zuerst den Bildpunkt.</translation>
+    </message>
+    <message>
+        <source>Click a point in the image whose place on the field you know (a line crossing, a mark, a post&apos;s foot), then that place on the field diagram. Ctrl+Z takes a step back.</source>
+        <translation>Klicken Sie auf einen Punkt im Bild, dessen Stelle auf dem Feld Sie kennen (eine Linienkreuzung, eine Markierung, der Fuß eines Pfostens), dann auf diese Stelle im Felddiagramm. Ctrl+Z nimmt einen Schritt zurück.</translation>
+    </message>
+    <message>
+        <source>Image point %1, %2 on frame %3.</source>
+        <translation>Bildpunkt %1, %2 in Bild %3.</translation>
+    </message>
+    <message>
+        <source>built-in (%1), zero offsets</source>
+        <translation>eingebaut (%1), Versätze null</translation>
+    </message>
+    <message>
+        <source>KidSize rules (%1 × %2 m)</source>
+        <translation>KidSize-Regeln (%1 × %2 m)</translation>
+    </message>
+    <message>
+        <source>%1 (%2 × %3 m)</source>
+        <translation>%1 (%2 × %3 m)</translation>
+    </message>
+    <message>
+        <source>Ceres</source>
+        <translation>Ceres</translation>
+    </message>
+    <message>
+        <source>Hill-climbing</source>
+        <translation>Hill-Climbing</translation>
+    </message>
+    <message>
+        <source>converged</source>
+        <translation>konvergiert</translation>
+    </message>
+    <message>
+        <source>stopped at the iteration limit</source>
+        <translation>am Iterationslimit angehalten</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;: %2 after %3 iterations in %4 ms, from %5 of %6 correspondences.&lt;br&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;: %2 nach %3 Iterationen in %4 ms, aus %5 von %6 Korrespondenzen.&lt;br&gt;</translation>
+    </message>
+    <message>
+        <source>RMS %1 px → %2 px</source>
+        <translation>RMS %1 px → %2 px</translation>
+    </message>
+    <message>
+        <source>skipped %1: %2</source>
+        <translation>%1 übersprungen: %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;From field lines&lt;/b&gt;: %1 frames, %2 of %3 segments matched to field lines; RMS %4 px → %5 px (point to line).</source>
+        <translation>&lt;b&gt;Aus Feldlinien&lt;/b&gt;: %1 Bilder, %2 von %3 Segmenten Feldlinien zugeordnet; RMS %4 px → %5 px (Punkt zu Linie).</translation>
+    </message>
+    <message>
+        <source> (held)</source>
+        <translation> (festgehalten)</translation>
+    </message>
+    <message>
+        <source>focal length scale %1 ± %2 (not saved with the offsets: it belongs in the camera file)</source>
+        <translation>Brennweitenfaktor %1 ± %2 (nicht mit den Versätzen gespeichert: er gehört in die Kameradatei)</translation>
+    </message>
+    <message>
+        <source>Worst: #%1 %2 (frame %3): %4 px</source>
+        <translation>Schlechteste: #%1 %2 (Bild %3): %4 px</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>No result yet. Solve needs at least four correspondences, from several frames with different head poses.</source>
+        <translation>Noch kein Ergebnis. Die Berechnung braucht mindestens vier Korrespondenzen aus mehreren Bildern mit unterschiedlichen Kopfposen.</translation>
+    </message>
+    <message>
+        <source>The correspondences are not exported.</source>
+        <translation>Die Korrespondenzen sind nicht exportiert.</translation>
+    </message>
+    <message>
+        <source>The solved offsets are not saved into a robot config.</source>
+        <translation>Die berechneten Versätze sind nicht in einer Roboterkonfiguration gespeichert.</translation>
+    </message>
+    <message>
+        <source>Unsaved kinematic calibration</source>
+        <translation>Ungespeicherte kinematische Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Save them first?</source>
+        <translation>Zuerst speichern?</translation>
+    </message>
+    <message>
+        <source>Kinematics</source>
+        <translation>Kinematik</translation>
     </message>
 </context>
 <context>
@@ -794,6 +1385,237 @@ Bereich %1 .. %2</translation>
     <message>
         <source>Pipeline</source>
         <translation>Pipeline</translation>
+    </message>
+</context>
+<context>
+    <name>sv::widgets::SampleCollector</name>
+    <message>
+        <source>Wait for the training to finish (or cancel it) before opening another set.</source>
+        <translation>Warten Sie, bis das Training beendet ist (oder brechen Sie es ab), bevor Sie einen anderen Stichprobensatz öffnen.</translation>
+    </message>
+    <message>
+        <source>Open or create a sample set first.</source>
+        <translation>Öffnen oder erstellen Sie zuerst einen Stichprobensatz.</translation>
+    </message>
+    <message>
+        <source>The set cannot change while a model is trained on it.</source>
+        <translation>Der Stichprobensatz kann nicht geändert werden, während ein Modell damit trainiert wird.</translation>
+    </message>
+    <message>
+        <source>positive at %1, %2</source>
+        <translation>Positivprobe bei %1, %2</translation>
+    </message>
+    <message>
+        <source>negative</source>
+        <translation>Negativprobe</translation>
+    </message>
+    <message>
+        <source>%1 negatives</source>
+        <translation>%1 Negativproben</translation>
+    </message>
+    <message>
+        <source>%1 samples deleted</source>
+        <translation>%1 Proben gelöscht</translation>
+    </message>
+    <message>
+        <source>sample %1: no such sample</source>
+        <translation>Probe %1: keine solche Probe</translation>
+    </message>
+    <message>
+        <source>sample %1 relabelled</source>
+        <translation>Klasse von Probe %1 geändert</translation>
+    </message>
+</context>
+<context>
+    <name>sv::widgets::SampleGridModel</name>
+    <message>
+        <source>Sample %1: %2%3
+from %4, frame %5, box %6 x %7 at %8, %9</source>
+        <translation>Probe %1: %2%3
+aus %4, Bild %5, Rahmen %6 x %7 bei %8, %9</translation>
+    </message>
+    <message>
+        <source>ball</source>
+        <translation>Ball</translation>
+    </message>
+    <message>
+        <source>not a ball</source>
+        <translation>kein Ball</translation>
+    </message>
+    <message>
+        <source> (augmented: %1 of %2)</source>
+        <translation> (augmentiert: %1 von %2)</translation>
+    </message>
+</context>
+<context>
+    <name>sv::widgets::SamplesPanel</name>
+    <message>
+        <source>Open or create a sample set (an empty folder makes a new one)</source>
+        <translation>Stichprobensatz öffnen oder erstellen (ein leerer Ordner ergibt einen neuen)</translation>
+    </message>
+    <message>
+        <source>Save the ball model</source>
+        <translation>Ballmodell speichern</translation>
+    </message>
+    <message>
+        <source>Ball models (*.yaml)</source>
+        <translation>Ballmodelle (*.yaml)</translation>
+    </message>
+    <message>
+        <source>Ball model saved to %1</source>
+        <translation>Ballmodell gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Scoring the new and the previous model on this recording: frame %1 of %2...</source>
+        <translation>Das neue und das bisherige Modell werden auf dieser Aufnahme bewertet: Bild %1 von %2...</translation>
+    </message>
+    <message>
+        <source>Could not score the models on this recording: %1</source>
+        <translation>Die Modelle konnten auf dieser Aufnahme nicht bewertet werden: %1</translation>
+    </message>
+    <message>
+        <source>balls %1 of %2 found (%3 %), %4 false positives; robots&apos; false positives %5</source>
+        <translation>Bälle: %1 von %2 gefunden (%3 %), %4 Fehlalarme; Fehlalarme auf Robotern: %5</translation>
+    </message>
+    <message>
+        <source>On this recording (%1 frames):
+new model: %2
+previous model: %3</source>
+        <translation>Auf dieser Aufnahme (%1 Bilder):
+neues Modell: %2
+bisheriges Modell: %3</translation>
+    </message>
+    <message>
+        <source>Open or new set...</source>
+        <translation>Stichprobensatz öffnen oder neu anlegen...</translation>
+    </message>
+    <message>
+        <source>Drag a box around a ball: a positive (it becomes ten). Click a ball candidate (the circles): a positive; Shift+click: a negative. N: every other candidate in this frame is a negative.</source>
+        <translation>Ziehen Sie einen Rahmen um einen Ball: eine Positivprobe (daraus werden zehn). Klicken Sie auf einen Ballkandidaten (die Kreise): eine Positivprobe; Shift+Klick: eine Negativprobe. N: alle übrigen Kandidaten in diesem Bild sind Negativproben.</translation>
+    </message>
+    <message>
+        <source>The last positive and its nine rotated and mirrored versions:</source>
+        <translation>Die letzte Positivprobe und ihre neun gedrehten und gespiegelten Varianten:</translation>
+    </message>
+    <message>
+        <source>All samples</source>
+        <translation>Alle Proben</translation>
+    </message>
+    <message>
+        <source>Balls (with augmented)</source>
+        <translation>Bälle (mit augmentierten)</translation>
+    </message>
+    <message>
+        <source>Balls (originals)</source>
+        <translation>Bälle (Originale)</translation>
+    </message>
+    <message>
+        <source>Not balls</source>
+        <translation>Keine Bälle</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Delete the selected samples (an original takes its augmented versions with it)</source>
+        <translation>Die ausgewählten Proben löschen (ein Original nimmt seine augmentierten Varianten mit)</translation>
+    </message>
+    <message>
+        <source>Relabel</source>
+        <translation>Umklassifizieren</translation>
+    </message>
+    <message>
+        <source>Turn the selected sample (or its original) from ball into not-ball or back</source>
+        <translation>Die ausgewählte Probe (oder ihr Original) von Ball zu Nicht-Ball umstellen oder zurück</translation>
+    </message>
+    <message>
+        <source>All other candidates in this frame are negatives (N)</source>
+        <translation>Alle übrigen Kandidaten in diesem Bild sind Negativproben (N)</translation>
+    </message>
+    <message>
+        <source>Weak classifiers:</source>
+        <translation>Schwache Klassifikatoren:</translation>
+    </message>
+    <message>
+        <source>Decision stumps over all cascade stages (the paper: 20)</source>
+        <translation>Entscheidungsstümpfe über alle Kaskadenstufen (im Paper: 20)</translation>
+    </message>
+    <message>
+        <source>Train</source>
+        <translation>Trainieren</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Save model...</source>
+        <translation>Modell speichern...</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>Stufe</translation>
+    </message>
+    <message>
+        <source>rate</source>
+        <translation>Rate</translation>
+    </message>
+    <message>
+        <source>No ball candidate here: drag a box around the ball to add it.</source>
+        <translation>Hier ist kein Ballkandidat: ziehen Sie einen Rahmen um den Ball, um ihn hinzuzufügen.</translation>
+    </message>
+    <message>
+        <source>%1 candidates added as negatives</source>
+        <translation>%1 Kandidaten als Negativproben hinzugefügt</translation>
+    </message>
+    <message>
+        <source>Sample set: %1</source>
+        <translation>Stichprobensatz: %1</translation>
+    </message>
+    <message>
+        <source>No sample set open: open a folder (an empty one starts a new set).</source>
+        <translation>Kein Stichprobensatz geöffnet: öffnen Sie einen Ordner (ein leerer beginnt einen neuen Satz).</translation>
+    </message>
+    <message>
+        <source>%1 balls (%2 originals, %3 augmented), %4 not balls</source>
+        <translation>%1 Bälle (%2 Originale, %3 augmentiert), %4 keine Bälle</translation>
+    </message>
+    <message>
+        <source>Training...</source>
+        <translation>Training läuft...</translation>
+    </message>
+    <message>
+        <source>Training cancelled; the pipeline keeps its model.</source>
+        <translation>Training abgebrochen; die Pipeline behält ihr Modell.</translation>
+    </message>
+    <message>
+        <source>Training failed: %1</source>
+        <translation>Training fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Trained in %1 s on %2 balls and %3 not balls, %4 stages. Held out: %5 % of the balls found, %6 % of the rest taken for balls.</source>
+        <translation>Trainiert in %1 s mit %2 Bällen und %3 Nicht-Bällen, %4 Stufen. Auf den zurückgehaltenen Daten: %5 % der Bälle gefunden, %6 % des Rests für Bälle gehalten.</translation>
+    </message>
+    <message>
+        <source>hit rate</source>
+        <translation>Trefferrate</translation>
+    </message>
+    <message>
+        <source>false-alarm rate</source>
+        <translation>Fehlalarmrate</translation>
+    </message>
+    <message>
+        <source>ball model trained</source>
+        <translation>Ballmodell trainiert</translation>
+    </message>
+    <message>
+        <source>Open a rendered recording to see the new model&apos;s hit and false-alarm rates beside the previous one&apos;s.</source>
+        <translation>Öffnen Sie eine gerenderte Aufnahme, um Treffer- und Fehlalarmrate des neuen Modells neben denen des bisherigen zu sehen.</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Proben</translation>
     </message>
 </context>
 <context>

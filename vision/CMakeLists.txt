@@ -5,7 +5,7 @@ add_library(sv_vision STATIC ${SV_VISION_SOURCES})
 target_include_directories(sv_vision PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sv_vision
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_videoio
-  PRIVATE sv_warnings opencv_imgcodecs opencv_calib3d)
+  PRIVATE sv_warnings opencv_imgcodecs opencv_calib3d opencv_objdetect)
 target_compile_definitions(sv_vision PUBLIC SV_RESOURCES_DIR="${SV_RESOURCES_DIR}")
 # The Hough transform must round exactly as cv::HoughLinesP does: no fused multiply-add.
 set_source_files_properties(detectors/probabilistic_hough.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

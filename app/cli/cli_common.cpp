@@ -16,11 +16,23 @@ vision::CameraModel LoadCameraOrDefault(const CliArgs& args, const std::string& 
 }
 
 vision::PipelineConfig LoadPipelineConfigOrDefault(const CliArgs& args, const std::string& option) {
-  const auto path = args.Value(option);
-  if (!path) return {};
-  auto config = vision::ReadPipelineConfig(*path);
-  if (!config) throw UsageError(config.error());
-  return config.value();
+  vision::PipelineConfig config;
+  if (const auto path = args.Value(option)) {
+    auto read = vision::ReadPipelineConfig(*path);
+    if (!read) throw UsageError(read.error());
+    config = read.value();
+  }
+  if (const auto model = args.Value("--ball-model")) {
+    auto read = vision::ReadBallModel(*model);
+    if (!read) throw UsageError(read.error());
+    config.ball_model = std::make_shared<const vision::BallModel>(std::move(read).value());
+  } else if (config.ball.enabled) {
+    // The shipped model: a missing or broken one is said here, naming the file, not deep inside.
+    auto shipped = vision::DefaultBallModel();
+    if (!shipped) throw UsageError(shipped.error() + " (the ball model that ships with the tool; or give --ball-model FILE)");
+    config.ball_model = shipped.value();
+  }
+  return config;
 }
 
 double Median(std::vector<double> v) {

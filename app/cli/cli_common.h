@@ -16,6 +16,8 @@ namespace sv::app {
 vision::CameraModel LoadCameraOrDefault(const CliArgs& args, const std::string& option = "--camera");
 
 // --config FILE if given, else the built-in defaults; a bad file is a UsageError naming file and key.
+// The ball model: --ball-model FILE when the command has that option and it is given, else the
+// shipped one (resources/models/ball_cascade.yaml); a bad model file is a UsageError naming it.
 vision::PipelineConfig LoadPipelineConfigOrDefault(const CliArgs& args, const std::string& option = "--config");
 
 // Writes `offset` into the robot config at `path`: the file's other keys are kept when it exists,

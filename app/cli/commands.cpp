@@ -19,6 +19,8 @@ const std::vector<Command>& Commands() {
        RunCalibrateKinematics},
       {"calibrate-lines", "torso-camera offsets from field lines in a recording with known field poses (no clicks)",
        RunCalibrateLines},
+      {"samples", "the ball's training samples: harvest from a rendered recording, augment, preview, list", RunSamples},
+      {"train-ball", "train the ball's HOG/AdaBoost cascade and colour histograms from a sample set", RunTrainBall},
   };
   return kCommands;
 }

@@ -30,5 +30,7 @@ int RunCalibrateIntrinsics(const Argv& args, std::ostream& out, std::ostream& er
 int RunBoard(const Argv& args, std::ostream& out, std::ostream& err);
 int RunCalibrateKinematics(const Argv& args, std::ostream& out, std::ostream& err);
 int RunCalibrateLines(const Argv& args, std::ostream& out, std::ostream& err);
+int RunSamples(const Argv& args, std::ostream& out, std::ostream& err);
+int RunTrainBall(const Argv& args, std::ostream& out, std::ostream& err);
 
 }  // namespace sv::app

@@ -1,6 +1,6 @@
 // soccer-vision: the Qt GUI (the workbench).
 //   soccer-vision [INPUT] [--camera FILE] [--config FILE] [--lang de|en]
-//                 [--panel pipeline|colours|parameters|kinematics] [--screenshot FILE.png [--frames N]]
+//                 [--panel pipeline|colours|parameters|samples|kinematics|intrinsics] [--screenshot FILE.png [--frames N]]
 // INPUT is a recording folder, a folder of images, a video file, or a camera ("camera:0",
 // "/dev/video0"); without one the built-in demo recording is shown (rendered once into the cache).
 // --panel raises that panel; --screenshot processes N frames (default 3), saves the window and
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption config_opt(QStringLiteral("config"), QObject::tr("pipeline config (YAML)"), QStringLiteral("file"));
   const QCommandLineOption lang_opt(QStringLiteral("lang"), QObject::tr("language of the interface: de or en (default: the system's)"),
                                     QStringLiteral("language"));
-  const QCommandLineOption panel_opt(QStringLiteral("panel"), QObject::tr("raise this panel: pipeline, colours, parameters or kinematics"),
+  const QCommandLineOption panel_opt(QStringLiteral("panel"), QObject::tr("raise this panel: pipeline, colours, parameters, samples, kinematics, intrinsics"),
                                      QStringLiteral("name"));
   const QCommandLineOption shot_opt(QStringLiteral("screenshot"), QObject::tr("save a screenshot of the window and quit"), QStringLiteral("png"));
   const QCommandLineOption frames_opt(QStringLiteral("frames"), QObject::tr("with --screenshot: frames to process first (default 3)"),
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   sv::app::MainWindow window(std::move(options));
   window.SetLanguage(language);
   if (parser.isSet(panel_opt) && !window.ShowPanel(parser.value(panel_opt)))
-    return refuse(QObject::tr("--panel %1: no such panel (pipeline, colours, parameters, kinematics)").arg(parser.value(panel_opt)));
+    return refuse(QObject::tr("--panel %1: no such panel (%2)").arg(parser.value(panel_opt), window.PanelIds().join(QStringLiteral(", "))));
   window.show();
   if (!notes.isEmpty()) QTimer::singleShot(0, &window, [&window, notes] { QMessageBox::warning(&window, QObject::tr("Soccer Vision"), notes.join("\n")); });
   if (!parser.positionalArguments().isEmpty()) {

@@ -15,10 +15,12 @@
 
 #include "vision/camera/camera_file.h"
 #include "widgets/core/error_text.h"
+#include "widgets/core/input_keys_first.h"
 #include "widgets/panels/colours/colours_panel.h"
 #include "widgets/panels/kinematics/kinematics_panel.h"
 #include "widgets/panels/parameters/parameters_panel.h"
 #include "widgets/panels/pipeline/pipeline_panel.h"
+#include "widgets/panels/samples/samples_panel.h"
 
 namespace sv::app {
 
@@ -61,6 +63,7 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
   setObjectName(QStringLiteral("MainWindow"));
   live_ = new widgets::LiveController(options_.camera, options_.config, this);
   config_ = new widgets::ConfigDocument(options_.config, options_.config_path, this);
+  qApp->installEventFilter(new widgets::InputKeysFirst(this));
   undo_group_ = new QUndoGroup(this);
   undo_group_->addStack(config_->undo_stack());
   undo_group_->setActiveStack(config_->undo_stack());
@@ -87,17 +90,17 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
   auto* pipeline = new widgets::PipelinePanel(bench, this);
   auto* colours = new widgets::ColoursPanel(bench, this);
   auto* parameters = new widgets::ParametersPanel(bench, this);
+  auto* samples = new widgets::SamplesPanel(bench, this);
   auto* kinematics = new widgets::KinematicsPanel(bench, this);
-  AddPanel(pipeline, Qt::RightDockWidgetArea);
-  AddPanel(colours, Qt::RightDockWidgetArea);
-  AddPanel(parameters, Qt::RightDockWidgetArea);
-  AddPanel(kinematics, Qt::RightDockWidgetArea);
-  tabifyDockWidget(docks_[pipeline], docks_[colours]);
-  tabifyDockWidget(docks_[colours], docks_[parameters]);
-  tabifyDockWidget(docks_[parameters], docks_[kinematics]);
+  // One dock per panel, stacked as tabs on the first in this order (AddPanel).
+  for (widgets::Panel* p : {static_cast<widgets::Panel*>(pipeline), static_cast<widgets::Panel*>(colours),
+                            static_cast<widgets::Panel*>(parameters), static_cast<widgets::Panel*>(samples),
+                            static_cast<widgets::Panel*>(kinematics)})
+    AddPanel(p);
   docks_[pipeline]->raise();
   resizeDocks({docks_[pipeline]}, {520}, Qt::Horizontal);
   connect(parameters, &widgets::ParametersPanel::Message, this, [this](const QString& m) { ShowMessage(m, true); });
+  connect(samples, &widgets::SamplesPanel::Message, this, [this](const QString& m, bool warn) { ShowMessage(m, warn); });
 
   connect(config_, &widgets::ConfigDocument::Changed, live_, &widgets::LiveController::SetConfig);
   connect(config_, &widgets::ConfigDocument::ModifiedChanged, this, &MainWindow::UpdateTitle);
@@ -148,13 +151,22 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
   view_->SetPlaceholder(tr("No input. Open a recording, a folder of images, a video or a camera from the File menu."));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The children (documents, undo stacks, panels) still signal while they are destroyed, which
+  // happens after this window's own members are gone: none of that may reach this window.
+  for (QObject* sender : {static_cast<QObject*>(undo_group_), static_cast<QObject*>(live_), static_cast<QObject*>(config_),
+                          static_cast<QObject*>(display_), static_cast<QObject*>(view_)})
+    sender->disconnect(this);
+  for (widgets::Panel* p : panels_) p->disconnect(this);
+  for (auto& [panel, dock] : docks_) dock->disconnect(this);
+}
 
-void MainWindow::AddPanel(widgets::Panel* panel, Qt::DockWidgetArea area) {
+void MainWindow::AddPanel(widgets::Panel* panel) {
   auto* dock = new QDockWidget(panel->title(), this);
   dock->setObjectName(QStringLiteral("dock_") + panel->id());
   dock->setWidget(panel);
-  addDockWidget(area, dock);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  if (!panels_.empty()) tabifyDockWidget(docks_[panels_.front()], dock);
   panels_.push_back(panel);
   docks_[panel] = dock;
   connect(panel, &widgets::Panel::TitleChanged, dock, [dock, panel] { dock->setWindowTitle(panel->title()); });
@@ -173,6 +185,12 @@ widgets::Panel* MainWindow::panel(const QString& id) const {
   for (widgets::Panel* p : panels_)
     if (p->id() == id) return p;
   return nullptr;
+}
+
+QStringList MainWindow::PanelIds() const {
+  QStringList ids;
+  for (const widgets::Panel* p : panels_) ids << p->id();
+  return ids;
 }
 
 bool MainWindow::ShowPanel(const QString& id) {
@@ -245,7 +263,12 @@ void MainWindow::BuildMenus() {
   a.undo->setShortcut(QKeySequence::Undo);
   connect(a.undo, &QAction::triggered, undo_group_, &QUndoGroup::undo);
   a.redo = new QAction(this);
-  a.redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  // The platform's redo keys, and both common ones on every platform (each once: a key bound twice
+  // is ambiguous and does nothing).
+  QList<QKeySequence> redo_keys = QKeySequence::keyBindings(QKeySequence::Redo);
+  for (const QKeySequence& k : {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)})
+    if (!redo_keys.contains(k)) redo_keys << k;
+  a.redo->setShortcuts(redo_keys);
   connect(a.redo, &QAction::triggered, undo_group_, &QUndoGroup::redo);
   for (auto signal : {&QUndoGroup::canUndoChanged, &QUndoGroup::canRedoChanged})
     connect(undo_group_, signal, this, [this] { UpdateUndoTexts(); });

@@ -45,8 +45,9 @@ class MainWindow : public QMainWindow {
   // Opens an input; a bad one is reported (status line, and a message box when interactive).
   bool OpenInput(const QString& input, bool interactive = true, bool playing = true);
   void OpenDemo(bool playing = true);
-  // Raises the panel with this id ("pipeline", "colours", "parameters"); false when there is none.
+  // Raises the panel with this id ("pipeline", "colours", ...); false when there is none.
   bool ShowPanel(const QString& id);
+  QStringList PanelIds() const;
   // Switches the language ("de", "en"); the window and panels retranslate at once.
   void SetLanguage(const QString& language);
   // Saves the config to its file, asking for a name when it has none; false when not saved.
@@ -72,7 +73,8 @@ class MainWindow : public QMainWindow {
  private:
   void BuildMenus();
   void Retranslate();
-  void AddPanel(widgets::Panel* panel, Qt::DockWidgetArea area);
+  // Puts the panel into a dock on the right, as a tab on the first panel's.
+  void AddPanel(widgets::Panel* panel);
   void OnFrame();
   void UpdateRecentMenu();
   void AddRecent(const QString& input);

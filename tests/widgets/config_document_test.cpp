@@ -39,13 +39,18 @@ TEST(ConfigDocumentTest, RangeSlidersMergeAndSamplesTravelWithTheirStep) {
   ConfigDocument doc;
   vision::HsvRange r = doc.Range("green");
   r.h_min = 31;
-  doc.SetRange("green", r, "slider", true);
+  doc.SetRange("green", r, "slider", "h_min");
   r.h_min = 33;
-  doc.SetRange("green", r, "slider", true);
+  doc.SetRange("green", r, "slider", "h_min");
   EXPECT_EQ(doc.undo_stack()->count(), 1);
+  r.s_min = 70;
+  doc.SetRange("green", r, "slider", "s_min");  // another slider: another step
+  EXPECT_EQ(doc.undo_stack()->count(), 2);
+  doc.undo_stack()->undo();
   int side = 0;
   r.v_min = 10;
-  doc.SetRange("green", r, "sample", false, [&](bool redo) { side += redo ? 1 : -1; });
+  r.s_min = vision::PipelineConfig{}.green.s_min;
+  doc.SetRange("green", r, "sample", {}, [&](bool redo) { side += redo ? 1 : -1; });
   EXPECT_EQ(side, 1);
   EXPECT_EQ(doc.Range("green").v_min, 10);
   doc.undo_stack()->undo();
@@ -62,7 +67,7 @@ TEST(ConfigDocumentTest, SaveIsAtomicReadsBackEqualAndOpenRefusesBadFiles) {
   ASSERT_TRUE(doc.SetParameter("goal_posts.goal_width_m", 2.25).isEmpty());
   vision::HsvRange r = doc.Range("white");
   r.v_min = 171;
-  doc.SetRange("white", r, "slider");
+  doc.SetRange("white", r, "slider", "v_min");
   const QString path = QString::fromStdString((dir / "tuned.yaml").string());
   QSignalSpy path_changed(&doc, &ConfigDocument::PathChanged);
   ASSERT_TRUE(doc.SaveAs(path).isEmpty());

@@ -129,15 +129,18 @@ TEST_F(WorkbenchTest, AParameterEditedInThePanelChangesThePausedFramesDetections
   test::ScratchDir dir;
   const QString config_path = QString::fromStdString((dir / "tuned.yaml").string());
   Open(test::SmallRecording(), config_path);
-  // A frame with field lines.
+  // A frame with a field line that not every green check passed.
   int64_t frame = -1;
   for (int64_t i = 0; i < 8 && frame < 0; ++i) {
     live()->Seek(i);
     ASSERT_TRUE(WaitFor([&] { return live()->current()->frame.index == i; }));
-    if (live()->current()->detections.lines.size() >= 2) frame = i;
+    for (const auto& l : live()->current()->detections.lines)
+      if (l.v_g < 20) frame = i;
   }
-  ASSERT_GE(frame, 0) << "no frame with two field lines in the test recording";
-  const size_t lines_before = live()->current()->detections.lines.size();
+  ASSERT_GE(frame, 0) << "no frame with a field line not all of whose green checks pass in the test recording";
+  int weakest_v_g = 1000;
+  for (const auto& l : live()->current()->detections.lines) weakest_v_g = std::min(weakest_v_g, l.v_g);
+  ASSERT_LT(weakest_v_g, 20);
 
   ASSERT_TRUE(window_->ShowPanel("parameters"));
   auto* params = static_cast<widgets::ParametersPanel*>(window_->panel("parameters"));
@@ -150,12 +153,12 @@ TEST_F(WorkbenchTest, AParameterEditedInThePanelChangesThePausedFramesDetections
   auto* editor = params->tree()->viewport()->findChild<QSpinBox*>();
   ASSERT_NE(editor, nullptr) << "the value column opens a spin box for an int";
   EXPECT_EQ(editor->maximum(), 100);
-  editor->setValue(19);  // of 20: the green check now wants nearly every point
-  QTest::keyClick(editor, Qt::Key_Return);
-  EXPECT_EQ(window_->config()->config().field_lines.min_v_g, 19);
+  editor->setValue(20);  // of 20: the green check now wants every point
+  QTest::keyClick(editor, Qt::Key_Return);  // the delegate commits on the next turn of the event loop
+  EXPECT_TRUE(WaitFor([&] { return window_->config()->config().field_lines.min_v_g == 20; }));
   ASSERT_TRUE(Settled());
   EXPECT_EQ(live()->current()->frame.index, frame);
-  EXPECT_LT(live()->current()->detections.lines.size(), lines_before);
+  for (const auto& l : live()->current()->detections.lines) EXPECT_GE(l.v_g, 20) << "the paused frame was processed with the new value";
   EXPECT_TRUE(params->model()->data(source.siblingAtColumn(0), Qt::FontRole).value<QFont>().bold()) << "marked as changed";
 
   // Ctrl+S saves to the file the config came from, without asking.
@@ -179,8 +182,8 @@ TEST_F(WorkbenchTest, AParameterEditedInThePanelChangesThePausedFramesDetections
   ASSERT_TRUE(cli.ok());
   vision::Json gui = vision::ToJson(live()->current()->detections);
   vision::Json cli_json = cli.value();
-  gui.Set("times", vision::Json());
-  cli_json.Set("times", vision::Json());
+  gui.Set("stage_ms", vision::Json());  // the stages' times differ from run to run
+  cli_json.Set("stage_ms", vision::Json());
   gui.Set("frame_name", vision::Json());
   cli_json.Set("frame_name", vision::Json());
   EXPECT_EQ(gui.Dump(), cli_json.Dump());
@@ -252,13 +255,14 @@ TEST_F(WorkbenchTest, SelectingADetectionHighlightsItAndOverlaysToggle) {
 TEST_F(WorkbenchTest, TheInterfaceSpeaksGerman) {
   Open(test::SmallRecording());
   window_->SetLanguage("de");
-  EXPECT_EQ(window_->menuBar()->actions().at(0)->text(), QString("&Datei"));
+  // Qt posts the LanguageChange events to the windows: they retranslate on the next turn.
+  EXPECT_TRUE(WaitFor([&] { return window_->menuBar()->actions().at(0)->text() == QString("&Datei"); }));
   EXPECT_EQ(window_->panel("colours")->title(), QString("Farben"));
   auto* dock = window_->findChild<QDockWidget*>("dock_parameters");
   ASSERT_NE(dock, nullptr);
   EXPECT_EQ(dock->windowTitle(), QString("Parameter"));
   window_->SetLanguage("en");
-  EXPECT_EQ(window_->menuBar()->actions().at(0)->text(), QString("&File"));
+  EXPECT_TRUE(WaitFor([&] { return window_->menuBar()->actions().at(0)->text() == QString("&File"); }));
   EXPECT_EQ(dock->windowTitle(), QString("Parameters"));
 }
 

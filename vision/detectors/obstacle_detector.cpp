@@ -310,6 +310,15 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     if (count == 0) continue;
     const cv::Rect box = local + roi.tl();
     auto reject = [&](const char* why) { out.rejected.push_back({box, why}); };
+    // A dark patch of a ball the ball stage found: its box's centre inside the ball's circle.
+    if (o.skip_balls) {
+      const Eigen::Vector2d centre(box.x + box.width / 2.0, box.y + box.height / 2.0);
+      if (std::any_of(ctx.balls.begin(), ctx.balls.end(),
+                      [&](const BallDetection& b) { return (centre - b.center_px).norm() <= b.radius_px; })) {
+        reject("a patch of a ball the ball stage found");
+        continue;
+      }
+    }
     // A foot stands on the grass: below its lowest row there is field green (a ball's or a body's
     // dark pattern, or a dark torso above the legs, has something else under it).
     {

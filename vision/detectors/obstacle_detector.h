@@ -72,6 +72,9 @@ struct ObstacleOptions {
   // ball across whose touching white forms a ball-sized, ball-shaped blob is one of its patches
   // (PatchOfABall in the .cpp). 0 = off (both).
   double ball_diameter_m = 0.2;      // [0, standing_low_m)
+  // A component whose box's centre lies inside a ball the ball stage found (ctx.balls) is one of
+  // its patches (the ball stage runs first, as in the paper).
+  bool skip_balls = true;
   BodyMaskOptions body;
   bool Check(std::string* why = nullptr) const;
 };
@@ -92,7 +95,7 @@ struct ObstacleResult {
   std::vector<Rejection> rejected;
 };
 
-// Reads ctx.black_mask, ctx.field_mask, ctx.projection.
+// Reads ctx.black_mask, ctx.field_mask, ctx.projection, ctx.balls.
 ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& options);
 
 }  // namespace sv::vision

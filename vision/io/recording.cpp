@@ -255,6 +255,8 @@ ReadResult RecordingSource::Read(Frame& frame) {
   frame.has_pose = true;
   frame.ego_from_camera = meta.ego_from_camera;
   frame.kinematics = meta.kinematics;
+  frame.ego_from_torso = meta.ego_from_torso;
+  frame.robot_pose = meta.robot_pose;
   return {ReadStatus::kFrame, "", {}};
 }
 

@@ -10,7 +10,27 @@ Json Polygon(const std::vector<Eigen::Vector2d>& pts) {
   return a;
 }
 
+BallVerdict VerdictFromString(const std::string& s, bool* ok) {
+  *ok = true;
+  for (BallVerdict v : {BallVerdict::kBall, BallVerdict::kColour, BallVerdict::kCascade})
+    if (s == ToString(v)) return v;
+  *ok = false;
+  return BallVerdict::kCascade;
+}
+
 }  // namespace
+
+const char* ToString(BallVerdict v) {
+  switch (v) {
+    case BallVerdict::kBall:
+      return "ball";
+    case BallVerdict::kColour:
+      return "colour";
+    case BallVerdict::kCascade:
+      return "cascade";
+  }
+  return "cascade";
+}
 
 Json ToJson(const Detections& d) {
   Json j = Json::MakeObject();
@@ -33,6 +53,21 @@ Json ToJson(const Detections& d) {
     balls.Push(o);
   }
   j.Set("balls", balls);
+  Json candidates = Json::MakeArray();
+  for (const auto& c : d.ball_candidates) {
+    Json o = Json::MakeObject();
+    o.Set("center_px", ToJson(c.center_px));
+    o.Set("radius_px", c.radius_px);
+    o.Set("box_px", Json(Json::Array{c.box_px[0], c.box_px[1], c.box_px[2], c.box_px[3]}));
+    o.Set("arc_fraction", c.arc_fraction);
+    o.Set("fill", c.fill);
+    o.Set("colour_distance", c.colour_distance);
+    o.Set("stages_passed", c.stages_passed);
+    o.Set("probability", c.probability);
+    o.Set("verdict", ToString(c.verdict));
+    candidates.Push(o);
+  }
+  j.Set("ball_candidates", candidates);
   Json lines = Json::MakeArray();
   for (const auto& l : d.lines) {
     Json o = Json::MakeObject();
@@ -120,6 +155,26 @@ Result<Detections> DetectionsFromJson(const Json& j) {
     b.probability = r.Number(o, "probability", w);
     d.balls.push_back(b);
   });
+  if (j.Find("ball_candidates"))  // optional: files written before the ball stage have none
+    r.Each(j, "ball_candidates", [&](const Json& o, const std::string& w) {
+      BallCandidate c;
+      c.center_px = r.Vec(o, "center_px", w);
+      c.radius_px = r.Number(o, "radius_px", w);
+      if (const Json* box = o.Find("box_px"); box && box->is_array() && box->as_array().size() == 4) {
+        for (int k = 0; k < 4; ++k)
+          if (box->as_array()[static_cast<size_t>(k)].is_number()) c.box_px[k] = box->as_array()[static_cast<size_t>(k)].as_number();
+      }
+      c.arc_fraction = r.Number(o, "arc_fraction", w);
+      if (o.Find("fill")) c.fill = r.Number(o, "fill", w);
+      c.colour_distance = r.Number(o, "colour_distance", w);
+      c.stages_passed = static_cast<int>(r.Number(o, "stages_passed", w));
+      c.probability = r.Number(o, "probability", w);
+      const Json* v = o.Find("verdict");
+      bool ok = v && v->is_string();
+      if (ok) c.verdict = VerdictFromString(v->as_string(), &ok);
+      if (!ok) r.Fail(w + "verdict: expected \"ball\", \"colour\" or \"cascade\"");
+      d.ball_candidates.push_back(c);
+    });
   r.Each(j, "lines", [&](const Json& o, const std::string& w) {
     LineDetection l;
     l.a_px = r.Vec(o, "a_px", w);

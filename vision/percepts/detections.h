@@ -24,7 +24,31 @@ struct BallDetection {
   Eigen::Vector2d center_px{0, 0};
   double radius_px = 0.0;
   Eigen::Vector2d ego_m{0, 0};  // ball centre projected to the ground
-  double probability = 0.0;
+  double probability = 0.0;     // from the cascade's margin (BoostedCascade::Classify)
+};
+
+// What the ball stage decided about a candidate (BallCandidate::verdict).
+enum class BallVerdict {
+  kBall,     // accepted: reported in Detections::balls
+  kColour,   // its HSV histograms are too far from the ball's (Bhattacharyya distance)
+  kCascade,  // the HOG cascade rejected it
+};
+const char* ToString(BallVerdict v);
+
+// A circle the ball stage found in a white outline (the paper's first stage: at least a third of a
+// circle of a ball's radius at that place), accepted or not, for overlays and for the GUI to take
+// as a training sample. Image pixels of the frame.
+struct BallCandidate {
+  Eigen::Vector2d center_px{0, 0};
+  double radius_px = 0.0;
+  Eigen::Vector4d box_px{0, 0, 0, 0};  // x, y, width, height: the ball's bounding square (2 r), px
+  double arc_fraction = 0.0;           // share of the full circle the white outline covers, 0..1
+  double fill = 0.0;                   // share of its disc (0.8 of the radius) in the ball's colour, 0..1
+  double colour_distance = -1.0;       // mean Bhattacharyya distance of its H, S, V histograms to the
+                                       // ball's, 0..1 (-1: not checked)
+  int stages_passed = 0;               // cascade stages it passed
+  double probability = 0.0;            // the cascade's (0 when the colour check rejected it)
+  BallVerdict verdict = BallVerdict::kCascade;
 };
 
 struct LineDetection {
@@ -71,6 +95,7 @@ struct Detections {
   bool pose_known = true;
   FieldBoundaryDetection field_boundary;
   std::vector<BallDetection> balls;
+  std::vector<BallCandidate> ball_candidates;  // every candidate of the ball stage, balls included
   std::vector<LineDetection> lines;
   std::optional<CircleDetection> centre_circle;
   std::vector<GoalPostDetection> goal_posts;

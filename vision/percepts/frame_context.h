@@ -11,6 +11,7 @@
 #include "vision/geometry/segment_geometry.h"
 #include "vision/geometry/projection.h"
 #include "vision/io/frame.h"
+#include "vision/percepts/detections.h"
 
 namespace sv::vision {
 
@@ -33,6 +34,12 @@ struct FrameContext {
   // Set by the field boundary stage:
   cv::Mat field_mask;                    // CV_8U 0/255 inside the field boundary polygon
   std::vector<cv::Point> field_polygon;  // the polygon, image pixels
+  int grass_median_v = -1;               // median V of the green pixels inside it; -1: not measured
+
+  // Set by the ball stage: its colour mask (CV_8U 0/255, the ball's colour class relative to the
+  // field's brightness) and the balls found (the obstacle stage leaves their dark patches alone).
+  cv::Mat ball_mask;
+  std::vector<BallDetection> balls;
 
   // Set by the field-line stage (posed frames): the merged lines on the ground, ego metres.
   std::vector<Segment2> field_lines_m;

@@ -14,6 +14,11 @@ double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::durati
 Pipeline::Pipeline(Camera camera, PipelineConfig config) : camera_(std::move(camera)), config_(std::move(config)) {
   std::string why;
   SV_REQUIRE(config_.Check(&why), why);
+  if (config_.ball.enabled && !config_.ball_model) {
+    auto model = DefaultBallModel();
+    if (model.ok()) config_.ball_model = model.value();
+    else ball_model_problem_ = "no ball detection: the ball model that ships with the tool is unusable: " + model.error();
+  }
 }
 
 Detections Pipeline::Process(const Frame& frame, PipelineTrace* trace) const {
@@ -53,6 +58,7 @@ Detections Pipeline::Process(const Frame& frame, PipelineTrace* trace) const {
     trace->white_relative_mask = ctx.white_relative_mask;
     trace->black_mask = ctx.black_mask;
     trace->field_mask = ctx.field_mask;
+    trace->ball_mask = ctx.ball_mask;
   }
   out.times.total_ms = Ms(t0, Clock::now());
   return out;

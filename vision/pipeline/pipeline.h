@@ -5,6 +5,7 @@
 // wall time.
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "vision/camera/camera.h"
 #include "vision/detectors/field_boundary_detector.h"
@@ -21,7 +22,12 @@ namespace sv::vision {
 class Pipeline {
  public:
   // The config is checked here (a bad one is a contract violation: check it with Check() first).
+  // Without a config.ball_model the ball stage uses the shipped one (DefaultBallModel()); when that
+  // file is missing or broken the pipeline runs without the ball stage and ball_model_problem()
+  // says why (naming the file), for the CLI and the GUI to show.
   Pipeline(Camera camera, PipelineConfig config);
+  // Empty unless the ball stage is enabled but has no model (see the constructor).
+  const std::string& ball_model_problem() const { return ball_model_problem_; }
 
   // The frame must be CV_8UC3 of the camera's size, its pose (if any) finite. With `trace`, the
   // frame context's masks, the line stage's edges and every stage's time are handed out too
@@ -34,6 +40,7 @@ class Pipeline {
  private:
   Camera camera_;
   PipelineConfig config_;
+  std::string ball_model_problem_;
 };
 
 }  // namespace sv::vision

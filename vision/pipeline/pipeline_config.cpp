@@ -1,5 +1,6 @@
 #include "vision/pipeline/pipeline_config.h"
 
+#include <charconv>
 #include <functional>
 #include <sstream>
 
@@ -78,12 +79,12 @@ class WriteVisitor {
   }
 
  private:
-  // Short but exact: 17 digits only where needed, and always a decimal point so YAML reads a real.
+  // Short but exact (the shortest form that reads back as the same double), and always a decimal
+  // point so YAML reads a real.
   static std::string FormatReal(double v) {
-    std::ostringstream o;
-    o.precision(15);
-    o << v;
-    std::string t = o.str();
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    std::string t(buf, r.ptr);
     if (t.find_first_of(".eE") == std::string::npos) t += ".0";
     return t;
   }

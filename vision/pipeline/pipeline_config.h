@@ -4,9 +4,11 @@
 // key with its default and meaning). Defaults are in code; a file overrides only the keys it sets;
 // unknown keys and out-of-range values are errors naming the key.
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "vision/core/result.h"
+#include "vision/detectors/ball_detector.h"
 #include "vision/detectors/body_mask.h"
 #include "vision/detectors/circle_detection.h"
 #include "vision/detectors/circle_evidence.h"
@@ -45,12 +47,23 @@ struct PipelineConfig {
   HsvRange green{30, 90, 60, 255, 25, 255};
   HsvRange white{0, 179, 0, 70, 150, 255};
   HsvRange black{0, 179, 0, 255, 0, 45};
+  // The ball's main colour, whose outlines give the ball candidates. For a white ball, what is
+  // unsaturated and not dark: in tinted dim light a white ball shows S 50-90 and, in a dark hall or
+  // in shade, V below the lit grass's (grass: S 160-200), so neither the white range nor a
+  // brightness relative to the field holds it. A venue with coloured balls sets its colour here.
+  HsvRange ball_colour{0, 179, 0, 90, 50, 255};
   RelativeWhiteOptions relative_white;
   FieldBoundaryOptions field_boundary;
+  BallOptions ball;
   FieldLineOptions field_lines;
   CentreCircleOptions centre_circle;
   GoalPostOptions goal_posts;
   ObstacleOptions obstacles;
+  // The ball stage's cascade and colours (ball_model.h). Not a key of the file: null means the
+  // model shipped in resources/models/ball_cascade.yaml (DefaultBallModel), read when a Pipeline
+  // is built; the GUI puts a freshly trained model here and builds a new Pipeline with it, the
+  // CLI a --ball-model FILE. Copies of the config share the model.
+  std::shared_ptr<const BallModel> ball_model;
   bool Check(std::string* why = nullptr) const;
 };
 

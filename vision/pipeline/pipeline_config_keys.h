@@ -42,12 +42,14 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("max_radius_px", b.candidates.max_radius_px, 1, 500, "without a pose: largest ball radius, px");
     v.Real("outline_tolerance", b.candidates.outline_tolerance, 0.01, 0.5, "outline points this close to the circle (fraction of the radius) lie on it");
     v.Int("max_chord_span", b.candidates.max_chord_span, 1, 20, "chords at most this many outline edges apart vote for a centre together");
+    v.Int("field_margin_px", b.candidates.field_margin_px, -1, 100, "the circle's lowest point inside the field, within this, px (beyond the paper; -1: off)");
     v.Real("min_fill", b.candidates.min_fill, 0, 1, "share of the circle's inner disc in the ball's colour, at least (beyond the paper; 0: off)");
     v.Int("max_candidates", b.candidates.max_candidates, 1, 1000, "most candidates per frame (by arc covered)");
     v.Int("close_px", b.close_px, 0, 15, "closing of the ball's colour mask against speckle in dim light, px (0: off)");
     v.Bool("colour_check", b.colour_check, "candidates' HSV histograms must be close to the ball's (Bhattacharyya)");
     v.Real("max_colour_distance", b.max_colour_distance, 0, 1, "largest mean Bhattacharyya distance (0: the model's learned one)");
     v.Bool("cascade", b.cascade, "the HOG/AdaBoost cascade classifies the candidates");
+    v.Real("min_probability", b.min_probability, 0.5, 1, "balls the cascade accepts are reported from this probability on (0.5: its thresholds)");
   });
   v.Section("field_lines", "Canny on V, Hough segments, the V_W/V_G/V_E checks, Algorithms 2 and 3", [&] {
     FieldLineOptions& l = c.field_lines;
@@ -182,6 +184,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("standing_low_m", ob.standing_low_m, 0.01, 2, "lowest of the points checked above a foot for a standing body, m");
     v.Real("standing_high_m", ob.standing_high_m, 0.01, 2, "highest of the points checked above a foot, m");
     v.Real("min_standing_fraction", ob.min_standing_fraction, 0, 1, "share of those points off the green, at least (0: off)");
+    v.Bool("skip_balls", ob.skip_balls, "black components inside a ball the ball stage found are its patches");
     v.Real("ball_diameter_m", ob.ball_diameter_m, 0, 0.5, "white at half this height above it and none at 1.5 times: a ball's shadow (0: off)");
     v.Vec3("body_min_m", ob.body.min_m, "own body box, ego frame: lower corner [x, y, z], m");
     v.Vec3("body_max_m", ob.body.max_m, "own body box, ego frame: upper corner [x, y, z], m");

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detectors/ball_detector.h"
 #include "vision/detectors/circle_detection.h"
 #include "vision/detectors/circle_evidence.h"
 #include "vision/detectors/goal_post_detector.h"
@@ -13,8 +14,8 @@
 namespace sv::vision {
 namespace {
 
-// Lowers white's v_min to RelativeWhiteOptions::factor times the field's median V (see there).
-void AdaptWhiteToTheField(FrameContext& ctx, const PipelineConfig& config) {
+// The median V of the green pixels inside the field (-1 with fewer than 100 of them).
+int GrassMedianV(const FrameContext& ctx) {
   cv::Mat grass;
   cv::bitwise_and(ctx.green_mask, ctx.field_mask, grass);
   const int channels[] = {0};
@@ -24,15 +25,22 @@ void AdaptWhiteToTheField(FrameContext& ctx, const PipelineConfig& config) {
   cv::Mat hist;
   cv::calcHist(&ctx.planes[2], 1, channels, grass, hist, 1, bins, ranges);
   const double total = cv::sum(hist)[0];
-  if (total < 100) return;
+  if (total < 100) return -1;
   double seen = 0;
   int median = 0;
   for (; median < 255 && seen + hist.at<float>(median) < total / 2; ++median) seen += hist.at<float>(median);
-  const int v_min = std::clamp(static_cast<int>(config.relative_white.factor * median), config.relative_white.v_floor, config.white.v_min);
-  if (v_min >= config.white.v_min) return;
-  HsvRange white = config.white;
-  white.v_min = v_min;
-  InRange(ctx.planes, white, ctx.white_relative_mask);
+  return median;
+}
+
+// A colour class whose v_min follows the field's brightness (RelativeWhiteOptions): lowered to
+// factor times the grass's median V, never below v_floor; nullopt when that lowers nothing.
+std::optional<HsvRange> RelativeToTheField(const HsvRange& range, const FrameContext& ctx, const RelativeWhiteOptions& o) {
+  if (!o.enabled || ctx.grass_median_v < 0) return std::nullopt;
+  const int v_min = std::clamp(static_cast<int>(o.factor * ctx.grass_median_v), o.v_floor, range.v_min);
+  if (v_min >= range.v_min) return std::nullopt;
+  HsvRange r = range;
+  r.v_min = v_min;
+  return r;
 }
 
 // The rows' functions, in table order.
@@ -41,6 +49,16 @@ void ColoursStage(StageState& s, const PipelineConfig& config) { PrepareColours(
 
 // Its mask and polygon become part of the context for the others.
 void FieldBoundaryStage(StageState& s, const PipelineConfig& config) { s.out.field_boundary = PrepareField(s.ctx, config).detection; }
+
+// Candidates, colours and the cascade (the model is resolved when the Pipeline is built).
+void BallStage(StageState& s, const PipelineConfig& config) {
+  if (!config.ball.enabled || !config.ball_model || s.ctx.field_mask.empty()) return;
+  InRange(s.ctx.planes, config.ball_colour, s.ctx.ball_mask);
+  BallResult r = DetectBalls(s.ctx, s.ctx.ball_mask, config.ball, *config.ball_model);
+  s.ctx.balls = r.balls;
+  s.out.balls = std::move(r.balls);
+  s.out.ball_candidates = std::move(r.candidates);
+}
 
 // On the ground: not without a pose.
 void LinesStage(StageState& s, const PipelineConfig& config) {
@@ -72,13 +90,30 @@ const std::vector<PipelineStage>& PipelineStages() {
   static const std::vector<PipelineStage> kStages = {
       {"hsv", kSlotFrame, kSlotColours, &StageTimes::hsv_ms, ColoursStage},
       {"field boundary", kSlotFrame | kSlotColours, kSlotField, &StageTimes::field_boundary_ms, FieldBoundaryStage},
+      {"ball", kSlotFrame | kSlotColours | kSlotField, kSlotBalls, &StageTimes::ball_ms, BallStage},
       {"lines", kSlotFrame | kSlotColours | kSlotField, kSlotLines, &StageTimes::lines_ms, LinesStage},
       {"circle", kSlotFrame | kSlotColours | kSlotField | kSlotLines, kSlotCircle, &StageTimes::circle_ms, CircleStage},
       {"goal posts", kSlotFrame | kSlotColours | kSlotField | kSlotLines, kSlotGoalPosts, &StageTimes::goal_posts_ms, GoalPostsStage},
-      {"obstacles", kSlotFrame | kSlotColours | kSlotField, kSlotObstacles, &StageTimes::obstacles_ms, ObstaclesStage},
+      {"obstacles", kSlotFrame | kSlotColours | kSlotField | kSlotBalls, kSlotObstacles, &StageTimes::obstacles_ms, ObstaclesStage},
       {"posts on robots", kSlotFrame | kSlotGoalPosts | kSlotObstacles, kSlotGoalPosts, &StageTimes::obstacles_ms, PostsOnRobotsStage},
   };
   return kStages;
+}
+
+Detections RunStagesUpTo(const Camera& camera, const Frame& frame, const PipelineConfig& config, uint32_t slot) {
+  const Projection projection(camera, frame.ego_from_camera);
+  FrameContext ctx(frame, projection);
+  Detections out;
+  out.frame_index = frame.index;
+  out.stamp_s = frame.stamp_s;
+  out.frame_name = frame.name;
+  out.pose_known = frame.has_pose;
+  StageState state(ctx, out);
+  for (const PipelineStage& stage : PipelineStages()) {
+    stage.run(state, config);
+    if (stage.writes & slot) break;
+  }
+  return out;
 }
 
 void PrepareColours(FrameContext& ctx, const PipelineConfig& config) {
@@ -93,7 +128,8 @@ FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config
   FieldBoundaryResult field = DetectFieldBoundary(ctx, config.field_boundary);
   ctx.field_mask = std::move(field.field_mask);
   ctx.field_polygon = std::move(field.polygon);
-  if (config.relative_white.enabled && !ctx.field_mask.empty()) AdaptWhiteToTheField(ctx, config);
+  if (config.relative_white.enabled && !ctx.field_mask.empty()) ctx.grass_median_v = GrassMedianV(ctx);
+  if (const auto white = RelativeToTheField(config.white, ctx, config.relative_white)) InRange(ctx.planes, *white, ctx.white_relative_mask);
   return field;
 }
 

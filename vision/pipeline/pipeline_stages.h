@@ -50,6 +50,12 @@ struct PipelineStage {
 // The table, in the order Pipeline::Process runs it.
 const std::vector<PipelineStage>& PipelineStages();
 
+// Runs the rows in table order up to and including the first that writes `slot` (the ball's
+// candidates without the lines and obstacles after them: sample harvesting, model scoring). The
+// frame is not checked as Pipeline::Process checks it; config.ball_model must be set when the ball
+// stage runs (else it finds nothing).
+Detections RunStagesUpTo(const Camera& camera, const Frame& frame, const PipelineConfig& config, uint32_t slot);
+
 // The rows' work, exposed for tests and benchmarks that run one detector on its own:
 // The first stage, shared by every detector: the frame to HSV once, its planes, and the user's
 // green, white and black masks.

@@ -19,6 +19,7 @@ struct PipelineTrace {
   cv::Mat white_relative_mask;  // white relative to the field's brightness (empty when it did not lower v_min)
   cv::Mat black_mask;           // the user's black range
   cv::Mat field_mask;           // inside the field boundary (empty: no field found)
+  cv::Mat ball_mask;            // the ball's colour class the candidates come from (ball_colour, relative)
   cv::Mat line_edges;           // the line stage's Canny edges inside the (eroded) field, as its Hough saw
                                 // them (empty without a pose or a field)
   // (stage name, wall time in ms) for every row of PipelineStages(), in table order.

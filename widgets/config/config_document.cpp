@@ -13,6 +13,7 @@ const std::vector<ColourClass>& ColourClasses() {
       {"green", &vision::PipelineConfig::green},
       {"white", &vision::PipelineConfig::white},
       {"black", &vision::PipelineConfig::black},
+      {"ball_colour", &vision::PipelineConfig::ball_colour},
   };
   return classes;
 }
@@ -91,7 +92,7 @@ vision::HsvRange ConfigDocument::Range(const std::string& colour_class) const {
   return {};
 }
 
-void ConfigDocument::SetRange(const std::string& colour_class, const vision::HsvRange& range, const QString& what, bool merge,
+void ConfigDocument::SetRange(const std::string& colour_class, const vision::HsvRange& range, const QString& what, const QString& merge_key,
                               std::function<void(bool)> side) {
   for (const ColourClass& c : ColourClasses()) {
     if (colour_class != c.key) continue;
@@ -100,8 +101,8 @@ void ConfigDocument::SetRange(const std::string& colour_class, const vision::Hsv
     vision::PipelineConfig after = config_;
     after.*c.range = range;
     const QString k = QString::fromLatin1(c.key);
-    undo_.push(new ConfigChange(this, config_, std::move(after), QStringLiteral("%1: %2").arg(k, what), merge ? "range:" + k : QString(),
-                                std::move(side)));
+    undo_.push(new ConfigChange(this, config_, std::move(after), QStringLiteral("%1: %2").arg(k, what),
+                                merge_key.isEmpty() ? QString() : "range:" + k + ":" + merge_key, std::move(side)));
     return;
   }
 }

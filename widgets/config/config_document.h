@@ -14,7 +14,7 @@
 
 namespace sv::widgets {
 
-// The colour classes a user tunes, by their config key ("green", "white", "black").
+// The colour classes a user tunes, by their config key ("green", "white", "black", "ball_colour").
 struct ColourClass {
   const char* key;
   vision::HsvRange vision::PipelineConfig::*range;
@@ -38,10 +38,11 @@ class ConfigDocument : public QObject {
   QString ResetParameter(const std::string& key);  // to its default
   void ResetAll();
   // A colour class's range (ColourClasses()); `what` names the change in the undo history
-  // ("sample added"). Slider edits of the same class merge (merge = true). `side`, when given, is
-  // part of the same undo step: called with true when the change is done or redone, false when
-  // undone (the Colours panel adds and takes back the clicked samples with it).
-  void SetRange(const std::string& colour_class, const vision::HsvRange& range, const QString& what, bool merge = false,
+  // ("sample added"). Consecutive changes with the same non-empty `merge_key` are one undo step
+  // (one slider's drag). `side`, when given, is part of the same undo step: called with true when
+  // the change is done or redone, false when undone (the Colours panel adds and takes back the
+  // clicked samples with it).
+  void SetRange(const std::string& colour_class, const vision::HsvRange& range, const QString& what, const QString& merge_key = {},
                 std::function<void(bool redo)> side = {});
   vision::HsvRange Range(const std::string& colour_class) const;
   // Replaces the whole config as one undo step.

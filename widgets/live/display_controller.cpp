@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "widgets/config/config_document.h"
 #include "widgets/core/image_conversion.h"
 
 namespace sv::widgets {
@@ -10,7 +11,7 @@ namespace {
 // The tint of a class's mask over the image (BGR): one that stands out from the class itself.
 cv::Scalar Tint(const std::string& colour_class) {
   if (colour_class == "green") return {255, 0, 255};  // magenta over grass
-  if (colour_class == "white") return {0, 0, 255};    // red over white
+  if (colour_class == "white" || colour_class == "ball_colour") return {0, 0, 255};  // red over white
   return {0, 255, 255};                               // yellow over black
 }
 
@@ -83,6 +84,13 @@ cv::Mat DisplayController::ClassMask(const LiveFrame& f, const std::string& c) c
   if (c == "green") return f.trace.green_mask;
   if (c == "white") return f.trace.white_mask;
   if (c == "black") return f.trace.black_mask;
+  for (const ColourClass& k : ColourClasses()) {
+    if (c != k.key || f.frame.bgr.empty()) continue;
+    cv::Mat hsv, mask;
+    cv::cvtColor(f.frame.bgr, hsv, cv::COLOR_BGR2HSV);
+    vision::InRange(hsv, live_->config().*k.range, mask);
+    return mask;
+  }
   return {};
 }
 

@@ -72,6 +72,9 @@ class DisplayController : public QObject {
   const QImage& composed() const { return composed_; }
 
   static QString ModeName(ViewMode mode);
+  // A colour class's mask of a frame: the pipeline's own (its trace) for green, white and black;
+  // for other classes (the ball's colour) the range of the config applied to the frame here.
+  cv::Mat ClassMask(const LiveFrame& f, const std::string& colour_class) const;
 
  public slots:
   void Refresh();
@@ -83,7 +86,6 @@ class DisplayController : public QObject {
 
  private:
   const vision::UndistortedView* Undistortion(const LiveFrame& f);
-  cv::Mat ClassMask(const LiveFrame& f, const std::string& colour_class) const;
 
   LiveController* live_;
   ImageView* view_;

@@ -111,8 +111,10 @@ void TransportBar::OnFrame() {
   const QString time = QString::number(f->frame.stamp_s, 'f', 2);
   if (f->frame_count) {
     position_->setText(tr("frame %1 / %2  ·  %3 s").arg(f->frame.index + 1).arg(*f->frame_count).arg(time));
-    QSignalBlocker block(slider_);
-    slider_->setValue(static_cast<int>(f->frame.index));
+    if (!slider_->isSliderDown()) {  // never fight the user's drag
+      QSignalBlocker block(slider_);
+      slider_->setValue(static_cast<int>(f->frame.index));
+    }
   } else {
     position_->setText(tr("frame %1  ·  %2 s").arg(f->frame.index + 1).arg(time));
   }

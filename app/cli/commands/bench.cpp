@@ -61,6 +61,7 @@ vision::Json ToJson(const Stat& s) {
 int RunBench(const Argv& argv, std::ostream& out, std::ostream&) {
   CliArgs args("bench",
                {{"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
+                {"--ball-model", "FILE", "ball model (train-ball); default: resources/models/ball_cascade.yaml"},
                 {"--frames", "N", "time N frames spread evenly over the recording (default: all)"},
                 {"--json", "", "print one JSON object"}},
                "DIR");

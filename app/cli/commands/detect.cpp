@@ -4,6 +4,7 @@
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "vision/detectors/ball_model.h"
 #include "vision/pipeline/recording_runner.h"
 
 namespace sv::app {
@@ -12,12 +13,15 @@ int RunDetect(const Argv& argv, std::ostream& out, std::ostream& err) {
   CliArgs args("detect",
                {{"--out", "FILE", "detections file to write (JSON lines); required"},
                 {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
+                {"--ball-model", "FILE", "ball model (train-ball); default: resources/models/ball_cascade.yaml"},
                 {"--quiet", "", "no summary line"}},
                "DIR");
   if (!args.ParseOrHelp(argv, out)) return 0;
   if (args.positionals().size() != 1) throw UsageError("detect: expected one recording folder (see --help)");
   const std::string out_path = args.Required("--out");
   const vision::PipelineConfig config = LoadPipelineConfigOrDefault(args);
+  if (config.ball.enabled && !config.ball_model)
+    if (auto m = vision::DefaultBallModel(); !m) err << "soccer-vision-cli: detect: warning: no ball detection: " << m.error() << "\n";
   auto run = vision::RunPipelineOnRecording(args.positionals()[0], config);
   if (!run) throw UsageError(run.error());
   for (const std::string& s : run->skipped) err << "soccer-vision-cli: detect: skipped " << s << "\n";

@@ -56,7 +56,7 @@ ColoursPanel::ColoursPanel(const Workbench& bench, QWidget* parent) : Panel(pare
         int& hi = Bound(r, i | 1);
         if (lo > hi) (i % 2 == 0 ? hi : lo) = value;
       }
-      bench_.config->SetRange(c, r, tr("slider"), /*merge=*/true);
+      bench_.config->SetRange(c, r, tr("slider"), QStringLiteral("slider%1").arg(i));
     };
     connect(sliders_[i], &QSlider::valueChanged, this, edit);
     connect(spins_[i], &QSpinBox::valueChanged, this, edit);
@@ -131,9 +131,15 @@ ColoursPanel::ColoursPanel(const Workbench& bench, QWidget* parent) : Panel(pare
     apply_suggestion_->setVisible(selected_class() == "green");
     suggestion_text_->setVisible(selected_class() == "green");
   });
+  // The plots cost tens of ms on a full frame: drawn only while the panel is shown, once per turn
+  // of the event loop however many changes came in it.
+  plots_timer_ = new QTimer(this);
+  plots_timer_->setSingleShot(true);
+  plots_timer_->setInterval(0);
+  connect(plots_timer_, &QTimer::timeout, this, &ColoursPanel::UpdatePlots);
   connect(bench_.config, &ConfigDocument::Changed, this, [this] {
     SyncFromConfig();
-    UpdatePlots();
+    if (active_) plots_timer_->start();
   });
   connect(bench_.display, &DisplayController::Composed, this, [this] {
     if (!active_) return;
@@ -159,7 +165,7 @@ ColoursPanel::ColoursPanel(const Workbench& bench, QWidget* parent) : Panel(pare
     const std::string c = selected_class();
     const ColourSamples saved = tuning_.Samples(c);
     // Clearing keeps the range; it is one undo step like the rest.
-    bench_.config->SetRange(c, bench_.config->Range(c), tr("samples cleared"), false, [this, c, saved](bool redo) {
+    bench_.config->SetRange(c, bench_.config->Range(c), tr("samples cleared"), {}, [this, c, saved](bool redo) {
       tuning_.Clear(c);
       if (!redo) {
         tuning_.Add(c, saved.positives, false);
@@ -175,8 +181,9 @@ ColoursPanel::ColoursPanel(const Workbench& bench, QWidget* parent) : Panel(pare
 }
 
 void ColoursPanel::Retranslate() {
-  const QString names[] = {tr("Field green"), tr("White"), tr("Black")};
-  for (int i = 0; i < classes_->count() && i < 3; ++i) classes_->setTabText(i, names[i]);
+  const QString names[] = {tr("Field green"), tr("White"), tr("Black"), tr("Ball")};
+  for (int i = 0; i < classes_->count() && i < 4; ++i) classes_->setTabText(i, names[i]);
+  classes_->setTabToolTip(3, tr("The ball's main colour, whose outlines give the ball candidates (white; a venue with coloured balls sets its colour)"));
   hint_->setText(tr("Click the image to add the pixels around the click to this colour, drag a rectangle to add a region; "
                     "hold Shift to mark pixels as not of this colour. Ctrl+Z takes a step back."));
   radius_label_->setText(tr("Click radius:"));
@@ -222,6 +229,7 @@ void ColoursPanel::SelectClass(const std::string& colour_class) {
 void ColoursPanel::SetActive(bool active) {
   active_ = active;
   UpdateOverlay();
+  if (active_) plots_timer_->start();
 }
 
 void ColoursPanel::UpdateOverlay() {
@@ -253,7 +261,7 @@ void ColoursPanel::AddSample(const std::vector<cv::Vec3b>& pixels, bool negative
   if (pixels.empty()) return;
   const std::string c = selected_class();
   const vision::HsvRange next = tuning_.RangeAfter(c, bench_.config->Range(c), pixels, negative);
-  bench_.config->SetRange(c, next, what, false, [this, c, pixels, negative](bool redo) {
+  bench_.config->SetRange(c, next, what, {}, [this, c, pixels, negative](bool redo) {
     if (redo) tuning_.Add(c, pixels, negative);
     else tuning_.RemoveLast(c, pixels.size(), negative);
   });
@@ -314,7 +322,7 @@ void ColoursPanel::UpdatePlots() {
     const auto f = bench_.live->current();
     const cv::Mat& hsv = FrameHsv();
     cv::Mat mask;
-    if (f) mask = c == "green" ? f->trace.green_mask : c == "white" ? f->trace.white_mask : f->trace.black_mask;
+    if (f) mask = bench_.display->ClassMask(*f, c);
     if (!hsv.empty() && !mask.empty() && mask.size() == hsv.size())
       for (int y = 0; y < hsv.rows; y += 2)
         for (int x = 0; x < hsv.cols; x += 2)

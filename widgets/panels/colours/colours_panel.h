@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QTimer>
 #include <QSpinBox>
 #include <QTabBar>
 #include <array>
@@ -68,6 +69,7 @@ class ColoursPanel : public Panel {
   QCheckBox* show_changes_ = nullptr;
   QLabel* opacity_label_ = nullptr;
   QSlider* opacity_ = nullptr;
+  QTimer* plots_timer_ = nullptr;
   QLabel* summary_ = nullptr;
   QPushButton* fit_ = nullptr;
   QPushButton* clear_ = nullptr;

@@ -1,5 +1,6 @@
 #include "widgets/panels/parameters/parameters_model.h"
 
+#include <QAbstractProxyModel>
 #include <QDoubleSpinBox>
 #include <QFont>
 #include <QLineEdit>
@@ -48,16 +49,28 @@ ParametersModel::ParametersModel(ConfigDocument* document, QObject* parent) : QA
     if (sections_.empty() || sections_.back().name != p.section) sections_.push_back({p.section, p.section_meaning, {}});
     sections_.back().params.push_back(&p);
   }
+  shown_ = doc_->config();
   connect(doc_, &ConfigDocument::Changed, this, &ParametersModel::Refresh);
 }
 
 void ParametersModel::Refresh() {
+  // Only the rows whose value changed (and their sections): a view re-lays out every row it is
+  // told of, tens of ms for all of them, and most changes touch one parameter or none (a new ball
+  // model).
+  const vision::PipelineConfig& now = doc_->config();
   for (int s = 0; s < static_cast<int>(sections_.size()); ++s) {
     const QModelIndex parent = index(s, 0);
-    emit dataChanged(parent, index(s, kColumns - 1));
-    const int n = static_cast<int>(sections_[static_cast<size_t>(s)].params.size());
-    if (n > 0) emit dataChanged(index(0, 0, parent), index(n - 1, kColumns - 1, parent));
+    bool any = false;
+    const auto& params = sections_[static_cast<size_t>(s)].params;
+    for (int k = 0; k < static_cast<int>(params.size()); ++k) {
+      const std::string& key = params[static_cast<size_t>(k)]->key;
+      if (vision::SameParameterValue(vision::GetParameter(shown_, key).value(), vision::GetParameter(now, key).value())) continue;
+      emit dataChanged(index(k, 0, parent), index(k, kColumns - 1, parent));
+      any = true;
+    }
+    if (any) emit dataChanged(parent, index(s, kColumns - 1));
   }
+  shown_ = now;
 }
 
 QModelIndex ParametersModel::index(int row, int column, const QModelIndex& parent) const {
@@ -214,9 +227,19 @@ QVariant ParametersModel::headerData(int section, Qt::Orientation orientation, i
   return {};
 }
 
-QWidget* ParameterDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem& option, const QModelIndex& index) const {
+namespace {
+
+// The parameter behind an index of the model or of a proxy over it (the panel's filter).
+const vision::ParameterInfo* InfoThroughProxies(QModelIndex index) {
+  while (const auto* proxy = qobject_cast<const QAbstractProxyModel*>(index.model())) index = proxy->mapToSource(index);
   const auto* model = qobject_cast<const ParametersModel*>(index.model());
-  const vision::ParameterInfo* p = model ? model->Info(index) : nullptr;
+  return model ? model->Info(index) : nullptr;
+}
+
+}  // namespace
+
+QWidget* ParameterDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem& option, const QModelIndex& index) const {
+  const vision::ParameterInfo* p = InfoThroughProxies(index);
   if (!p) return QStyledItemDelegate::createEditor(parent, option, index);
   switch (p->type) {
     case vision::ParameterType::kInt: {

@@ -43,9 +43,10 @@ class ParametersModel : public QAbstractItemModel {
   void EditRefused(QString why);
 
  private:
-  void Refresh();  // the document changed: every value may have
+  void Refresh();  // the document changed: the rows whose value did are told so
 
   ConfigDocument* doc_;
+  vision::PipelineConfig shown_;  // the values the views were last told of
   struct Section {
     std::string name, meaning;
     std::vector<const vision::ParameterInfo*> params;

@@ -1,0 +1,101 @@
+// The ball stage (ball_detector.h) through the pipeline on rendered views: a ball in front of the
+// robot is found where it is, on the ground where it lies, with its candidate; the same view
+// without the ball shows none; the stage's switches do what they say.
+#include "vision/detectors/ball_detector.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/synth_view.h"
+#include "vision/pipeline/pipeline.h"
+#include "vision/synth/scene.h"
+
+namespace sv::vision {
+namespace {
+
+const FieldPose kPose{-1.5, 0.5, 0.3};
+constexpr double kYaw = 0.2, kPitch = 0.6;
+
+// A ball `distance_m` ahead along the head's bearing.
+Eigen::Vector2d Ahead(double distance_m) {
+  const double b = kPose.theta_rad + kYaw;
+  return {kPose.x_m + distance_m * std::cos(b), kPose.y_m + distance_m * std::sin(b)};
+}
+
+Detections Detect(const test::SynthView& v, const PipelineConfig& config = {}) {
+  const Pipeline pipeline(test::SharedRenderer().camera(), config);
+  Frame f;
+  f.bgr = v.out.bgr;
+  f.has_pose = true;
+  f.ego_from_camera = v.ego_from_camera;
+  f.name = "rendered";
+  return pipeline.Process(f);
+}
+
+// Even light with a camera's sensor noise: the shipped model learned the ball's colours from noisy
+// frames, as every camera gives them.
+vision::Illumination CameraLighting() {
+  vision::Illumination il;
+  il.vignetting = 0.0f;
+  il.noise_seed = 11;
+  return il;
+}
+
+TEST(BallDetectorTest, ARenderedBallIsFoundWhereItIsAndWhereItLies) {
+  for (const double distance : {1.0, 2.0, 3.0}) {
+    Scene s = MakeFieldScene(FieldDimensions{});
+    AddBall(s, Ahead(distance));
+    const test::SynthView v = test::RenderView(s, kPose, kYaw, kPitch, CameraLighting());
+    ASSERT_EQ(v.truth.balls.size(), 1u);
+    const TruthBall& truth = v.truth.balls.front();
+    ASSERT_TRUE(truth.observable) << distance;
+    const Detections d = Detect(v);
+    ASSERT_EQ(d.balls.size(), 1u) << distance << " m";
+    const BallDetection& b = d.balls.front();
+    EXPECT_LE((b.center_px - truth.center_px).norm(), 0.3 * truth.radius_px) << distance;
+    EXPECT_NEAR(b.radius_px, truth.radius_px, 0.3 * truth.radius_px) << distance;
+    EXPECT_LE((b.ego_m - truth.ego_m).norm(), 0.05 * distance + 0.05) << distance;
+    EXPECT_GE(b.probability, PipelineConfig{}.ball.min_probability);
+    EXPECT_LE(b.probability, 1.0);
+    int as_ball = 0;
+    for (const BallCandidate& c : d.ball_candidates) {
+      EXPECT_GE(c.arc_fraction, 1.0 / 3);
+      as_ball += c.verdict == BallVerdict::kBall;
+    }
+    EXPECT_EQ(as_ball, 1);
+  }
+}
+
+TEST(BallDetectorTest, NoBallWhereThereIsNone) {
+  const test::SynthView v = test::RenderView(MakeFieldScene(FieldDimensions{}), kPose, kYaw, kPitch);
+  EXPECT_TRUE(Detect(v).balls.empty());
+}
+
+TEST(BallDetectorTest, TheSwitchesDoWhatTheySay) {
+  Scene s = MakeFieldScene(FieldDimensions{});
+  AddBall(s, Ahead(1.5));
+  const test::SynthView v = test::RenderView(s, kPose, kYaw, kPitch);
+  PipelineConfig off;
+  off.ball.enabled = false;
+  const Detections none = Detect(v, off);
+  EXPECT_TRUE(none.balls.empty());
+  EXPECT_TRUE(none.ball_candidates.empty());
+  // Without the colour check and the cascade every candidate is a ball, with probability 1.
+  PipelineConfig all;
+  all.ball.colour_check = false;
+  all.ball.cascade = false;
+  const Detections every = Detect(v, all);
+  EXPECT_EQ(every.balls.size(), every.ball_candidates.size());
+  for (const BallCandidate& c : every.ball_candidates) {
+    EXPECT_EQ(c.verdict, BallVerdict::kBall);
+    EXPECT_DOUBLE_EQ(c.probability, 1.0);
+    EXPECT_DOUBLE_EQ(c.colour_distance, -1.0);
+  }
+  // A model object handed to the pipeline is the one it uses: an empty cascade with no colour
+  // prototypes accepts every candidate.
+  PipelineConfig handed;
+  handed.ball_model = std::make_shared<const BallModel>();
+  EXPECT_EQ(Detect(v, handed).balls.size(), every.ball_candidates.size());
+}
+
+}  // namespace
+}  // namespace sv::vision

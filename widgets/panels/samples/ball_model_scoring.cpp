@@ -1,0 +1,34 @@
+#include "widgets/panels/samples/ball_model_scoring.h"
+
+#include <random>
+
+#include "vision/evaluation/evaluator.h"
+#include "vision/pipeline/recording_runner.h"
+
+namespace sv::widgets {
+
+vision::Result<BallModelScore> ScoreBallModel(const std::filesystem::path& recording, vision::PipelineConfig config,
+                                              std::shared_ptr<const vision::BallModel> model,
+                                              const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel) {
+  if (model) config.ball_model = std::move(model);
+  auto run = vision::RunPipelineOnRecording(recording, config, [&](int64_t done, int64_t total) {
+    if (progress) progress(static_cast<int>(done), static_cast<int>(total));
+    return !(cancel && *cancel);
+  });
+  if (!run) return run.failure();
+  // The evaluator reads detections from a file: a temporary one, removed again.
+  std::random_device rd;
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / ("sv-ball-score-" + std::to_string(rd()) + ".jsonl");
+  if (vision::Status s = vision::WriteDetectionsFile(file, run->detections); !s) return s.failure();
+  auto result = vision::Evaluate(recording, file);
+  std::error_code ec;
+  std::filesystem::remove(file, ec);
+  if (!result) return result.failure();
+  BallModelScore score;
+  score.ball = result->overall[vision::Feature::kBall];
+  score.robots = result->overall[vision::Feature::kRobots];
+  score.frames = static_cast<int>(run->detections.size());
+  return score;
+}
+
+}  // namespace sv::widgets

@@ -1,0 +1,217 @@
+#include "widgets/panels/samples/sample_collector.h"
+
+#include <QMetaObject>
+#include <QUndoCommand>
+#include <functional>
+
+#include "widgets/core/error_text.h"
+
+namespace sv::widgets {
+
+// One change of the set as an undo step: `redo_first` does it the first time (and says which
+// samples it made or removed), then undo and redo move samples out and back with Delete/Restore,
+// so ids and crops come back as they were.
+class SampleCommand : public QUndoCommand {
+ public:
+  using Remove = std::function<vision::Result<calibration::RemovedSamples>(calibration::SampleSet&)>;
+  SampleCommand(SampleCollector* owner, const QString& text) : QUndoCommand(text), owner_(owner) {}
+
+  // An addition: redo restores `removed` after the first time; undo deletes `ids`.
+  void SetAdded(std::vector<int> ids) { added_ = std::move(ids); }
+  // A deletion: what Delete took away; undo restores it, redo deletes the same ids again.
+  void SetRemoved(calibration::RemovedSamples removed) {
+    for (const auto& e : removed.entries) deleted_ids_.push_back(e.id);
+    removed_ = std::move(removed);
+  }
+  void SetRelabel(int id, calibration::SampleLabel from, calibration::SampleLabel to) {
+    relabel_id_ = id;
+    from_ = from;
+    to_ = to;
+  }
+
+  void undo() override { Run(false); }
+  void redo() override {
+    if (first_) {  // already done by the collector before pushing
+      first_ = false;
+      return;
+    }
+    Run(true);
+  }
+
+ private:
+  void Run(bool forward) {
+    calibration::SampleSet* set = owner_->set_ ? &*owner_->set_ : nullptr;
+    if (!set) return;
+    vision::Status status = vision::Ok();
+    if (relabel_id_ >= 0) {
+      auto r = set->Relabel(relabel_id_, forward ? to_ : from_);
+      if (!r) status = r.failure();
+    } else if (!added_.empty()) {
+      if (forward) {
+        status = set->Restore(removed_);
+      } else {
+        auto r = set->Delete(added_);
+        if (r) removed_ = std::move(r).value();
+        else status = r.failure();
+      }
+    } else if (!deleted_ids_.empty()) {
+      if (forward) {
+        auto r = set->Delete(deleted_ids_);
+        if (r) removed_ = std::move(r).value();
+        else status = r.failure();
+      } else {
+        status = set->Restore(removed_);
+      }
+    }
+    if (!status) {
+      setObsolete(true);
+      emit owner_->Error(ErrorText(status));
+    }
+    emit owner_->Changed();
+  }
+
+  SampleCollector* owner_;
+  bool first_ = true;
+  std::vector<int> added_, deleted_ids_;
+  calibration::RemovedSamples removed_;
+  int relabel_id_ = -1;
+  calibration::SampleLabel from_ = calibration::SampleLabel::kPositive, to_ = calibration::SampleLabel::kPositive;
+};
+
+SampleCollector::SampleCollector(QObject* parent) : QObject(parent) {}
+
+SampleCollector::~SampleCollector() {
+  if (cancel_) *cancel_ = true;
+  JoinJob();
+}
+
+void SampleCollector::JoinJob() {
+  if (job_.joinable()) job_.join();
+}
+
+QString SampleCollector::folder() const { return set_ ? QString::fromStdString(set_->folder().string()) : QString(); }
+
+QString SampleCollector::Open(const QString& folder) {
+  if (training()) return tr("Wait for the training to finish (or cancel it) before opening another set.");
+  auto s = calibration::SampleSet::OpenOrCreate(folder.toStdString());
+  if (!s) return ErrorText(s);
+  set_ = std::move(s).value();
+  undo_.clear();
+  last_positive_.clear();
+  emit Changed();
+  return {};
+}
+
+QString SampleCollector::AddPositive(const cv::Mat& frame, const cv::Rect& box, const calibration::SampleOrigin& origin) {
+  if (!set_) return tr("Open or create a sample set first.");
+  if (training()) return tr("The set cannot change while a model is trained on it.");
+  auto added = set_->AddPositive(frame, box, origin);
+  if (!added) return ErrorText(added);
+  std::vector<int> ids;
+  for (const auto& e : added.value()) ids.push_back(e.id);
+  last_positive_ = ids;
+  auto* cmd = new SampleCommand(this, tr("positive at %1, %2").arg(box.x + box.width / 2).arg(box.y + box.height / 2));
+  cmd->SetAdded(ids);
+  undo_.push(cmd);
+  emit Changed();
+  return {};
+}
+
+QString SampleCollector::AddNegatives(const cv::Mat& frame, const std::vector<cv::Rect>& boxes, const calibration::SampleOrigin& origin) {
+  if (!set_) return tr("Open or create a sample set first.");
+  if (training()) return tr("The set cannot change while a model is trained on it.");
+  if (boxes.empty()) return {};
+  std::vector<calibration::NewSample> news;
+  for (const cv::Rect& b : boxes) news.push_back({calibration::SampleLabel::kNegative, calibration::CutSampleCrop(frame, b), b, origin});
+  auto added = set_->AddMany(news);
+  if (!added) return ErrorText(added);
+  std::vector<int> ids;
+  for (const auto& e : added.value()) ids.push_back(e.id);
+  auto* cmd = new SampleCommand(this, boxes.size() == 1 ? tr("negative") : tr("%1 negatives").arg(boxes.size()));
+  cmd->SetAdded(ids);
+  undo_.push(cmd);
+  emit Changed();
+  return {};
+}
+
+QString SampleCollector::Delete(const std::vector<int>& ids) {
+  if (!set_ || ids.empty()) return {};
+  if (training()) return tr("The set cannot change while a model is trained on it.");
+  auto removed = set_->Delete(ids);
+  if (!removed) return ErrorText(removed);
+  const size_t n = removed->entries.size();
+  auto* cmd = new SampleCommand(this, tr("%1 samples deleted").arg(n));
+  cmd->SetRemoved(std::move(removed).value());
+  undo_.push(cmd);
+  emit Changed();
+  return {};
+}
+
+QString SampleCollector::Relabel(int id, calibration::SampleLabel label) {
+  if (!set_) return {};
+  if (training()) return tr("The set cannot change while a model is trained on it.");
+  const calibration::SampleEntry* e = set_->Find(id);
+  if (!e) return tr("sample %1: no such sample").arg(id);
+  const calibration::SampleLabel from = e->label;
+  if (from == label) return {};
+  auto r = set_->Relabel(id, label);
+  if (!r) return ErrorText(r);
+  auto* cmd = new SampleCommand(this, tr("sample %1 relabelled").arg(id));
+  cmd->SetRelabel(id, from, label);
+  undo_.push(cmd);
+  emit Changed();
+  return {};
+}
+
+bool SampleCollector::StartTraining(const calibration::BallTrainingOptions& options) {
+  if (!set_ || training()) return false;
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  // The thread reads the set; the collector refuses edits until TrainingFinished.
+  job_ = std::thread([this, options, cancel = cancel_] {
+    auto result = calibration::TrainBallCascade(
+        *set_, options,
+        [this](double fraction, const std::string& message) {
+          QMetaObject::invokeMethod(this, [this, fraction, m = QString::fromStdString(message)] { emit TrainingProgress(fraction, m); },
+                                    Qt::QueuedConnection);
+        },
+        cancel.get());
+    QMetaObject::invokeMethod(this, [this, result = std::move(result)]() mutable {
+      JoinJob();
+      last_training_ = std::move(result);
+      emit TrainingFinished();
+    }, Qt::QueuedConnection);
+  });
+  return true;
+}
+
+void SampleCollector::CancelTraining() {
+  if (cancel_) *cancel_ = true;
+}
+
+bool SampleCollector::StartScoring(const QString& recording, const vision::PipelineConfig& config,
+                                   std::shared_ptr<const vision::BallModel> previous, std::shared_ptr<const vision::BallModel> next) {
+  if (training()) return false;
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  job_ = std::thread([this, path = recording.toStdString(), config, previous, next, cancel = cancel_] {
+    Scores scores;
+    auto progress = [this](int done, int total) {
+      QMetaObject::invokeMethod(this, [this, done, total] { emit ScoringProgress(done, total); }, Qt::QueuedConnection);
+    };
+    auto n = ScoreBallModel(path, config, next, progress, cancel.get());
+    if (n) scores.next = n.value();
+    else scores.error = ErrorText(n);
+    if (n) {
+      auto p = ScoreBallModel(path, config, previous, progress, cancel.get());
+      if (p) scores.previous = p.value();
+      else scores.error = ErrorText(p);
+    }
+    QMetaObject::invokeMethod(this, [this, scores = std::move(scores)]() mutable {
+      JoinJob();
+      last_scores_ = std::move(scores);
+      emit ScoresReady();
+    }, Qt::QueuedConnection);
+  });
+  return true;
+}
+
+}  // namespace sv::widgets
