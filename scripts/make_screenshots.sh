@@ -7,6 +7,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=${1:-$root/docs/images}
+mkdir -p "$out"
 gui=${SV_BUILD_DIR:-$root/build}/app/gui/soccer-vision
 for tool in Xvfb xdotool import; do
   command -v "$tool" >/dev/null || { echo "make_screenshots: $tool is not installed" >&2; exit 2; }
@@ -59,4 +60,54 @@ if [ -d "$frame" ]; then
   stop
 else
   echo "make_screenshots: $frame not found; gui_colours.png not made" >&2
+fi
+
+# 3. A parameter changed (bold, with its stage's count) and its effect on the paused frame.
+printf 'field_lines:\n   min_v_g: 16\n' > "$work/tuned.yaml"
+start --panel parameters --config "$work/tuned.yaml"
+xdotool key --window "$win" space
+sleep 1
+# The filter (top of the panel) narrowed to the changed parameter.
+click 1140 72
+xdotool type --delay 60 "min_v_g"
+sleep 1
+shot "$out/gui_parameters.png"
+stop
+
+# 4. The Samples panel over a sample set harvested from the demo recording (the panel reopens the
+#    last set it had, from the settings).
+demo="$XDG_CACHE_HOME/soccer-vision/soccer-vision/default-recording-v1"
+cli=${SV_BUILD_DIR:-$root/build}/app/soccer-vision-cli
+if [ -d "$demo" ]; then
+  "$cli" samples harvest "$demo" --out "$work/set" --every 4 --quiet >/dev/null
+  "$cli" samples augment "$work/set" >/dev/null
+  mkdir -p "$XDG_CONFIG_HOME/soccer-vision"
+  printf '[samples]\nfolder=%s\n' "$work/set" > "$XDG_CONFIG_HOME/soccer-vision/soccer-vision.conf"
+fi
+start --panel samples
+xdotool key --window "$win" space
+sleep 1
+shot "$out/gui_samples.png"
+stop
+
+# 5. The Kinematics panel on the demo recording: the field diagram with the robot's pose, the
+#    field's lines projected with the start offsets.
+start --panel kinematics
+xdotool key --window "$win" space
+sleep 1
+shot "$out/gui_kinematics.png"
+stop
+
+# 6. The Intrinsics panel on OpenCV's own chessboard views (Debian's opencv-doc), the board found.
+lefts=/usr/share/doc/opencv-doc/examples/data
+if ls "$lefts"/left0*.jpg >/dev/null 2>&1; then
+  mkdir -p "$work/lefts"
+  cp "$lefts"/left*.jpg "$work/lefts/"
+  start "$work/lefts" --panel intrinsics
+  xdotool key --window "$win" space
+  sleep 2
+  shot "$out/gui_intrinsics.png"
+  stop
+else
+  echo "make_screenshots: $lefts/left*.jpg not found (apt-get install opencv-doc); gui_intrinsics.png not made" >&2
 fi

@@ -737,6 +737,525 @@
     </message>
 </context>
 <context>
+    <name>sv::widgets::IntrinsicsController</name>
+    <message>
+        <source>Not a valid board: %1</source>
+        <translation>Kein gültiges Kalibriermuster: %1</translation>
+    </message>
+    <message>
+        <source>board changed to %1</source>
+        <translation>Kalibriermuster auf %1 geändert</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) deleted</source>
+        <translation>
+            <numerusform>%n Ansicht gelöscht</numerusform>
+            <numerusform>%n Ansichten gelöscht</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>all views deleted</source>
+        <translation>alle Ansichten gelöscht</translation>
+    </message>
+    <message>
+        <source>%1 is not a folder</source>
+        <translation>%1 ist kein Ordner</translation>
+    </message>
+    <message>
+        <source>No images in %1</source>
+        <translation>Keine Bilder in %1</translation>
+    </message>
+    <message>
+        <source>Images are being loaded already</source>
+        <translation>Es werden bereits Bilder geladen</translation>
+    </message>
+    <message>
+        <source>No images given</source>
+        <translation>Keine Bilder angegeben</translation>
+    </message>
+    <message>
+        <source>Loading the images failed: %1</source>
+        <translation>Das Laden der Bilder ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Loading cancelled; no view was added.</source>
+        <translation>Laden abgebrochen; es wurde keine Ansicht hinzugefügt.</translation>
+    </message>
+    <message>
+        <source>The board changed while the images were loaded; load them again.</source>
+        <translation>Das Kalibriermuster hat sich beim Laden der Bilder geändert; laden Sie sie erneut.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) loaded</source>
+        <translation>
+            <numerusform>%n Ansicht geladen</numerusform>
+            <numerusform>%n Ansichten geladen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 of %2 images show the board: %3 views added.</source>
+        <translation>%1 von %2 Bildern zeigen das Kalibriermuster: %3 Ansichten hinzugefügt.</translation>
+    </message>
+    <message>
+        <source>Not used: %1</source>
+        <translation>Nicht verwendet: %1</translation>
+    </message>
+    <message>
+        <source>No live view</source>
+        <translation>Keine Live-Ansicht</translation>
+    </message>
+    <message>
+        <source>No frame to capture: open a camera, a recording or a folder of images.</source>
+        <translation>Kein Bild zum Erfassen: öffnen Sie eine Kamera, eine Aufnahme oder einen Bilderordner.</translation>
+    </message>
+    <message>
+        <source>No %1 board in this frame: %2</source>
+        <translation>Kein Kalibriermuster %1 in diesem Bild: %2</translation>
+    </message>
+    <message>
+        <source>The board changed; capture again.</source>
+        <translation>Das Kalibriermuster hat sich geändert; erfassen Sie erneut.</translation>
+    </message>
+    <message>
+        <source>This frame is %1x%2 px, the captured views %3x%4: one calibration is of one image size.</source>
+        <translation>Dieses Bild hat %1x%2 px, die erfassten Ansichten %3x%4: eine Kalibrierung gilt für genau eine Bildgröße.</translation>
+    </message>
+    <message>
+        <source>view captured</source>
+        <translation>Ansicht erfasst</translation>
+    </message>
+    <message>
+        <source>Hold the board in front of the camera and capture views (C), or open a folder of images.</source>
+        <translation>Halten Sie das Kalibriermuster vor die Kamera und erfassen Sie Ansichten (C), oder öffnen Sie einen Bilderordner.</translation>
+    </message>
+    <message>
+        <source>top-left corner</source>
+        <translation>oben links</translation>
+    </message>
+    <message>
+        <source>top edge</source>
+        <translation>am oberen Rand</translation>
+    </message>
+    <message>
+        <source>top-right corner</source>
+        <translation>oben rechts</translation>
+    </message>
+    <message>
+        <source>left edge</source>
+        <translation>am linken Rand</translation>
+    </message>
+    <message>
+        <source>centre</source>
+        <translation>in der Mitte</translation>
+    </message>
+    <message>
+        <source>right edge</source>
+        <translation>am rechten Rand</translation>
+    </message>
+    <message>
+        <source>bottom-left corner</source>
+        <translation>unten links</translation>
+    </message>
+    <message>
+        <source>bottom edge</source>
+        <translation>am unteren Rand</translation>
+    </message>
+    <message>
+        <source>bottom-right corner</source>
+        <translation>unten rechts</translation>
+    </message>
+    <message>
+        <source>The %1 of the image has no corner yet: hold the board there.</source>
+        <translation>Der Bildbereich %1 hat noch keine Ecke: halten Sie das Muster dorthin.</translation>
+    </message>
+    <message>
+        <source>Move the board further to the left and right.</source>
+        <translation>Bewegen Sie das Muster weiter nach links und rechts.</translation>
+    </message>
+    <message>
+        <source>Move the board further up and down.</source>
+        <translation>Bewegen Sie das Muster weiter nach oben und unten.</translation>
+    </message>
+    <message>
+        <source>Bring the board closer to the camera, and hold it farther away.</source>
+        <translation>Bringen Sie das Muster näher an die Kamera, und halten Sie es weiter entfernt.</translation>
+    </message>
+    <message>
+        <source>Tilt the board more, to the sides and up and down.</source>
+        <translation>Kippen Sie das Muster stärker, zu den Seiten und nach oben und unten.</translation>
+    </message>
+    <message>
+        <source>Capture at least %1 views to calibrate.</source>
+        <translation>Erfassen Sie mindestens %1 Ansichten, um zu kalibrieren.</translation>
+    </message>
+    <message>
+        <source>The views cover the image well: calibrate.</source>
+        <translation>Die Ansichten decken das Bild gut ab: kalibrieren Sie.</translation>
+    </message>
+    <message>
+        <source>A calibration is running</source>
+        <translation>Es läuft bereits eine Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Capture at least %1 views first (%2 now)</source>
+        <translation>Erfassen Sie zuerst mindestens %1 Ansichten (jetzt %2)</translation>
+    </message>
+    <message>
+        <source>The options are not valid: %1</source>
+        <translation>Die Optionen sind ungültig: %1</translation>
+    </message>
+    <message>
+        <source>The calibration failed: %1</source>
+        <translation>Die Kalibrierung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>The calibration did not run</source>
+        <translation>Die Kalibrierung wurde nicht ausgeführt</translation>
+    </message>
+    <message>
+        <source>Calibration cancelled; the previous result is kept.</source>
+        <translation>Kalibrierung abgebrochen; das bisherige Ergebnis bleibt erhalten.</translation>
+    </message>
+    <message>
+        <source>The views do not determine %1: their standard deviations are as large as they are.</source>
+        <translation>Die Ansichten bestimmen %1 nicht: die Standardabweichungen sind so groß wie die Werte selbst.</translation>
+    </message>
+    <message>
+        <source>The simpler %1 model fits these views about as well (RMS %2 px): calibrate with it.</source>
+        <translation>Das einfachere Modell %1 passt etwa ebenso gut zu diesen Ansichten (RMS %2 px): kalibrieren Sie damit.</translation>
+    </message>
+    <message>
+        <source>Add views with the board tilted and near the image&apos;s edges and corners.</source>
+        <translation>Fügen Sie Ansichten mit gekipptem Muster nahe den Rändern und Ecken des Bildes hinzu.</translation>
+    </message>
+    <message>
+        <source>The standard deviations could not be computed (a singular solve).</source>
+        <translation>Die Standardabweichungen konnten nicht berechnet werden (singuläres Gleichungssystem).</translation>
+    </message>
+    <message>
+        <source>%1 was not used: %2</source>
+        <translation>%1 wurde nicht verwendet: %2</translation>
+    </message>
+    <message>
+        <source>rational</source>
+        <translation>rational</translation>
+    </message>
+    <message>
+        <source>plumb_bob</source>
+        <translation>plumb_bob</translation>
+    </message>
+    <message>
+        <source>fisheye</source>
+        <translation>fisheye</translation>
+    </message>
+    <message>
+        <source>Calibrate first</source>
+        <translation>Zuerst kalibrieren</translation>
+    </message>
+</context>
+<context>
+    <name>sv::widgets::IntrinsicsPanel</name>
+    <message>
+        <source>Open a folder of board images</source>
+        <translation>Ordner mit Bildern des Kalibriermusters öffnen</translation>
+    </message>
+    <message>
+        <source>Save the camera file</source>
+        <translation>Kameradatei speichern</translation>
+    </message>
+    <message>
+        <source>Camera files (*.yaml *.yml)</source>
+        <translation>Kameradateien (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>Export ROS camera_info</source>
+        <translation>ROS camera_info exportieren</translation>
+    </message>
+    <message>
+        <source>ROS camera_info (*.yaml)</source>
+        <translation>ROS camera_info (*.yaml)</translation>
+    </message>
+    <message>
+        <source>Detecting: %1</source>
+        <translation>Erkennung: %1</translation>
+    </message>
+    <message>
+        <source>Calibrating...</source>
+        <translation>Kalibrierung läuft...</translation>
+    </message>
+    <message>
+        <source>Views come from the live image (C or Capture takes one) or from a folder of images.</source>
+        <translation>Ansichten stammen aus dem Live-Bild (C oder Erfassen nimmt eine auf) oder aus einem Bilderordner.</translation>
+    </message>
+    <message>
+        <source>Input: %1</source>
+        <translation>Eingabe: %1</translation>
+    </message>
+    <message>
+        <source>No input open</source>
+        <translation>Keine Eingabe geöffnet</translation>
+    </message>
+    <message>
+        <source>Open images...</source>
+        <translation>Bilder öffnen...</translation>
+    </message>
+    <message>
+        <source>A folder of images of the board: shown in the image view, every image with the board becomes a view</source>
+        <translation>Ein Ordner mit Bildern des Kalibriermusters: wird in der Bildansicht gezeigt, jedes Bild mit dem Muster wird zu einer Ansicht</translation>
+    </message>
+    <message>
+        <source>Find the board in the live image</source>
+        <translation>Das Kalibriermuster im Live-Bild suchen</translation>
+    </message>
+    <message>
+        <source>Board:</source>
+        <translation>Muster:</translation>
+    </message>
+    <message>
+        <source>Chessboard (inner corners)</source>
+        <translation>Schachbrett (innere Ecken)</translation>
+    </message>
+    <message>
+        <source>Circle grid (circles)</source>
+        <translation>Kreisraster (Kreise)</translation>
+    </message>
+    <message>
+        <source>Asymmetric circle grid (circles)</source>
+        <translation>Asymmetrisches Kreisraster (Kreise)</translation>
+    </message>
+    <message>
+        <source>ChArUco (squares)</source>
+        <translation>ChArUco (Felder)</translation>
+    </message>
+    <message>
+        <source>Size:</source>
+        <translation>Größe:</translation>
+    </message>
+    <message>
+        <source>Across: inner corners (chessboard), circles per row, or squares (ChArUco)</source>
+        <translation>Waagerecht: innere Ecken (Schachbrett), Kreise pro Reihe oder Felder (ChArUco)</translation>
+    </message>
+    <message>
+        <source>Down: inner corners (chessboard), rows of circles, or squares (ChArUco)</source>
+        <translation>Senkrecht: innere Ecken (Schachbrett), Kreisreihen oder Felder (ChArUco)</translation>
+    </message>
+    <message>
+        <source>Square:</source>
+        <translation>Feld:</translation>
+    </message>
+    <message>
+        <source>The side of one square as printed (circle grids: the spacing)</source>
+        <translation>Die Seitenlänge eines Feldes im Ausdruck (Kreisraster: der Abstand)</translation>
+    </message>
+    <message>
+        <source>Marker:</source>
+        <translation>Marker:</translation>
+    </message>
+    <message>
+        <source>ChArUco: the side of one marker as printed</source>
+        <translation>ChArUco: die Seitenlänge eines Markers im Ausdruck</translation>
+    </message>
+    <message>
+        <source>ChArUco: the markers&apos; ArUco dictionary</source>
+        <translation>ChArUco: das ArUco-Wörterbuch der Marker</translation>
+    </message>
+    <message>
+        <source>Capture (C)</source>
+        <translation>Erfassen (C)</translation>
+    </message>
+    <message>
+        <source>Take the live image&apos;s board as a view</source>
+        <translation>Das Kalibriermuster des Live-Bildes als Ansicht übernehmen</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Delete the selected views (Del); after a calibration, calibrate again without them</source>
+        <translation>Die ausgewählten Ansichten löschen (Del); nach einer Kalibrierung ohne sie erneut kalibrieren</translation>
+    </message>
+    <message>
+        <source>Delete all</source>
+        <translation>Alle löschen</translation>
+    </message>
+    <message>
+        <source>Coverage: corners seen per part of the image (red: none yet)</source>
+        <translation>Abdeckung: gesehene Ecken je Bildbereich (rot: noch keine)</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Skew</source>
+        <translation>Schräge</translation>
+    </message>
+    <message>
+        <source>How far across the image the board has been moved</source>
+        <translation>Wie weit das Muster waagerecht durch das Bild bewegt wurde</translation>
+    </message>
+    <message>
+        <source>How far up and down the board has been moved</source>
+        <translation>Wie weit das Muster nach oben und unten bewegt wurde</translation>
+    </message>
+    <message>
+        <source>How near and far the board has been held</source>
+        <translation>Wie nah und wie fern das Muster gehalten wurde</translation>
+    </message>
+    <message>
+        <source>How far the board has been tilted</source>
+        <translation>Wie stark das Muster gekippt wurde</translation>
+    </message>
+    <message>
+        <source>Model:</source>
+        <translation>Modell:</translation>
+    </message>
+    <message>
+        <source>rational (k1..k6, p1, p2)</source>
+        <translation>rational (k1..k6, p1, p2)</translation>
+    </message>
+    <message>
+        <source>plumb_bob (k1, k2, p1, p2, k3)</source>
+        <translation>plumb_bob (k1, k2, p1, p2, k3)</translation>
+    </message>
+    <message>
+        <source>fisheye (k1..k4)</source>
+        <translation>fisheye (k1..k4)</translation>
+    </message>
+    <message>
+        <source>Fixed aspect ratio</source>
+        <translation>Festes Seitenverhältnis</translation>
+    </message>
+    <message>
+        <source>Keep fx = fy</source>
+        <translation>fx = fy festhalten</translation>
+    </message>
+    <message>
+        <source>No tangential distortion</source>
+        <translation>Keine tangentiale Verzeichnung</translation>
+    </message>
+    <message>
+        <source>Hold p1 = p2 = 0</source>
+        <translation>p1 = p2 = 0 festhalten</translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation>Kalibrieren</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>± std dev</source>
+        <translation>± Std.-Abw.</translation>
+    </message>
+    <message>
+        <source>Reprojection error per view (click a bar to select the view, Del drops it and calibrates again)</source>
+        <translation>Rückprojektionsfehler je Ansicht (Klick auf einen Balken wählt die Ansicht aus, Del entfernt sie und kalibriert erneut)</translation>
+    </message>
+    <message>
+        <source>RMS px</source>
+        <translation>RMS px</translation>
+    </message>
+    <message>
+        <source>Save camera file...</source>
+        <translation>Kameradatei speichern...</translation>
+    </message>
+    <message>
+        <source>Write the camera file (OpenCV YAML); the live pipeline uses the new camera at once</source>
+        <translation>Die Kameradatei schreiben (OpenCV-YAML); die Live-Pipeline verwendet die neue Kamera sofort</translation>
+    </message>
+    <message>
+        <source>Export ROS camera_info...</source>
+        <translation>ROS camera_info exportieren...</translation>
+    </message>
+    <message>
+        <source>Show the image undistorted</source>
+        <translation>Das Bild entzerrt zeigen</translation>
+    </message>
+    <message>
+        <source>Folder: %1</source>
+        <translation>Ordner: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) captured</source>
+        <translation>
+            <numerusform>%n Ansicht erfasst</numerusform>
+            <numerusform>%n Ansichten erfasst</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Delete the views to change the board</source>
+        <translation>Löschen Sie die Ansichten, um das Kalibriermuster zu ändern</translation>
+    </message>
+    <message>
+        <source>Board found: %1 points (%2 ms)</source>
+        <translation>Kalibriermuster gefunden: %1 Punkte (%2 ms)</translation>
+    </message>
+    <message>
+        <source>No board in the live image: %1</source>
+        <translation>Kein Kalibriermuster im Live-Bild: %1</translation>
+    </message>
+    <message>
+        <source>Calibrated in %1 s.</source>
+        <translation>Kalibriert in %1 s.</translation>
+    </message>
+    <message>
+        <source>Not calibrated yet.</source>
+        <translation>Noch nicht kalibriert.</translation>
+    </message>
+    <message>
+        <source>RMS reprojection error %1 px over %2 views (%3 model, %4x%5 px)</source>
+        <translation>RMS-Rückprojektionsfehler %1 px über %2 Ansichten (Modell %3, %4x%5 px)</translation>
+    </message>
+    <message>
+        <source>fixed</source>
+        <translation>fest</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>Against the camera file loaded: largest difference %1 px, RMS %2 px over the whole image</source>
+        <translation>Gegenüber der geladenen Kameradatei: größte Abweichung %1 px, RMS %2 px über das ganze Bild</translation>
+    </message>
+    <message>
+        <source>No camera file of this image size is loaded to compare with.</source>
+        <translation>Zum Vergleich ist keine Kameradatei dieser Bildgröße geladen.</translation>
+    </message>
+    <message>
+        <source>Camera file saved to %1; the live pipeline uses it now.</source>
+        <translation>Kameradatei gespeichert in %1; die Live-Pipeline verwendet sie jetzt.</translation>
+    </message>
+    <message>
+        <source>ROS camera_info written to %1</source>
+        <translation>ROS camera_info geschrieben nach %1</translation>
+    </message>
+    <message>
+        <source>Intrinsics</source>
+        <translation>Intrinsik</translation>
+    </message>
+</context>
+<context>
     <name>sv::widgets::KinematicsController</name>
     <message>
         <source>Centre mark</source>
@@ -1312,8 +1831,8 @@ Bereich %1 .. %2</translation>
         <translation>(eingebaute Standardwerte, nicht gespeichert)</translation>
     </message>
     <message>
-        <source>Config: %1%2  |  %3 parameters differ from the defaults</source>
-        <translation>Konfiguration: %1%2  |  %3 Parameter weichen vom Standard ab</translation>
+        <source>Config: %1%2  |  changed from the defaults: %3</source>
+        <translation>Konfiguration: %1%2  |  vom Standard geändert: %3</translation>
     </message>
     <message>
         <source> (modified)</source>
@@ -1730,6 +2249,21 @@ bisheriges Modell: %3</translation>
     <message>
         <source>Record into a new folder</source>
         <translation>In einen neuen Ordner aufnehmen</translation>
+    </message>
+</context>
+<context>
+    <name>sv::widgets::ViewTableModel</name>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>RMS px</source>
+        <translation>RMS px</translation>
     </message>
 </context>
 </TS>

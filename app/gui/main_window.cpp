@@ -17,6 +17,7 @@
 #include "widgets/core/error_text.h"
 #include "widgets/core/input_keys_first.h"
 #include "widgets/panels/colours/colours_panel.h"
+#include "widgets/panels/intrinsics/intrinsics_panel.h"
 #include "widgets/panels/kinematics/kinematics_panel.h"
 #include "widgets/panels/parameters/parameters_panel.h"
 #include "widgets/panels/pipeline/pipeline_panel.h"
@@ -92,15 +93,17 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
   auto* parameters = new widgets::ParametersPanel(bench, this);
   auto* samples = new widgets::SamplesPanel(bench, this);
   auto* kinematics = new widgets::KinematicsPanel(bench, this);
+  auto* intrinsics = new widgets::IntrinsicsPanel(bench, this);
   // One dock per panel, stacked as tabs on the first in this order (AddPanel).
   for (widgets::Panel* p : {static_cast<widgets::Panel*>(pipeline), static_cast<widgets::Panel*>(colours),
                             static_cast<widgets::Panel*>(parameters), static_cast<widgets::Panel*>(samples),
-                            static_cast<widgets::Panel*>(kinematics)})
+                            static_cast<widgets::Panel*>(kinematics), static_cast<widgets::Panel*>(intrinsics)})
     AddPanel(p);
   docks_[pipeline]->raise();
   resizeDocks({docks_[pipeline]}, {520}, Qt::Horizontal);
   connect(parameters, &widgets::ParametersPanel::Message, this, [this](const QString& m) { ShowMessage(m, true); });
   connect(samples, &widgets::SamplesPanel::Message, this, [this](const QString& m, bool warn) { ShowMessage(m, warn); });
+  connect(intrinsics, &widgets::IntrinsicsPanel::Message, this, [this](const QString& m, bool warn) { ShowMessage(m, warn); });
 
   connect(config_, &widgets::ConfigDocument::Changed, live_, &widgets::LiveController::SetConfig);
   connect(config_, &widgets::ConfigDocument::ModifiedChanged, this, &MainWindow::UpdateTitle);

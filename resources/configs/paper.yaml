@@ -15,6 +15,10 @@ field_boundary:
    open_px: 0
    close_px: 0
    min_region_fraction: 0.0
+ball:
+   min_fill: 0.0
+   field_margin_px: -1
+   close_px: 0
 field_lines:
    blur_px: 0
    field_erode_px: 0
@@ -60,3 +64,4 @@ obstacles:
    solid_ratio: 0.0
    min_standing_fraction: 0.0
    ball_diameter_m: 0.0
+   skip_balls: 0

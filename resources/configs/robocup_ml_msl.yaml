@@ -33,3 +33,15 @@ obstacles:
    # shadow rules (for one spotlight in a dark hall) would take the robots' black bases for shadows.
    shadow_ratio: 0.0
    solid_ratio: 0.0
+# MSL balls are yellow (H 25-35, S 130-210, V 85-135 measured on the labelled balls): their outline
+# comes from this range. The shipped model's colour prototypes are of white balls, so the colour
+# check is off here.
+ball_colour:
+   h_min: 18
+   h_max: 42
+   s_min: 90
+   s_max: 255
+   v_min: 60
+   v_max: 255
+ball:
+   colour_check: false

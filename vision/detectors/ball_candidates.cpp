@@ -19,19 +19,60 @@ struct Estimate {
   double r;
 };
 
-// The share of kArcBins directions around (c, r) in which some outline point lies on the circle.
-double ArcFraction(const std::vector<cv::Point>& outline, const Eigen::Vector2d& c, double r, double tol_px,
+// An outline's points bucketed by 8 px cells (a counting sort), so that a circle looks only at the
+// points near it: a painted line's outline has thousands of points and dozens of chord clusters.
+class OutlineGrid {
+ public:
+  explicit OutlineGrid(const std::vector<cv::Point>& outline) {
+    box_ = cv::boundingRect(outline);
+    gw_ = box_.width / kCell + 1;
+    gh_ = box_.height / kCell + 1;
+    start_.assign(static_cast<size_t>(gw_ * gh_ + 1), 0);
+    for (const cv::Point& p : outline) ++start_[Cell(p) + 1];
+    for (size_t i = 1; i < start_.size(); ++i) start_[i] += start_[i - 1];
+    points_.resize(outline.size());
+    std::vector<int> next(start_.begin(), start_.end() - 1);
+    for (const cv::Point& p : outline) points_[static_cast<size_t>(next[Cell(p)]++)] = p;
+  }
+  // Calls f(point) for every point in the cells overlapping the square of half-side `half` at c.
+  template <typename F>
+  void ForNear(const Eigen::Vector2d& c, double half, F&& f) const {
+    const int x0 = std::max(0, static_cast<int>(std::floor(c.x() - half)) - box_.x) / kCell;
+    const int y0 = std::max(0, static_cast<int>(std::floor(c.y() - half)) - box_.y) / kCell;
+    const int x1 = std::min(gw_ - 1, (static_cast<int>(std::ceil(c.x() + half)) - box_.x) / kCell);
+    const int y1 = std::min(gh_ - 1, (static_cast<int>(std::ceil(c.y() + half)) - box_.y) / kCell);
+    for (int gy = y0; gy <= y1; ++gy) {
+      const size_t row = static_cast<size_t>(gy * gw_);
+      for (size_t k = static_cast<size_t>(start_[row + static_cast<size_t>(x0)]); x0 <= x1 && k < static_cast<size_t>(start_[row + static_cast<size_t>(x1) + 1]); ++k)
+        f(points_[k]);
+    }
+  }
+
+ private:
+  static constexpr int kCell = 8;
+  size_t Cell(const cv::Point& p) const { return static_cast<size_t>((p.y - box_.y) / kCell * gw_ + (p.x - box_.x) / kCell); }
+  cv::Rect box_;
+  int gw_ = 1, gh_ = 1;
+  std::vector<int> start_;
+  std::vector<cv::Point> points_;
+};
+
+// The share of kArcBins directions around (c, r) in which some outline point lies on the circle
+// (within tol_px of it), the longest such arc; the points that do, into `inliers`.
+double ArcFraction(const OutlineGrid& outline, const Eigen::Vector2d& c, double r, double tol_px,
                    std::vector<cv::Point>* inliers = nullptr) {
   std::array<bool, kArcBins> bins{};
   if (inliers) inliers->clear();
-  for (const cv::Point& p : outline) {
+  const double lo = std::max(0.0, r - tol_px), hi = r + tol_px;
+  const double lo2 = lo * lo, hi2 = hi * hi;
+  outline.ForNear(c, hi, [&](const cv::Point& p) {
     const double dx = p.x - c.x(), dy = p.y - c.y();
-    const double d = std::sqrt(dx * dx + dy * dy);
-    if (std::abs(d - r) > tol_px) continue;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 < lo2 || d2 > hi2) return;
     const double a = std::atan2(dy, dx) + M_PI;
     bins[static_cast<size_t>(std::min(kArcBins - 1, static_cast<int>(a / (2 * M_PI) * kArcBins)))] = true;
     if (inliers) inliers->push_back(p);
-  }
+  });
   // The longest run around the circle, across gaps of up to kMaxGapBins empty bins (a dark patch on
   // the ball's rim dents its outline by 30-40 deg): "a third of a full circle" is one arc, not
   // pieces of the outline scattered around a circle.
@@ -201,15 +242,16 @@ std::vector<BallCircle> CirclesInOutline(const std::vector<cv::Point>& outline, 
     ++joined->n;
   }
   std::vector<cv::Point> inliers;
+  const OutlineGrid grid(outline);
   for (const Cluster& cl : clusters) {
     const auto tol = [&](double r) { return std::max(1.0, o.outline_tolerance * r); };
     Estimate best{cl.c, cl.r};
-    double arc = ArcFraction(outline, best.c, best.r, tol(best.r), &inliers);
+    double arc = ArcFraction(grid, best.c, best.r, tol(best.r), &inliers);
     if (arc < o.min_arc_fraction) continue;
     // Refine on the outline points that lie on it, once (kept when it covers as much and is a
     // ball's size: the fit shrinks towards a blob that is only the ball's lit part).
     if (const auto fit = FitCircle(inliers)) {
-      const double refit_arc = ArcFraction(outline, fit->c, fit->r, tol(fit->r));
+      const double refit_arc = ArcFraction(grid, fit->c, fit->r, tol(fit->r));
       if (refit_arc >= arc && InRange(range(fit->c), fit->r)) {
         best = *fit;
         arc = refit_arc;

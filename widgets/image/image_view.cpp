@@ -106,9 +106,20 @@ void ImageView::paintEvent(QPaintEvent*) {
     painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, placeholder_.isEmpty() ? tr("No image") : placeholder_);
     return;
   }
-  // Pixels stay crisp squares when enlarged (so single pixels can be picked); smooth when reduced.
-  painter.setRenderHint(QPainter::SmoothPixmapTransform, scale_ < 1.0);
-  painter.drawImage(QRectF(offset_, QSizeF(image_.width() * scale_, image_.height() * scale_)), image_);
+  // Pixels stay crisp squares when enlarged (so single pixels can be picked); smooth when reduced,
+  // from a copy scaled once per image and zoom (repaints for the overlay or the cursor are many).
+  const QRectF target(offset_, QSizeF(image_.width() * scale_, image_.height() * scale_));
+  if (scale_ < 1.0) {
+    if (reduced_.isNull() || reduced_key_ != image_.cacheKey() || reduced_scale_ != scale_) {
+      reduced_ = image_.scaled(std::max(1, qRound(target.width())), std::max(1, qRound(target.height())), Qt::IgnoreAspectRatio,
+                               Qt::SmoothTransformation);
+      reduced_key_ = image_.cacheKey();
+      reduced_scale_ = scale_;
+    }
+    painter.drawImage(target, reduced_);
+  } else {
+    painter.drawImage(target, image_);
+  }
   painter.setRenderHint(QPainter::Antialiasing);
   PaintShapes(painter);
   if (drag_ == Drag::kPick && dragged_) {

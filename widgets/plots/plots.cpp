@@ -1,12 +1,17 @@
 #include "widgets/plots/plots.h"
 
+#include <QBarCategoryAxis>
+#include <QBarSeries>
+#include <QBarSet>
 #include <QChart>
+#include <QMouseEvent>
 #include <QChartView>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QValueAxis>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 namespace sv::widgets::plots {
 namespace {
@@ -40,6 +45,19 @@ QValueAxis* Axis(QChart* chart, Qt::Alignment where, const QString& title, int t
   chart->addAxis(a, where);
   return a;
 }
+
+// A chart view that reports left clicks in chart values (the bar plot's clicks).
+class ClickableChartView : public QChartView {
+ public:
+  using QChartView::QChartView;
+  std::function<void(QPointF view_px)> on_click;
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override {
+    if (event->button() == Qt::LeftButton && on_click) on_click(event->position());
+    QChartView::mousePressEvent(event);
+  }
+};
 
 }  // namespace
 
@@ -220,5 +238,93 @@ void ScatterPlot::SetAxisTitles(const QString& x_title, const QString& y_title) 
 }
 
 size_t ScatterPlot::points() const { return static_cast<size_t>(impl_->points->count()); }
+
+struct BarPlot::Impl {
+  QChart* chart = nullptr;
+  ClickableChartView* view = nullptr;
+  QBarSeries* series = nullptr;
+  QBarSet* set = nullptr;
+  QBarCategoryAxis* x = nullptr;
+  QValueAxis* y = nullptr;
+  std::vector<double> values;
+  int highlighted = -1;
+};
+
+BarPlot::BarPlot(const QString& y_title, QWidget* parent) : QWidget(parent), impl_(new Impl) {
+  impl_->chart = new QChart();
+  impl_->chart->legend()->setVisible(false);
+  impl_->chart->setMargins(QMargins(2, 2, 2, 2));
+  impl_->chart->setBackgroundRoundness(0);
+  impl_->view = new ClickableChartView(impl_->chart, this);
+  impl_->view->setRenderHint(QPainter::Antialiasing);
+  impl_->view->setMinimumHeight(120);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(impl_->view);
+  impl_->series = new QBarSeries();
+  impl_->series->setBarWidth(0.8);
+  impl_->set = new QBarSet(QString());
+  impl_->set->setColor(kPalette[0]);
+  impl_->set->setSelectedColor(kPalette[3]);
+  impl_->series->append(impl_->set);
+  impl_->chart->addSeries(impl_->series);
+  impl_->x = new QBarCategoryAxis(impl_->chart);
+  QFont f = impl_->x->labelsFont();
+  f.setPointSizeF(std::max(6.0, f.pointSizeF() * 0.7));
+  impl_->x->setLabelsFont(f);
+  impl_->chart->addAxis(impl_->x, Qt::AlignBottom);
+  impl_->series->attachAxis(impl_->x);
+  impl_->y = Axis(impl_->chart, Qt::AlignLeft, y_title);
+  impl_->series->attachAxis(impl_->y);
+  impl_->view->on_click = [this](QPointF px) {
+    if (impl_->values.empty()) return;
+    const QPointF scene = impl_->view->mapToScene(px.toPoint());
+    const QPointF chart_px = impl_->chart->mapFromScene(scene);
+    if (!impl_->chart->plotArea().contains(chart_px)) return;
+    const QPointF v = impl_->chart->mapToValue(chart_px, impl_->series);
+    const int i = static_cast<int>(std::lround(v.x()));
+    if (i < 0 || i >= static_cast<int>(impl_->values.size())) return;
+    emit BarClicked(i);
+  };
+}
+
+BarPlot::~BarPlot() { delete impl_; }
+
+void BarPlot::SetBars(const std::vector<double>& values, const QStringList& labels) {
+  impl_->values = values;
+  impl_->set->remove(0, impl_->set->count());
+  QList<qreal> list(values.begin(), values.end());
+  impl_->set->append(list);
+  QStringList categories = labels;
+  while (categories.size() < static_cast<qsizetype>(values.size())) categories << QString::number(categories.size() + 1);
+  while (categories.size() > static_cast<qsizetype>(values.size())) categories.removeLast();
+  impl_->x->clear();
+  impl_->x->append(categories);
+  double top = 0.0;
+  for (double v : values) top = std::max(top, v);
+  impl_->y->setRange(0.0, top > 0 ? 1.1 * top : 1.0);
+  const int h = impl_->highlighted;
+  impl_->highlighted = -1;
+  SetHighlighted(h < static_cast<int>(values.size()) ? h : -1);
+}
+
+void BarPlot::SetHighlighted(int index) {
+  if (impl_->highlighted >= 0 && impl_->highlighted < impl_->set->count()) impl_->set->deselectBar(impl_->highlighted);
+  impl_->highlighted = index >= 0 && index < impl_->set->count() ? index : -1;
+  if (impl_->highlighted >= 0) impl_->set->selectBar(impl_->highlighted);
+}
+
+int BarPlot::highlighted() const { return impl_->highlighted; }
+void BarPlot::SetAxisTitle(const QString& y_title) { impl_->y->setTitleText(y_title); }
+size_t BarPlot::bars() const { return impl_->values.size(); }
+double BarPlot::value(size_t index) const { return impl_->values.at(index); }
+
+QPoint BarPlot::BarPoint(int index) const {
+  const double v = index >= 0 && index < static_cast<int>(impl_->values.size()) ? impl_->values[static_cast<size_t>(index)] : 0.0;
+  const QPointF chart_px = impl_->chart->mapToPosition(QPointF(index, 0.5 * v), impl_->series);
+  return impl_->view->mapFromScene(impl_->chart->mapToScene(chart_px));
+}
+
+QWidget* BarPlot::click_widget() const { return impl_->view->viewport(); }
 
 }  // namespace sv::widgets::plots

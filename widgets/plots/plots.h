@@ -6,7 +6,9 @@
 #include <QPointF>
 #include <QRectF>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
+#include <functional>
 #include <vector>
 
 namespace sv::widgets::plots {
@@ -64,6 +66,34 @@ class ScatterPlot : public QWidget {
   void SetBoxes(const std::vector<QRectF>& boxes);
   void SetAxisTitles(const QString& x_title, const QString& y_title);
   size_t points() const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+// Bars of one series over named categories, one of them highlighted, clickable (the Intrinsics
+// panel's per-view reprojection errors: a click on a bar selects that view).
+class BarPlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  BarPlot(const QString& y_title, QWidget* parent = nullptr);
+  ~BarPlot() override;
+  // One bar per value; `labels` parallel (shown under the bars, may be empty).
+  void SetBars(const std::vector<double>& values, const QStringList& labels = {});
+  // The highlighted bar (-1: none).
+  void SetHighlighted(int index);
+  int highlighted() const;
+  void SetAxisTitle(const QString& y_title);
+  size_t bars() const;
+  double value(size_t index) const;
+  // Where bar `index` is drawn (its middle), in click_widget()'s coordinates; for tests.
+  QPoint BarPoint(int index) const;
+  QWidget* click_widget() const;
+
+ signals:
+  void BarClicked(int index);
 
  private:
   struct Impl;

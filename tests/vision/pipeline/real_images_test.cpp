@@ -1,6 +1,6 @@
 // The pipeline on real RoboCup frames from other teams (../shared/data/real): with the colour
 // ranges tuned once per source (resources/configs/), the field boundary and the goal posts are
-// found where the labels say. The frames have no camera pose, so the pipeline runs its image-space
+// found where the labels say, and the labelled balls are among the ball candidates. The frames have no camera pose, so the pipeline runs its image-space
 // rules (pipeline.h); the check is in image space too.
 #include <filesystem>
 #include <fstream>
@@ -215,6 +215,83 @@ TEST(RealImagesTest, MslFieldBoundaryGoalPostsAndRobotsWhereTheLabelsSay) {
   EXPECT_GE(static_cast<double>(robots.found) / robots.labelled, 0.55) << robots.found << "/" << robots.labelled;
   EXPECT_LE(static_cast<double>(robots.false_detections) / std::max(1, robots.detections), 0.12)
       << robots.false_detections << "/" << robots.detections;
+}
+
+// The ball on real frames: a labelled ball is among the candidates when a candidate's centre lies
+// in its box; the candidates the colour check and the cascade accept are the detections, scored
+// like the posts. Both sources are scored with the shipped model (trained on rendered white balls).
+struct BallScore {
+  int labelled = 0, among_candidates = 0, candidates = 0;
+  PostScore detections;
+};
+
+BallScore ScoreBalls(const Detections& d, const std::vector<Box>& boxes, int ball_class) {
+  BallScore s;
+  std::vector<cv::Point2d> centres, accepted;
+  for (const BallCandidate& c : d.ball_candidates) centres.emplace_back(c.center_px.x(), c.center_px.y());
+  for (const BallDetection& b : d.balls) accepted.emplace_back(b.center_px.x(), b.center_px.y());
+  const auto none = [](const cv::Rect2d&) { return cv::Point2d(0, 0); };
+  const PostScore among = ScorePoints(centres, boxes, ball_class, none);
+  s.labelled = among.labelled;
+  s.among_candidates = among.found;
+  s.candidates = among.detections;
+  s.detections = ScorePoints(accepted, boxes, ball_class, none);
+  return s;
+}
+
+std::string Describe(const BallScore& s) {
+  return std::to_string(s.among_candidates) + "/" + std::to_string(s.labelled) + " among " + std::to_string(s.candidates) +
+         " candidates; cascade: " + std::to_string(s.detections.found) + " found, " + std::to_string(s.detections.false_detections) +
+         " of " + std::to_string(s.detections.detections) + " detections false";
+}
+
+TEST(RealImagesTest, BallsAmongTheCandidatesAndWhatTheCascadeMakesOfThem) {
+  SV_REQUIRE_SHARED_DATA();
+  BallScore bitbots;
+  {
+    const fs::path root = test::SharedDataDir() / "bitbots-yoeo" / "data" / "custom";
+    const PipelineConfig config = LoadConfig("bitbots_yoeo.yaml");
+    for (const auto& e : fs::directory_iterator(root / "images")) {
+      const cv::Mat bgr = cv::imread(e.path().string(), cv::IMREAD_COLOR);
+      const auto boxes = ReadYolo(root / "labels" / (e.path().stem().string() + ".txt"), bgr.size());
+      const BallScore s = ScoreBalls(RunWithoutPose(config, bgr, e.path().filename().string()), boxes, /*ball=*/0);
+      bitbots.labelled += s.labelled;
+      bitbots.among_candidates += s.among_candidates;
+      bitbots.candidates += s.candidates;
+      bitbots.detections.Add(s.detections);
+    }
+  }
+  BallScore msl;
+  {
+    const fs::path root = test::SharedDataDir() / "robocup-ml-msl";
+    const PipelineConfig config = LoadConfig("robocup_ml_msl.yaml");
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
+      if (e.path().extension() != ".jpg") continue;
+      const cv::Mat bgr = cv::imread(e.path().string(), cv::IMREAD_COLOR);
+      auto label = e.path();
+      const auto boxes = ReadYolo(label.replace_extension(".txt"), bgr.size());
+      const BallScore s = ScoreBalls(RunWithoutPose(config, bgr, e.path().filename().string()), boxes, /*ball=*/0);
+      msl.labelled += s.labelled;
+      msl.among_candidates += s.among_candidates;
+      msl.candidates += s.candidates;
+      msl.detections.Add(s.detections);
+    }
+  }
+  RecordProperty("bitbots_balls", Describe(bitbots));
+  RecordProperty("msl_balls", Describe(msl));
+  std::printf("[ real     ] Bit-Bots balls: %s\n[ real     ] MSL balls: %s\n", Describe(bitbots).c_str(), Describe(msl).c_str());
+  // Measured (the thresholds sit just under it, to catch regressions): Bit-Bots, the one labelled
+  // ball among 64 candidates, which the cascade (trained on rendered balls) does not accept, and no
+  // false detection; MSL (yellow balls, resources/configs/robocup_ml_msl.yaml's ball colour, the
+  // colour check off), 25 of 40 labelled balls among 131 candidates, the cascade accepting 9 of
+  // them and nothing else (most of the balls missed are a few pixels across, or half hidden).
+  EXPECT_EQ(bitbots.labelled, 1);
+  EXPECT_EQ(bitbots.among_candidates, 1);
+  EXPECT_LE(bitbots.detections.false_detections, 1);
+  EXPECT_EQ(msl.labelled, 40);
+  EXPECT_GE(msl.among_candidates, 22);
+  EXPECT_GE(msl.detections.found, 7);
+  EXPECT_LE(msl.detections.false_detections, 2);
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ void ParametersPanel::SetFilter(const QString& text) {
 void ParametersPanel::UpdateFileLabel() {
   const QString path = bench_.config->path();
   const QString name = path.isEmpty() ? tr("(built-in defaults, not saved)") : QFileInfo(path).fileName();
-  file_->setText(tr("Config: %1%2  |  %3 parameters differ from the defaults")
+  file_->setText(tr("Config: %1%2  |  changed from the defaults: %3")
                      .arg(name, bench_.config->modified() ? tr(" (modified)") : QString())
                      .arg(model_->ModifiedCount()));
   file_->setToolTip(path);

@@ -54,15 +54,18 @@ SamplesPanel::SamplesPanel(const Workbench& bench, QWidget* parent) : Panel(pare
   hint_->setWordWrap(true);
   counts_ = new QLabel(this);
   last_title_ = new QLabel(this);
-  auto* strip = new QHBoxLayout;
-  for (QLabel*& l : last_) {
+  last_title_->setWordWrap(true);
+  // The ten in two rows of five, so the panel fits a narrow dock.
+  auto* strip = new QGridLayout;
+  for (size_t i = 0; i < last_.size(); ++i) {
+    QLabel*& l = last_[i];
     l = new QLabel(this);
     l->setFixedSize(SampleGridModel::kThumbPx, SampleGridModel::kThumbPx);
     l->setFrameShape(QFrame::StyledPanel);
     l->setAlignment(Qt::AlignCenter);
-    strip->addWidget(l);
+    strip->addWidget(l, static_cast<int>(i / 5), static_cast<int>(i % 5));
   }
-  strip->addStretch(1);
+  strip->setColumnStretch(5, 1);
   filter_ = new QComboBox(this);
   for (int i = 0; i < 4; ++i) filter_->addItem(QString());
   grid_ = new QListView(this);
@@ -131,6 +134,7 @@ SamplesPanel::SamplesPanel(const Workbench& bench, QWidget* parent) : Panel(pare
   scroll->setWidget(content);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
   outer->addWidget(scroll);
