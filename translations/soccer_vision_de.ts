@@ -1254,6 +1254,62 @@
         <source>Intrinsics</source>
         <translation>Intrinsik</translation>
     </message>
+    <message>
+        <source>Auto-capture</source>
+        <translation>Automatisch erfassen</translation>
+    </message>
+    <message>
+        <source>Take a view by itself when the board has been held still and the view adds coverage or a new pose</source>
+        <translation>Eine Ansicht selbst erfassen, wenn das Muster still gehalten wurde und die Ansicht Abdeckung oder eine neue Lage hinzufügt</translation>
+    </message>
+    <message>
+        <source>Show the projection uncertainty over the image</source>
+        <translation>Die Projektionsunsicherheit über dem Bild zeigen</translation>
+    </message>
+    <message>
+        <source>How far the calibration&apos;s projection may be off across the image (the worst direction&apos;s standard deviation, from the solve&apos;s covariance): hold the board where it is red</source>
+        <translation>Wie weit die Projektion der Kalibrierung im Bild danebenliegen kann (die Standardabweichung der ungünstigsten Richtung, aus der Kovarianz der Lösung): halten Sie das Muster dorthin, wo es rot ist</translation>
+    </message>
+    <message>
+        <source>Show the residuals of all views over the image (arrows, %1x)</source>
+        <translation>Die Residuen aller Ansichten über dem Bild zeigen (Pfeile, %1x)</translation>
+    </message>
+    <message>
+        <source>From each measured corner towards where the calibration projects it, enlarged</source>
+        <translation>Von jeder gemessenen Ecke dorthin, wohin die Kalibrierung sie projiziert, vergrößert</translation>
+    </message>
+    <message>
+        <source>Calibrate to see the projection uncertainty.</source>
+        <translation>Kalibrieren Sie, um die Projektionsunsicherheit zu sehen.</translation>
+    </message>
+    <message>
+        <source>The projection uncertainty could not be computed (a singular solve).</source>
+        <translation>Die Projektionsunsicherheit ließ sich nicht berechnen (eine singuläre Lösung).</translation>
+    </message>
+    <message>
+        <source>Projection uncertainty: blue 0 px to red %1 px and more (largest %2 px, mean %3 px)</source>
+        <translation>Projektionsunsicherheit: blau 0 px bis rot %1 px und mehr (größte %2 px, Mittel %3 px)</translation>
+    </message>
+    <message>
+        <source>Projection uncertainty: 0 to %1 px</source>
+        <translation>Projektionsunsicherheit: 0 bis %1 px</translation>
+    </message>
+    <message>
+        <source>Auto-capture: waiting for the board.</source>
+        <translation>Automatisch erfassen: warte auf das Muster.</translation>
+    </message>
+    <message>
+        <source>Auto-capture: hold the board still (%1 of %2 detections still).</source>
+        <translation>Automatisch erfassen: halten Sie das Muster still (%1 von %2 Erkennungen still).</translation>
+    </message>
+    <message>
+        <source>Auto-capture: this pose is captured already; move the board to a new place or tilt it.</source>
+        <translation>Automatisch erfassen: diese Lage ist schon erfasst; bewegen Sie das Muster an eine neue Stelle oder kippen Sie es.</translation>
+    </message>
+    <message>
+        <source>Auto-capture: view taken.</source>
+        <translation>Automatisch erfassen: Ansicht erfasst.</translation>
+    </message>
 </context>
 <context>
     <name>sv::widgets::KinematicsController</name>

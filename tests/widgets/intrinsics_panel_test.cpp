@@ -19,6 +19,7 @@
 #include "calibration/board_renderer.h"
 #include "calibration/camera_difference.h"
 #include "tests/support/test_paths.h"
+#include "tests/widgets/intrinsics_test_support.h"
 #include "tests/widgets/widgets_test_support.h"
 #include "vision/camera/camera_file.h"
 
@@ -28,20 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::WaitFor;
 
-// The lens the views are rendered through: 320x240 (fast), rational distortion.
-vision::CameraModel TruthCamera() {
-  vision::CameraParameters p;
-  p.image_size = {320, 240};
-  p.fx = 210.0;
-  p.fy = 209.3;
-  p.cx = 161.2;
-  p.cy = 118.9;
-  p.model = vision::DistortionModel::kRational;
-  p.distortion = {-0.28, 0.09, 0.0004, -0.0003, -0.012};
-  return vision::CameraModel(p);
-}
-
-// 40 views of a 9x6 chessboard (30 mm) rendered through TruthCamera(), made once per test run.
+// 40 views of a 9x6 chessboard (30 mm) rendered through test::SmallRationalLens(), made once per test run.
 const fs::path& RenderedViews() {
   struct Folder {
     fs::path path;
@@ -55,7 +43,7 @@ const fs::path& RenderedViews() {
   folder.path = fs::temp_directory_path() / ("sv_intrinsics_views_" + std::to_string(::getpid()));
   fs::create_directories(folder.path);
   calibration::BoardSpec board;
-  const calibration::BoardRenderer renderer(TruthCamera(), board);
+  const calibration::BoardRenderer renderer(test::SmallRationalLens(), board);
   const auto poses = calibration::PlanCalibrationPoses(renderer, 40, 7);
   for (size_t i = 0; i < poses.size(); ++i) {
     char name[32];
@@ -74,22 +62,8 @@ void CopyViews(const fs::path& to, size_t count) {
   for (size_t i = 0; i < count && i < files.size(); ++i) fs::copy_file(files[i], to / files[i].filename());
 }
 
-class IntrinsicsPanelTest : public ::testing::Test {
+class IntrinsicsPanelTest : public test::IntrinsicsWindowTest {
  protected:
-  void SetUp() override {
-    MainWindow::Options o;
-    o.remember = false;
-    window_ = std::make_unique<MainWindow>(o);
-    window_->resize(1500, 950);
-    window_->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
-    ASSERT_TRUE(window_->ShowPanel("intrinsics"));
-    panel_ = static_cast<widgets::IntrinsicsPanel*>(window_->panel("intrinsics"));
-    ASSERT_NE(panel_, nullptr);
-    QApplication::processEvents();
-  }
-  void TearDown() override { window_.reset(); }
-  widgets::IntrinsicsController* controller() const { return panel_->controller(); }
   // Opens a folder through the panel and waits for its boards.
   void Load(const fs::path& folder) {
     ASSERT_EQ(panel_->OpenFolder(QString::fromStdString(folder.string())), QString());
@@ -105,8 +79,6 @@ class IntrinsicsPanelTest : public ::testing::Test {
   }
 
   test::ScratchDir dir_;
-  std::unique_ptr<MainWindow> window_;
-  widgets::IntrinsicsPanel* panel_ = nullptr;
 };
 
 TEST_F(IntrinsicsPanelTest, OpenCvSampleFolderWithPlumbBobGivesOpenCvsReference) {
@@ -164,7 +136,7 @@ TEST_F(IntrinsicsPanelTest, RenderedFolderCalibrateDropTheWorstByItsBarCancelSav
 
   Calibrate();
   const auto first = *controller()->result();
-  const calibration::CameraDifference d = calibration::CompareCameras(TruthCamera(), first.calibration.camera, 4,
+  const calibration::CameraDifference d = calibration::CompareCameras(test::SmallRationalLens(), first.calibration.camera, 4,
                                                                         calibration::ConvexRegion([&] {
                                                                           std::vector<cv::Point2f> all;
                                                                           for (const auto& v : first.calibration.views)

@@ -47,6 +47,66 @@ QImage Thumbnail(const cv::Mat& grey, const calibration::BoardView& view, const 
   return QImage(small.data, small.cols, small.rows, static_cast<qsizetype>(small.step), QImage::Format_RGB888).copy();
 }
 
+// A round top for a colour scale: 1, 2 or 5 times a power of ten, at least v.
+double NiceCeil(double v) {
+  if (!(v > 0.0) || !std::isfinite(v)) return 1.0;
+  const double p = std::pow(10.0, std::floor(std::log10(v)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= v * (1.0 - 1e-9)) return m * p;
+  return 10.0 * p;
+}
+
+// The uncertainty grid as a heat map of the whole image, bilinear between the grid's nodes; the
+// scale: the 95th percentile of the defined nodes, rounded up (higher values saturate).
+QImage UncertaintyHeat(const calibration::ProjectionUncertainty& u, cv::Size image, double* scale_px) {
+  *scale_px = 0.0;
+  if (u.columns < 1 || u.rows < 1 || image.width < 1 || image.height < 1 || u.sigma_px.empty()) return {};
+  std::vector<float> defined;
+  for (const float s : u.sigma_px)
+    if (std::isfinite(s)) defined.push_back(s);
+  if (defined.empty()) return {};
+  const size_t k = std::min(defined.size() - 1, static_cast<size_t>(0.95 * static_cast<double>(defined.size())));
+  std::nth_element(defined.begin(), defined.begin() + static_cast<std::ptrdiff_t>(k), defined.end());
+  const double scale = NiceCeil(std::max(1e-3, static_cast<double>(defined[k])));
+  *scale_px = scale;
+  const double shrink = std::min(1.0, static_cast<double>(IntrinsicsController::kHeatMaxPx) / image.width);
+  const int w = std::max(1, static_cast<int>(std::lround(image.width * shrink)));
+  const int h = std::max(1, static_cast<int>(std::lround(image.height * shrink)));
+  QImage heat(w, h, QImage::Format_ARGB32);
+  // The node below-left of an image coordinate and the fraction towards the next one.
+  auto locate = [&](double x, int nodes, int extent, int* i0, double* f) {
+    const double last = std::min((nodes - 1) * u.step_px, extent - 1);
+    x = std::clamp(x, 0.0, last);
+    int i = nodes < 2 ? 0 : std::min(static_cast<int>(x / u.step_px), nodes - 2);
+    const double a = std::min(i * u.step_px, extent - 1), b = nodes < 2 ? a : std::min((i + 1) * u.step_px, extent - 1);
+    *i0 = i;
+    *f = b > a ? std::clamp((x - a) / (b - a), 0.0, 1.0) : 0.0;
+  };
+  for (int y = 0; y < h; ++y) {
+    auto* line = reinterpret_cast<QRgb*>(heat.scanLine(y));
+    int r0 = 0;
+    double fy = 0.0;
+    locate((y + 0.5) / shrink - 0.5, u.rows, image.height, &r0, &fy);
+    const int r1 = std::min(r0 + 1, u.rows - 1);
+    for (int x = 0; x < w; ++x) {
+      int c0 = 0;
+      double fx = 0.0;
+      locate((x + 0.5) / shrink - 0.5, u.columns, image.width, &c0, &fx);
+      const int c1 = std::min(c0 + 1, u.columns - 1);
+      const double wts[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+      const float vals[4] = {u.At(c0, r0), u.At(c1, r0), u.At(c0, r1), u.At(c1, r1)};
+      double sum = 0.0, weight = 0.0;
+      for (int q = 0; q < 4; ++q)
+        if (std::isfinite(vals[q])) {
+          sum += wts[q] * vals[q];
+          weight += wts[q];
+        }
+      line[x] = weight > 1e-9 ? IntrinsicsController::HeatColour(sum / weight, scale) : qRgba(0, 0, 0, 0);
+    }
+  }
+  return heat;
+}
+
 calibration::RejectedView Rejected(const calibration::ViewDetection& d, std::string name) {
   return {std::move(name), d.status, d.why};
 }
@@ -87,6 +147,8 @@ struct IntrinsicsController::CalibrationOutcome {
   std::vector<int> input_ids;
   std::vector<std::string> input_names;
   double seconds = 0.0;
+  QImage heat;
+  double heat_scale_px = 0.0;
 };
 
 IntrinsicsController::IntrinsicsController(LiveController* live, QObject* parent) : QObject(parent), live_(live) {
@@ -97,6 +159,7 @@ IntrinsicsController::IntrinsicsController(LiveController* live, QObject* parent
   connect(&calibration_job_, &BackgroundJob::Finished, this, &IntrinsicsController::OnCalibrated);
   connect(&detector_, &LiveBoardDetector::Detected, this, &IntrinsicsController::OnDetected);
   if (live_) connect(live_, &LiveController::FrameChanged, this, &IntrinsicsController::OnFrame);
+  clock_.start();
 }
 
 IntrinsicsController::~IntrinsicsController() {
@@ -326,8 +389,17 @@ void IntrinsicsController::OnFrame() {
   detector_.Submit(f, board_, o, std::move(lens));
 }
 
+void IntrinsicsController::SetAutoCapture(bool on) {
+  if (on == auto_capture_on_) return;
+  auto_capture_on_ = on;
+  auto_capture_.Reset();
+  auto_last_frame_.reset();
+  emit AutoCaptureJudged();
+}
+
 void IntrinsicsController::OnDetected() {
   const auto latest = detector_.latest();
+  JudgeAutoCapture(latest);
   // A pending capture takes the first detection of the frame it was asked on or a later one.
   if (capture_pending_ && latest && latest->frame && latest->frame->sequence >= capture_sequence_) {
     capture_pending_ = false;
@@ -337,6 +409,24 @@ void IntrinsicsController::OnDetected() {
     }
   }
   emit LiveBoardChanged();
+}
+
+void IntrinsicsController::JudgeAutoCapture(const std::shared_ptr<const LiveBoard>& b) {
+  if (!auto_capture_on_ || !live_detection_ || capture_pending_ || !b || !b->frame) return;
+  // Each frame once: a frame detected again (a capture, a config change) is no new moment.
+  if (b->frame == auto_last_frame_ || b->frame->reprocessed) return;
+  auto_last_frame_ = b->frame;
+  const bool ours = b->board.Name() == board_.Name() && b->detection.found();
+  const std::optional<cv::Size> size = image_size();
+  const bool fits = !size || *size == b->detection.view.image_size;
+  const double t = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
+  const AutoCaptureDecision d = auto_capture_.Observe(ours && fits ? &b->detection.view : nullptr, t, board_, coverage_);
+  if (d.capture()) {
+    const QString why = CaptureFrom(*b);
+    if (why.isEmpty()) ++auto_captures_;
+    else emit Message(why, true);
+  }
+  emit AutoCaptureJudged();
 }
 
 QString IntrinsicsController::Capture() {
@@ -381,8 +471,52 @@ QString IntrinsicsController::CaptureFrom(const LiveBoard& b) {
   return {};
 }
 
+QRgb IntrinsicsController::HeatColour(double sigma_px, double scale_px) {
+  // Blue (0) through cyan, green and yellow to red (the top of the scale and above).
+  const double t = std::clamp(scale_px > 0.0 ? sigma_px / scale_px : 1.0, 0.0, 1.0);
+  static const double stops[5][3] = {{40, 60, 255}, {0, 200, 255}, {0, 220, 60}, {255, 230, 0}, {255, 30, 0}};
+  const double at = t * 4.0;
+  const int i = std::min(3, static_cast<int>(at));
+  const double f = at - i;
+  auto mix = [&](int ch) { return static_cast<int>(std::lround(stops[i][ch] + f * (stops[i + 1][ch] - stops[i][ch]))); };
+  return qRgba(mix(0), mix(1), mix(2), static_cast<int>(std::lround(90 + 70 * t)));
+}
+
+std::vector<vision::OverlayShape> IntrinsicsController::ResidualArrows(cv::Size frame) const {
+  std::vector<vision::OverlayShape> shapes;
+  if (!result_) return shapes;
+  const calibration::IntrinsicCalibration& rc = result_->calibration;
+  if (rc.camera.image_size() != frame) return shapes;
+  const cv::Scalar colour(60, 60, 255);
+  for (size_t i = 0; i < rc.residuals_px.size() && i < rc.views.size(); ++i)
+    for (size_t k = 0; k < rc.residuals_px[i].size() && k < rc.views[i].corners.size(); ++k) {
+      const Eigen::Vector2d a(rc.views[i].corners[k].x, rc.views[i].corners[k].y);
+      const Eigen::Vector2d d = -kResidualScale * Eigen::Vector2d(rc.residuals_px[i][k].x, rc.residuals_px[i][k].y);
+      vision::OverlayShape s;
+      s.layer = vision::OverlayLayer::kLines;
+      s.bgr = colour;
+      s.thickness = 1;
+      const double len = d.norm();
+      if (len < 1.0) {  // too short for an arrow: a dot
+        s.kind = vision::OverlayShape::Kind::kDisc;
+        s.points = {a};
+        s.radius_px = 0.5;
+        shapes.push_back(std::move(s));
+        continue;
+      }
+      // The shaft and its head as one open polyline: a, tip, one barb, tip, the other barb.
+      const Eigen::Vector2d tip = a + d, u = d / len, n(-u.y(), u.x());
+      const double head = std::min(4.0, 0.4 * len);
+      s.kind = vision::OverlayShape::Kind::kPolyline;
+      s.points = {a, tip, tip - head * u + 0.5 * head * n, tip, tip - head * u - 0.5 * head * n};
+      shapes.push_back(std::move(s));
+    }
+  return shapes;
+}
+
 std::vector<vision::OverlayShape> IntrinsicsController::Overlay(const LiveFrame& f) const {
   std::vector<vision::OverlayShape> shapes;
+  if (show_residuals_) shapes = ResidualArrows(f.frame.bgr.size());
   const auto b = detector_.latest();
   if (!b || !b->frame || b->frame->frame.bgr.size() != f.frame.bgr.size()) return shapes;
   using K = vision::OverlayShape::Kind;
@@ -504,6 +638,9 @@ QString IntrinsicsController::Calibrate() {
     if (outcome->result->ok() && reference && reference->image_size() == outcome->result->value().camera.image_size() &&
         !cb.Cancelled())
       outcome->difference = calibration::CompareCameras(*reference, outcome->result->value().camera, 4);
+    if (outcome->result->ok() && !cb.Cancelled())
+      outcome->heat = UncertaintyHeat(outcome->result->value().uncertainty, outcome->result->value().camera.image_size(),
+                                      &outcome->heat_scale_px);
     outcome->seconds = static_cast<double>(clock.elapsed()) / 1000.0;
   });
   emit CalibrationStarted();
@@ -535,6 +672,8 @@ void IntrinsicsController::OnCalibrated() {
   for (const std::string& n : r.calibration.view_names) r.view_ids.push_back(ids.count(n) ? ids[n] : -1);
   r.difference = o->difference;
   r.seconds = o->seconds;
+  r.uncertainty_heat = std::move(o->heat);
+  r.uncertainty_scale_px = o->heat_scale_px;
   result_.emplace(std::move(r));
   emit ResultChanged();
   emit ViewsChanged();  // their errors

@@ -6,6 +6,8 @@
 //  - detection off the UI thread: the images of a folder on a BackgroundJob (each found board a
 //    captured view), the live frames on a LiveBoardDetector (drawn over the image: corners, their
 //    order, the board's outline); a capture takes the live frame's detection;
+//  - auto-capture (off by default): while live detection runs, a view is taken by itself when the
+//    board has been still for a moment and the view is new (auto_capture.h);
 //  - the coverage of the image by the views' corners (grid and ROS's X / Y / size / skew) and a
 //    plain hint of what is missing;
 //  - the calibration on a BackgroundJob with progress and Cancel (a cancel or a failure leaves the
@@ -13,6 +15,7 @@
 //    errors, and the difference from the camera loaded in the live view;
 //  - saving the camera file and exporting ROS camera_info (both atomic); a saved camera is handed
 //    to the live pipeline at once.
+#include <QElapsedTimer>
 #include <QImage>
 #include <QObject>
 #include <QPointer>
@@ -30,6 +33,7 @@
 #include "calibration/intrinsic_calibration.h"
 #include "vision/pipeline/overlay.h"
 #include "widgets/live/live_controller.h"
+#include "widgets/panels/intrinsics/auto_capture.h"
 #include "widgets/panels/intrinsics/live_board_detector.h"
 #include "widgets/panels/kinematics/background_job.h"
 
@@ -53,6 +57,11 @@ struct IntrinsicsResult {
   std::vector<int> view_ids;  // parallel to calibration.view_names: the captured views' ids
   std::optional<calibration::CameraDifference> difference;  // from the camera loaded at the time
   double seconds = 0.0;
+  // The projection uncertainty (calibration.uncertainty) as a translucent heat map of the image
+  // (at most kHeatMaxPx wide, the image's aspect), made in the calibration job: 0 px transparent
+  // blue through green and yellow to red at uncertainty_scale_px and above; undefined pixels clear.
+  QImage uncertainty_heat;
+  double uncertainty_scale_px = 0.0;
 };
 
 class IntrinsicsController : public QObject {
@@ -60,6 +69,8 @@ class IntrinsicsController : public QObject {
 
  public:
   static constexpr int kThumbPx = 96;
+  static constexpr int kHeatMaxPx = 640;
+  static constexpr double kResidualScale = 20.0;  // the residual arrows' length per px of residual
 
   explicit IntrinsicsController(LiveController* live, QObject* parent = nullptr);
   ~IntrinsicsController() override;
@@ -100,9 +111,25 @@ class IntrinsicsController : public QObject {
   // "" or why not (no frame, no board in it, another image size).
   QString Capture();
   bool capture_pending() const { return capture_pending_; }
+  // Auto-capture: every live detection is judged (auto_capture.h) and a still, new view taken.
+  void SetAutoCapture(bool on);
+  bool auto_capture() const { return auto_capture_on_; }
+  void SetAutoCaptureOptions(const AutoCaptureOptions& options) { auto_capture_.SetOptions(options); }
+  const AutoCaptureOptions& auto_capture_options() const { return auto_capture_.options(); }
+  const AutoCaptureDecision& auto_capture_state() const { return auto_capture_.last(); }
+  int auto_captures() const { return auto_captures_; }  // views auto-capture has taken
+  const std::shared_ptr<const LiveFrame>& auto_judged_frame() const { return auto_last_frame_; }  // judged last
 
-  // What is drawn over a live frame: its board (corners in order, outline) when found.
+  // What is drawn over a live frame: its board (corners in order, outline) when found, and with
+  // show_residuals() the last calibration's residuals of all views as arrows (kResidualScale x,
+  // from each measured corner towards where the calibration projects it).
   std::vector<vision::OverlayShape> Overlay(const LiveFrame& f) const;
+  void SetShowResiduals(bool on) { show_residuals_ = on; }
+  bool show_residuals() const { return show_residuals_; }
+  std::vector<vision::OverlayShape> ResidualArrows(cv::Size frame) const;
+
+  // The heat map's colour of an uncertainty, `scale_px` the top of the scale (alpha included).
+  static QRgb HeatColour(double sigma_px, double scale_px);
 
   // Coverage of the captured views, and what to do next (translated lines).
   const calibration::Coverage& coverage() const { return coverage_; }
@@ -131,6 +158,7 @@ class IntrinsicsController : public QObject {
   void BoardChanged();
   void LiveBoardChanged();
   void Captured(int count);  // a capture (the count of views after it)
+  void AutoCaptureJudged();  // auto_capture_state() changed
   void LoadProgress();
   void LoadFinished(QString summary);
   void CalibrationStarted();
@@ -149,6 +177,7 @@ class IntrinsicsController : public QObject {
   void Push(State next, const QString& text);
   void OnFrame();
   void OnDetected();
+  void JudgeAutoCapture(const std::shared_ptr<const LiveBoard>& board);
   QString CaptureFrom(const LiveBoard& board);
   void OnLoaded();
   void OnCalibrated();
@@ -170,6 +199,12 @@ class IntrinsicsController : public QObject {
   bool live_detection_ = false;
   bool capture_pending_ = false;
   uint64_t capture_sequence_ = 0;  // the live frame a pending capture was asked on
+  AutoCapture auto_capture_;
+  bool auto_capture_on_ = false;
+  bool show_residuals_ = false;
+  int auto_captures_ = 0;
+  std::shared_ptr<const LiveFrame> auto_last_frame_;  // the frame judged last
+  QElapsedTimer clock_;
   BackgroundJob calibration_job_;
   struct CalibrationOutcome;
   std::shared_ptr<CalibrationOutcome> calibration_outcome_;

@@ -61,6 +61,10 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
   detect_live_->setChecked(true);
   live_status_ = new QLabel(this);
   live_status_->setWordWrap(true);
+  auto_capture_ = new QCheckBox(this);
+  auto_capture_->setChecked(false);
+  auto_status_ = new QLabel(this);
+  auto_status_->setWordWrap(true);
   // Board.
   kind_label_ = new QLabel(this);
   kind_ = new QComboBox(this);
@@ -145,6 +149,14 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
   save_ = new QPushButton(this);
   export_ros_ = new QPushButton(this);
   undistort_ = new QCheckBox(this);
+  heat_map_ = new QCheckBox(this);
+  heat_scale_ = new QLabel(this);
+  heat_scale_->setWordWrap(true);
+  residuals_ = new QCheckBox(this);
+  if (bench_.view) {
+    heat_overlay_ = new UncertaintyOverlay(bench_.view);
+    connect(this, &QObject::destroyed, heat_overlay_.data(), &QObject::deleteLater);
+  }
   message_ = new QLabel(this);
   message_->setWordWrap(true);
 
@@ -157,6 +169,8 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
   l->addLayout(src);
   l->addWidget(detect_live_);
   l->addWidget(live_status_);
+  l->addWidget(auto_capture_);
+  l->addWidget(auto_status_);
   auto* board = new QGridLayout;
   board->addWidget(kind_label_, 0, 0);
   board->addWidget(kind_, 0, 1, 1, 3);
@@ -216,6 +230,9 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
   files->addStretch(1);
   l->addLayout(files);
   l->addWidget(undistort_);
+  l->addWidget(heat_map_);
+  l->addWidget(heat_scale_);
+  l->addWidget(residuals_);
   l->addWidget(message_);
   auto* scroll = new QScrollArea(this);
   scroll->setWidget(content);
@@ -241,6 +258,8 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
     if (const QString why = OpenFolder(dir); !why.isEmpty()) Say(why, true);
   });
   connect(detect_live_, &QCheckBox::toggled, this, [this](bool on) { controller_->SetLiveDetection(active_ && on); });
+  connect(auto_capture_, &QCheckBox::toggled, controller_, &IntrinsicsController::SetAutoCapture);
+  connect(controller_, &IntrinsicsController::AutoCaptureJudged, this, &IntrinsicsPanel::OnAutoCapture);
   for (QSpinBox* s : {cols_, rows_}) connect(s, &QSpinBox::valueChanged, this, &IntrinsicsPanel::ApplyBoard);
   for (QDoubleSpinBox* s : {square_, marker_}) connect(s, &QDoubleSpinBox::valueChanged, this, &IntrinsicsPanel::ApplyBoard);
   connect(kind_, &QComboBox::currentIndexChanged, this, &IntrinsicsPanel::ApplyBoard);
@@ -272,6 +291,8 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
     const QString f = QFileDialog::getSaveFileName(this, tr("Export ROS camera_info"), QStringLiteral("camera_info.yaml"), tr("ROS camera_info (*.yaml)"));
     if (!f.isEmpty()) ExportRos(f);
   });
+  connect(heat_map_, &QCheckBox::toggled, this, &IntrinsicsPanel::UpdateImageOverlays);
+  connect(residuals_, &QCheckBox::toggled, this, &IntrinsicsPanel::UpdateImageOverlays);
   connect(undistort_, &QCheckBox::toggled, this, [this](bool on) {
     if (bench_.display) bench_.display->SetMode(on ? ViewMode::kUndistorted : ViewMode::kCamera);
   });
@@ -279,6 +300,7 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
     connect(bench_.display, &DisplayController::ModeChanged, this, [this](ViewMode m) {
       const QSignalBlocker b(undistort_);
       undistort_->setChecked(m == ViewMode::kUndistorted);
+      UpdateImageOverlays();
     });
   connect(controller_, &IntrinsicsController::ViewsChanged, this, &IntrinsicsPanel::OnViewsChanged);
   connect(controller_, &IntrinsicsController::BoardChanged, this, &IntrinsicsPanel::OnBoardChanged);
@@ -319,6 +341,9 @@ void IntrinsicsPanel::Retranslate() {
   open_->setText(tr("Open images..."));
   open_->setToolTip(tr("A folder of images of the board: shown in the image view, every image with the board becomes a view"));
   detect_live_->setText(tr("Find the board in the live image"));
+  auto_capture_->setText(tr("Auto-capture"));
+  auto_capture_->setToolTip(tr("Take a view by itself when the board has been held still and the view adds coverage or a new pose"));
+  OnAutoCapture();
   kind_label_->setText(tr("Board:"));
   const QString kinds[] = {tr("Chessboard (inner corners)"), tr("Circle grid (circles)"), tr("Asymmetric circle grid (circles)"),
                            tr("ChArUco (squares)")};
@@ -360,6 +385,11 @@ void IntrinsicsPanel::Retranslate() {
   save_->setToolTip(tr("Write the camera file (OpenCV YAML); the live pipeline uses the new camera at once"));
   export_ros_->setText(tr("Export ROS camera_info..."));
   undistort_->setText(tr("Show the image undistorted"));
+  heat_map_->setText(tr("Show the projection uncertainty over the image"));
+  heat_map_->setToolTip(tr("How far the calibration's projection may be off across the image (the worst direction's "
+                           "standard deviation, from the solve's covariance): hold the board where it is red"));
+  residuals_->setText(tr("Show the residuals of all views over the image (arrows, %1x)").arg(IntrinsicsController::kResidualScale, 0, 'f', 0));
+  residuals_->setToolTip(tr("From each measured corner towards where the calibration projects it, enlarged"));
   OnViewsChanged();
   OnResult();
 }
@@ -373,6 +403,7 @@ void IntrinsicsPanel::Say(const QString& text, bool warn) {
 void IntrinsicsPanel::SetActive(bool active) {
   active_ = active;
   c_key_->setEnabled(active);
+  UpdateImageOverlays();
   controller_->SetLiveDetection(active && detect_live_->isChecked());
   if (!bench_.display) return;
   if (active) bench_.display->SetOverlayProvider(kOverlayOwner, [this](const LiveFrame& f) { return controller_->Overlay(f); });
@@ -543,6 +574,50 @@ void IntrinsicsPanel::OnLiveBoard() {
   if (active_ && bench_.display) bench_.display->Refresh();
 }
 
+void IntrinsicsPanel::UpdateImageOverlays() {
+  const auto& r = controller_->result();
+  const bool camera_mode = !bench_.display || bench_.display->mode() == ViewMode::kCamera;
+  const bool heat = r && !r->uncertainty_heat.isNull();
+  if (!r) heat_scale_->setText(tr("Calibrate to see the projection uncertainty."));
+  else if (!heat) heat_scale_->setText(tr("The projection uncertainty could not be computed (a singular solve)."));
+  else
+    heat_scale_->setText(tr("Projection uncertainty: blue 0 px to red %1 px and more (largest %2 px, mean %3 px)")
+                             .arg(r->uncertainty_scale_px, 0, 'g', 3)
+                             .arg(r->calibration.uncertainty.Max(), 0, 'f', 2)
+                             .arg(r->calibration.uncertainty.Mean(), 0, 'f', 2));
+  heat_scale_->setVisible(heat_map_->isChecked());
+  if (heat_overlay_) {
+    if (heat)
+      heat_overlay_->SetHeat(r->uncertainty_heat, r->calibration.camera.image_size(), r->uncertainty_scale_px,
+                             tr("Projection uncertainty: 0 to %1 px").arg(r->uncertainty_scale_px, 0, 'g', 3));
+    else
+      heat_overlay_->SetHeat(QImage(), {}, 0.0, QString());
+    heat_overlay_->SetWanted(active_ && heat_map_->isChecked() && camera_mode);
+  }
+  controller_->SetShowResiduals(residuals_->isChecked() && camera_mode);
+  if (active_ && bench_.display) bench_.display->Refresh();
+}
+
+void IntrinsicsPanel::OnAutoCapture() {
+  if (!controller_->auto_capture()) {
+    auto_status_->clear();
+    return;
+  }
+  const AutoCaptureDecision& d = controller_->auto_capture_state();
+  const AutoCaptureOptions& o = controller_->auto_capture_options();
+  using S = AutoCaptureDecision::State;
+  switch (d.state) {
+    case S::kNoBoard: auto_status_->setText(tr("Auto-capture: waiting for the board.")); break;
+    case S::kMoving:
+      auto_status_->setText(tr("Auto-capture: hold the board still (%1 of %2 detections still).").arg(d.still_count).arg(o.still_detections));
+      break;
+    case S::kKnown:
+      auto_status_->setText(tr("Auto-capture: this pose is captured already; move the board to a new place or tilt it."));
+      break;
+    case S::kCapture: auto_status_->setText(tr("Auto-capture: view taken.")); break;
+  }
+}
+
 void IntrinsicsPanel::OnCalibrationFinished(const QString& failure) {
   progress_->setValue(failure.isEmpty() ? 1000 : 0);
   progress_->setFormat(QStringLiteral("%p%"));
@@ -554,6 +629,7 @@ void IntrinsicsPanel::OnCalibrationFinished(const QString& failure) {
 
 void IntrinsicsPanel::OnResult() {
   const auto& r = controller_->result();
+  UpdateImageOverlays();
   if (!r) {
     summary_->setText(tr("Not calibrated yet."));
     warnings_->clear();

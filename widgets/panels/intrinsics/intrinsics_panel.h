@@ -2,19 +2,22 @@
 // The Intrinsics panel: intrinsic calibration of the camera with a board, live or from a folder of
 // images. The board (kind, size, square) is chosen at the top; the board found in the live image
 // is drawn over it (its corners in order, its outline), found off the UI thread. C (or Capture)
-// takes the view (a flash and the count); a folder's images are detected in the background and
+// takes the view (a flash and the count), or auto-capture takes it when the board has been still
+// and the view adds coverage or a new pose; a folder's images are detected in the background and
 // every view with the board taken. The views are a list with thumbnails and their errors (select
 // one to see it, Delete drops it, undoable). The coverage of the image is a heat grid with ROS's
 // X / Y / size / skew bars and a plain hint of what is missing. Calibrate runs in the background
 // with progress and Cancel (the previous result stays); the result: RMS, every parameter with its
 // standard deviation, warnings about parameters the views do not determine, the per-view error as
 // bars (a click selects the view; Delete drops it and calibrates again), the difference from the
-// camera file loaded. Save writes the camera file (and ROS camera_info), atomically, and the live
+// camera file loaded; over the image, as toggles, the projection uncertainty across it as a
+// translucent heat map (its scale in px stated) and the residuals of all views as arrows. Save writes the camera file (and ROS camera_info), atomically, and the live
 // pipeline uses the new camera at once.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QShortcut>
@@ -25,6 +28,7 @@
 
 #include "widgets/panels/intrinsics/coverage_grid.h"
 #include "widgets/panels/intrinsics/intrinsics_controller.h"
+#include "widgets/panels/intrinsics/uncertainty_overlay.h"
 #include "widgets/panels/intrinsics/view_table_model.h"
 #include "widgets/panels/panel.h"
 #include "widgets/plots/plots.h"
@@ -75,6 +79,12 @@ class IntrinsicsPanel : public Panel {
   CoverageGrid* coverage_grid() const { return grid_; }
   QProgressBar* coverage_bar(int i) const { return bars_[static_cast<size_t>(i)]; }  // X, Y, size, skew
   QCheckBox* undistorted() const { return undistort_; }
+  QCheckBox* auto_capture() const { return auto_capture_; }
+  QLabel* auto_status() const { return auto_status_; }
+  QCheckBox* uncertainty_toggle() const { return heat_map_; }
+  QLabel* uncertainty_label() const { return heat_scale_; }
+  UncertaintyOverlay* uncertainty_overlay() const { return heat_overlay_.data(); }  // null without an image view
+  QCheckBox* residuals_toggle() const { return residuals_; }
 
  signals:
   void Message(QString text, bool warn);
@@ -88,6 +98,8 @@ class IntrinsicsPanel : public Panel {
   void OnResult();
   void OnCalibrationFinished(const QString& failure);
   void OnLiveBoard();
+  void OnAutoCapture();
+  void UpdateImageOverlays();  // the heat map and the residual arrows over the image view
   void ShowSelected();
   void DeleteSelected();
   void Flash();
@@ -100,6 +112,8 @@ class IntrinsicsPanel : public Panel {
   QLabel *source_title_ = nullptr, *source_ = nullptr;
   QPushButton* open_ = nullptr;
   QCheckBox* detect_live_ = nullptr;
+  QCheckBox* auto_capture_ = nullptr;
+  QLabel* auto_status_ = nullptr;
   QLabel* live_status_ = nullptr;
   QLabel *kind_label_ = nullptr, *size_label_ = nullptr, *square_label_ = nullptr, *marker_label_ = nullptr;
   QComboBox* kind_ = nullptr;
@@ -130,6 +144,10 @@ class IntrinsicsPanel : public Panel {
   QLabel* difference_ = nullptr;
   QPushButton *save_ = nullptr, *export_ros_ = nullptr;
   QCheckBox* undistort_ = nullptr;
+  QCheckBox* heat_map_ = nullptr;
+  QLabel* heat_scale_ = nullptr;
+  QPointer<UncertaintyOverlay> heat_overlay_;  // a child of the image view
+  QCheckBox* residuals_ = nullptr;
   QLabel* message_ = nullptr;
   QShortcut* c_key_ = nullptr;
   std::vector<int> bar_ids_;  // the views of the error bars, in bar order

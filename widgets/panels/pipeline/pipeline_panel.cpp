@@ -66,6 +66,10 @@ PipelinePanel::PipelinePanel(const Workbench& bench, QWidget* parent) : Panel(pa
   layout->addWidget(split);
 
   connect(bench_.live, &LiveController::FrameChanged, this, &PipelinePanel::OnFrame);
+  connect(bench_.live, &LiveController::StatusChanged, this, [this] {
+    const auto f = bench_.live->current();
+    if (f && !bench_.live->status().playing && f->sequence != rows_sequence_ && f->refused.empty()) UpdateRows(*f);
+  });
   connect(bench_.live, &LiveController::InputChanged, this, [this] {
     stats_.Clear();
     RedrawChart();
@@ -101,18 +105,27 @@ void PipelinePanel::OnFrame() {
   last_sequence_ = f->sequence;
   if (!f->refused.empty()) return;
   stats_.Add(f->trace.stage_ms, f->detections.times.total_ms, clock_.nsecsElapsed() * 1e-9);
+  // The chart and table at most five times a second: a chart redraw costs more than a frame.
+  if (since_redraw_.elapsed() >= 200 || stats_.frames() <= 1) RedrawChart();
+  // The detections list too while playing (the table re-lays out its columns, ~10 ms); every
+  // frame when paused or stepping, and the last one when playback stops.
+  if (bench_.live->status().playing && since_rows_.isValid() && since_rows_.elapsed() < 200) return;
+  UpdateRows(*f);
+}
+
+void PipelinePanel::UpdateRows(const LiveFrame& f) {
+  since_rows_.restart();
+  rows_sequence_ = f.sequence;
   // Keep the selection on the same kind of detection when the next frame has one.
   const DetectionRow* selected = detections_->Row(detections_view_->currentIndex().row());
   const auto keep = selected ? std::make_optional(std::make_pair(selected->layer, selected->index)) : std::nullopt;
-  detections_->SetRows(DetectionRows(f->detections));
+  detections_->SetRows(DetectionRows(f.detections));
   if (keep)
     for (int i = 0; i < detections_->rowCount(); ++i)
       if (detections_->Row(i)->layer == keep->first && detections_->Row(i)->index == keep->second) {
         detections_view_->setCurrentIndex(detections_->index(i, 0));
         break;
       }
-  // The chart and table at most five times a second: a chart redraw costs more than a frame.
-  if (since_redraw_.elapsed() >= 200 || stats_.frames() <= 1) RedrawChart();
 }
 
 void PipelinePanel::RedrawChart() {

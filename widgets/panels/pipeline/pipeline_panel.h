@@ -8,6 +8,7 @@
 #include <QSpinBox>
 #include <QTableView>
 
+#include "widgets/live/live_frame.h"
 #include "widgets/panels/panel.h"
 #include "widgets/panels/pipeline/pipeline_models.h"
 #include "widgets/panels/pipeline/stage_stats.h"
@@ -31,6 +32,7 @@ class PipelinePanel : public Panel {
   QString Csv() const { return QString::fromStdString(stats_.Csv()); }
 
  private:
+  void UpdateRows(const LiveFrame& f);  // the detections list from that frame
   void OnFrame();
   void RedrawChart();
 
@@ -48,7 +50,8 @@ class PipelinePanel : public Panel {
   QLabel* window_label_ = nullptr;
   QSpinBox* window_ = nullptr;
   QPushButton* copy_ = nullptr;
-  QElapsedTimer clock_, since_redraw_;
+  QElapsedTimer clock_, since_redraw_, since_rows_;
+  uint64_t rows_sequence_ = 0;  // the frame the detections list shows
   uint64_t last_sequence_ = 0;
 };
 
