@@ -2,7 +2,6 @@
 
 #include <QMouseEvent>
 #include <QPainter>
-#include <QPainterPath>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -190,12 +189,16 @@ void ImageView::PaintShapes(QPainter& painter) const {
           case Kind::kLabel: {
             if (layer == 0) break;
             const QPointF at = w(s.points[0]) + QPointF(5, -5);
-            QPainterPath path;
             QFont f = painter.font();
             f.setPointSizeF(std::max(7.0, f.pointSizeF() * (lit ? 1.2 : 0.9)));
-            path.addText(at, f, QString::fromStdString(s.text));
-            painter.strokePath(path, QPen(Qt::black, 3));
-            painter.fillPath(path, colour);
+            painter.setFont(f);
+            const QString text = QString::fromStdString(s.text);
+            // A dark outline from four offset copies, then the text: a tenth of the cost of
+            // stroking the glyphs' outlines, which dominated repaints with many labels.
+            painter.setPen(Qt::black);
+            for (const QPointF d : {QPointF(-1, 0), QPointF(1, 0), QPointF(0, -1), QPointF(0, 1)}) painter.drawText(at + d, text);
+            painter.setPen(colour);
+            painter.drawText(at, text);
             break;
           }
         }
