@@ -29,7 +29,7 @@ struct BallTrainingOptions {
   int colour_prototypes = 6;           // clusters of the positives' histograms (BallColourModel); [1, 64]
   // The largest colour distance accepted: this quantile of the training positives' distances to
   // their mean histograms, plus colour_margin. (0, 1]; [0, 1]
-  double colour_quantile = 0.95;
+  double colour_quantile = 0.98;
   double colour_margin = 0.02;
   // The cascade trains on the negatives that pass the colour check (what it sees at run time).
   bool negatives_pass_colour = true;

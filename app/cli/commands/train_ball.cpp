@@ -29,6 +29,8 @@ int RunTrainBall(const Argv& argv, std::ostream& out, std::ostream& err) {
                 {"--signed", "", "signed gradients (bins over 360 deg)"},
                 {"--no-augment-negatives", "", "the negatives alone, without their rotated and mirrored versions"},
                 {"--energy-cell", "PX", "squares of this side add their gradient energy and brightness (default 8; 0: none)"},
+                {"--colour-quantile", "Q", "the colour check accepts up to this quantile of the training balls' distances (default 0.98)"},
+                {"--colour-prototypes", "N", "clusters of the balls' colour histograms (default 6)"},
                 {"--json", "", "print one JSON object"},
                 {"--quiet", "", "no progress bar"}},
                "SET");
@@ -49,6 +51,8 @@ int RunTrainBall(const Argv& argv, std::ostream& out, std::ostream& err) {
   if (args.Flag("--signed")) o.layout.signed_gradient = true;
   if (args.Flag("--no-augment-negatives")) o.augment_negatives = false;
   o.layout.energy_cell_px = args.Integer("--energy-cell", o.layout.energy_cell_px, 0, 64);
+  o.colour_quantile = args.Number("--colour-quantile", o.colour_quantile, 0.01, 1);
+  o.colour_prototypes = args.Integer("--colour-prototypes", o.colour_prototypes, 1, 64);
   if (std::string why; !o.Check(&why)) throw UsageError("train-ball: " + why);
   auto set = calibration::SampleSet::Open(args.positionals()[0]);
   if (!set) throw UsageError("train-ball: " + set.error());

@@ -283,7 +283,7 @@ TEST(RealImagesTest, BallsAmongTheCandidatesAndWhatTheCascadeMakesOfThem) {
   // Measured (the thresholds sit just under it, to catch regressions): Bit-Bots, the one labelled
   // ball among 64 candidates, which the cascade (trained on rendered balls) does not accept, and no
   // false detection; MSL (yellow balls, resources/configs/robocup_ml_msl.yaml's ball colour, the
-  // colour check off), 25 of 40 labelled balls among 131 candidates, the cascade accepting 9 of
+  // colour check off), 25 of 40 labelled balls among 131 candidates, the cascade accepting 10 of
   // them and nothing else (most of the balls missed are a few pixels across, or half hidden).
   EXPECT_EQ(bitbots.labelled, 1);
   EXPECT_EQ(bitbots.among_candidates, 1);
