@@ -90,11 +90,20 @@ sleep 1
 shot "$out/gui_samples.png"
 stop
 
-# 5. The Kinematics panel on the demo recording: the field diagram with the robot's pose, the
-#    field's lines projected with the start offsets.
-start --panel kinematics
+# 5. The Kinematics panel after "From field lines": a recording rendered with a robot whose
+#    torso-camera offset is off by about 2 cm and 2 deg, opened with zero offsets; the field's lines
+#    drawn with the start offsets (red) and with the solved ones (light blue). The button is found
+#    by scrolling the panel to its end (window coordinates of this 1500x900 layout).
+printf 'offset_translation_m: [0.02, -0.015, 0.01]\noffset_rotation_rad: [0.02, -0.035, 0.025]\n' > "$work/true_robot.yaml"
+"$cli" synth --out "$work/offset" --frames 24 --seed 3 --lighting normal --robot "$work/true_robot.yaml" >/dev/null
+sed -i 's/^offset_translation_m: .*/offset_translation_m: [0, 0, 0]/; s/^offset_rotation_rad: .*/offset_rotation_rad: [0, 0, 0]/' "$work/offset/robot.yaml"
+start "$work/offset" --panel kinematics
 xdotool key --window "$win" space
+xdotool mousemove --window "$win" 1200 600
+for _ in $(seq 1 15); do xdotool click 5; done
 sleep 1
+click 1222 601
+sleep 8
 shot "$out/gui_kinematics.png"
 stop
 

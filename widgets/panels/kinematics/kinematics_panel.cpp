@@ -576,9 +576,9 @@ QString KinematicsPanel::Format(const KinematicResult& r) const {
   const calibration::KinematicOptions& opt = controller_->options();
   auto value = [&](int i, double v, double unit, const char* suffix, int decimals) {
     QString s = QString::number(v / unit, 'f', decimals);
-    if (r.clicks && !opt.free[static_cast<size_t>(i)]) return s + QString::fromLatin1(suffix) + tr(" (held)");
+    if (r.clicks && !opt.free[static_cast<size_t>(i)]) return s + QString::fromUtf8(suffix) + tr(" (held)");
     if (sd) s += QStringLiteral(" ± ") + QString::number((*sd)[i] / unit, 'f', decimals);
-    return s + QString::fromLatin1(suffix);
+    return s + QString::fromUtf8(suffix);
   };
   const QString names[] = {tr("x"), tr("y"), tr("z"), tr("roll"), tr("pitch"), tr("yaw")};
   text += QStringLiteral("<table>");
