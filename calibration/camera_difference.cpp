@@ -25,7 +25,7 @@ CameraDifference CompareCameras(const vision::CameraModel& reference, const visi
     return a;
   };
   CameraDifference d;
-  double sum2 = 0.0;
+  double sum = 0.0, sum2 = 0.0;
   for (const int v : axis(reference.height()))
     for (const int u : axis(reference.width())) {
       const Eigen::Vector2d pixel(u, v);
@@ -39,12 +39,14 @@ CameraDifference CompareCameras(const vision::CameraModel& reference, const visi
       }
       const double e = (other.Distort(n.normalized) - pixel).norm();
       ++d.points;
+      sum += e;
       sum2 += e * e;
       if (e > d.max_px) {
         d.max_px = e;
         d.worst_pixel = pixel;
       }
     }
+  d.mean_px = d.points ? sum / d.points : 0.0;
   d.rms_px = d.points ? std::sqrt(sum2 / d.points) : 0.0;
   return d;
 }

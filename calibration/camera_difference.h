@@ -13,6 +13,7 @@ namespace sv::calibration {
 
 struct CameraDifference {
   double max_px = 0.0;                // largest pixel difference
+  double mean_px = 0.0;               // mean over the points compared
   double rms_px = 0.0;                // RMS over the points compared
   Eigen::Vector2d worst_pixel{0, 0};  // reference pixel of the largest difference
   int points = 0;                     // grid pixels compared (invertible under the reference)

@@ -1235,8 +1235,8 @@
         <translation>unbekannt</translation>
     </message>
     <message>
-        <source>Against the camera file loaded: largest difference %1 px, RMS %2 px over the whole image</source>
-        <translation>Gegenüber der geladenen Kameradatei: größte Abweichung %1 px, RMS %2 px über das ganze Bild</translation>
+        <source>Against the camera file loaded: largest difference %1 px, mean %2 px over the whole image</source>
+        <translation>Gegenüber der geladenen Kameradatei: größte Abweichung %1 px, im Mittel %2 px über das ganze Bild</translation>
     </message>
     <message>
         <source>No camera file of this image size is loaded to compare with.</source>

@@ -80,12 +80,16 @@ TEST(WideLensCornersTest, ChessboardAndChArUcoSeenInPartOverTheWholeImage) {
   partial.overhang_squares = 0.0;
   const Outcome a = Calibrate(truth, charuco, PlanPartialViewPoses(charuco_renderer, 30, 7, partial), charuco_renderer);
 
-  std::printf("[150 deg] chessboard: %d views, rms %.3f px; over the whole image max %.3f px at (%.0f, %.0f), RMS %.3f px\n",
-              c.views, c.rms_px, c.whole.max_px, c.whole.worst_pixel.x(), c.whole.worst_pixel.y(), c.whole.rms_px);
-  std::printf("[150 deg] ChArUco seen in part: %d views, rms %.3f px; over the whole image max %.3f px at (%.0f, %.0f), RMS %.3f px\n",
-              a.views, a.rms_px, a.whole.max_px, a.whole.worst_pixel.x(), a.whole.worst_pixel.y(), a.whole.rms_px);
-  // Measured: chessboard 6.04 px in the top-right corner (RMS 0.31 px); ChArUco 10.3 px there
-  // (RMS 0.35 px). Neither reaches the aim of 0.5 px everywhere on this lens; the bounds sit above
+  std::printf("[150 deg] chessboard: %d views, rms %.3f px; over the whole image max %.3f px at (%.0f, %.0f), mean %.3f px, RMS %.3f px\n",
+              c.views, c.rms_px, c.whole.max_px, c.whole.worst_pixel.x(), c.whole.worst_pixel.y(), c.whole.mean_px, c.whole.rms_px);
+  std::printf("[150 deg] ChArUco seen in part: %d views, rms %.3f px; over the whole image max %.3f px at (%.0f, %.0f), mean %.3f px, RMS %.3f px\n",
+              a.views, a.rms_px, a.whole.max_px, a.whole.worst_pixel.x(), a.whole.worst_pixel.y(), a.whole.mean_px, a.whole.rms_px);
+  for (const Outcome* o : {&c, &a}) {
+    EXPECT_LE(o->whole.mean_px, o->whole.rms_px + 1e-12);
+    EXPECT_LE(o->whole.rms_px, o->whole.max_px + 1e-12);
+  }
+  // Measured: chessboard 6.04 px in the top-right corner, mean 0.26 px; ChArUco 10.3 px there,
+  // mean 0.13 px. Neither reaches the aim of 0.5 px everywhere on this lens; the bounds sit above
   // the measurement, against a fit that diverges.
   EXPECT_GE(c.views, 25);
   EXPECT_GE(a.views, 25);

@@ -659,9 +659,9 @@ void IntrinsicsPanel::OnResult() {
       for (int col = 0; col < 3; ++col) parameters_->item(row, col)->setForeground(QColor(176, 0, 32));
   }
   if (r->difference)
-    difference_->setText(tr("Against the camera file loaded: largest difference %1 px, RMS %2 px over the whole image")
+    difference_->setText(tr("Against the camera file loaded: largest difference %1 px, mean %2 px over the whole image")
                              .arg(r->difference->max_px, 0, 'f', 2)
-                             .arg(r->difference->rms_px, 0, 'f', 2));
+                             .arg(r->difference->mean_px, 0, 'f', 2));
   else
     difference_->setText(tr("No camera file of this image size is loaded to compare with."));
   UpdateButtons();
