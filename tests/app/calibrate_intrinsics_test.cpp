@@ -9,6 +9,7 @@
 #include "calibration/board_poses.h"
 #include "calibration/board_renderer.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/small_lens.h"
 #include "tests/support/test_paths.h"
 #include "vision/camera/camera_file.h"
 #include "vision/core/json.h"
@@ -18,23 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-vision::CameraModel TruthCamera() {
-  vision::CameraParameters p;
-  p.image_size = {320, 240};
-  p.fx = 210.0;
-  p.fy = 209.3;
-  p.cx = 161.2;
-  p.cy = 118.9;
-  p.distortion = {-0.28, 0.09, 0.0004, -0.0003, -0.012};
-  return vision::CameraModel(p);
-}
-
 // Writes `count` rendered 7x5 boards (3 cm squares) into dir; returns their paths.
 std::vector<std::string> RenderBoards(const fs::path& dir, int count) {
   calibration::BoardSpec board;
   board.grid = {7, 5};
   board.square_size_m = 0.03;
-  const calibration::BoardRenderer renderer(TruthCamera(), board);
+  const calibration::BoardRenderer renderer(test::SmallLens(), board);
   std::vector<std::string> files;
   const auto poses = calibration::PlanCalibrationPoses(renderer, count, 4);
   for (size_t i = 0; i < poses.size(); ++i) {
@@ -83,7 +73,7 @@ TEST(CalibrateIntrinsicsCommandTest, WritesTheCameraAndReportsBadImagesByName) {
     EXPECT_EQ(rejected[i].Find("status")->as_string(), expected[i].second);
     EXPECT_FALSE(rejected[i].Find("reason")->as_string().empty());
   }
-  const vision::CameraModel truth = TruthCamera();
+  const vision::CameraModel truth = test::SmallLens();
   EXPECT_NEAR(j->Find("fx")->as_number(), truth.fx(), 0.005 * truth.fx());
   EXPECT_NEAR(j->Find("cy")->as_number(), truth.cy(), 0.005 * truth.cy());
   EXPECT_EQ(j->Find("dist")->as_array().size(), 5u);
@@ -156,7 +146,7 @@ TEST(CalibrateIntrinsicsCommandTest, ChArUcoViewsSeenInPart) {
   board.dictionary = "DICT_5X5_50";
   calibration::BoardRenderOptions render;
   render.supersampling = 3;
-  const calibration::BoardRenderer renderer(TruthCamera(), board, render);
+  const calibration::BoardRenderer renderer(test::SmallLens(), board, render);
   calibration::PartialPoseOptions poses_options;
   poses_options.border_square_px = 36;
   poses_options.inside_square_px = 32;
@@ -175,7 +165,7 @@ TEST(CalibrateIntrinsicsCommandTest, ChArUcoViewsSeenInPart) {
   EXPECT_EQ(j->Find("board")->as_string(), "charuco:7x5");
   EXPECT_GE(j->Find("views_used")->as_array().size(), 12u);
   EXPECT_GE(j->Find("lens_passes")->as_number(), 1);
-  const vision::CameraModel truth = TruthCamera();
+  const vision::CameraModel truth = test::SmallLens();
   EXPECT_NEAR(j->Find("fx")->as_number(), truth.fx(), 0.005 * truth.fx());
   EXPECT_NEAR(j->Find("cx")->as_number(), truth.cx(), 0.005 * truth.cx());
   for (const char* p : {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3"})

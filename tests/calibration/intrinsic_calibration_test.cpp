@@ -12,6 +12,7 @@
 #include "calibration/camera_difference.h"
 #include "calibration/board_poses.h"
 #include "calibration/board_renderer.h"
+#include "tests/support/small_lens.h"
 #include "tests/support/test_paths.h"
 #include "vision/camera/camera.h"
 
@@ -31,19 +32,6 @@ vision::CameraModel RationalCamera117() {
   vision::CameraParameters p = vision::DefaultWideAngleCamera().parameters();
   p.fx = 400.0;
   p.fy = 399.2;
-  return vision::CameraModel(p);
-}
-
-// A camera scaled to 320x240 (fast to render) with the given distortion.
-vision::CameraModel SmallCamera(vision::DistortionModel model, std::vector<double> distortion) {
-  vision::CameraParameters p;
-  p.image_size = {320, 240};
-  p.fx = 210.0;
-  p.fy = 209.3;
-  p.cx = 161.2;
-  p.cy = 118.9;
-  p.model = model;
-  p.distortion = std::move(distortion);
   return vision::CameraModel(p);
 }
 
@@ -144,7 +132,7 @@ TEST(IntrinsicCalibrationTest, RecoversTheProjectsWideAngleLens) {
 
 TEST(IntrinsicCalibrationTest, PlumbBobAndFixedAspectRatio) {
   const vision::CameraModel truth =
-      SmallCamera(vision::DistortionModel::kRational, {-0.28, 0.09, 0.0004, -0.0003, -0.012});
+      test::SmallLens();
   BoardSpec board;
   board.grid = {7, 5};
   board.square_size_m = 0.03;
@@ -175,7 +163,7 @@ TEST(IntrinsicCalibrationTest, PlumbBobAndFixedAspectRatio) {
 }
 
 TEST(IntrinsicCalibrationTest, Fisheye) {
-  const vision::CameraModel truth = SmallCamera(vision::DistortionModel::kFisheye, {0.05, -0.02, 0.01, -0.002});
+  const vision::CameraModel truth = test::SmallLens(vision::DistortionModel::kFisheye, {0.05, -0.02, 0.01, -0.002});
   BoardSpec board;
   board.grid = {7, 5};
   board.square_size_m = 0.03;
@@ -201,7 +189,7 @@ TEST(IntrinsicCalibrationTest, Fisheye) {
 }
 
 TEST(IntrinsicCalibrationTest, BadImagesAreReportedByNameAndNeverStopTheRun) {
-  const vision::CameraModel camera = SmallCamera(vision::DistortionModel::kRational, {-0.2, 0.05, 0, 0, 0});
+  const vision::CameraModel camera = test::SmallLens(vision::DistortionModel::kRational, {-0.2, 0.05, 0, 0, 0});
   BoardSpec board;
   board.grid = {7, 5};
   board.square_size_m = 0.03;

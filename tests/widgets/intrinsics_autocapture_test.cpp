@@ -47,7 +47,7 @@ class IntrinsicsAutoCaptureTest : public test::IntrinsicsWindowTest {
   fs::path Render(const std::vector<Step>& steps) {
     const fs::path folder = dir_ / "sequence";
     fs::create_directories(folder);
-    const calibration::BoardRenderer renderer(test::SmallRationalLens(), calibration::BoardSpec{});
+    const calibration::BoardRenderer renderer(test::SmallLens(), calibration::BoardSpec{});
     for (size_t i = 0; i < steps.size(); ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%02zu.png", i);
@@ -88,7 +88,7 @@ class IntrinsicsAutoCaptureTest : public test::IntrinsicsWindowTest {
 
 // A: the first planned pose; B another one, far from it in the image.
 std::vector<Step> Sequence() {
-  const calibration::BoardRenderer renderer(test::SmallRationalLens(), calibration::BoardSpec{});
+  const calibration::BoardRenderer renderer(test::SmallLens(), calibration::BoardSpec{});
   const auto poses = calibration::PlanCalibrationPoses(renderer, 8, 7);
   const Eigen::Isometry3d a = poses.at(0), b = poses.at(1);
   std::vector<Step> s;

@@ -28,7 +28,7 @@ TEST(IntrinsicsOverlays, HeatMapOfTheUncertaintyAndTheResidualArrowsOverTheImage
   const fs::path folder = dir / "views";
   fs::create_directories(folder);
   {
-    const calibration::BoardRenderer renderer(test::SmallRationalLens(), calibration::BoardSpec{});
+    const calibration::BoardRenderer renderer(test::SmallLens(), calibration::BoardSpec{});
     const auto poses = calibration::PlanCalibrationPoses(renderer, 12, 7);
     for (size_t i = 0; i < poses.size(); ++i) {
       char name[32];

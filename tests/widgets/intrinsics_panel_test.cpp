@@ -29,7 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::WaitFor;
 
-// 40 views of a 9x6 chessboard (30 mm) rendered through test::SmallRationalLens(), made once per test run.
+// 40 views of a 9x6 chessboard (30 mm) rendered through test::SmallLens(), made once per test run.
 const fs::path& RenderedViews() {
   struct Folder {
     fs::path path;
@@ -43,7 +43,7 @@ const fs::path& RenderedViews() {
   folder.path = fs::temp_directory_path() / ("sv_intrinsics_views_" + std::to_string(::getpid()));
   fs::create_directories(folder.path);
   calibration::BoardSpec board;
-  const calibration::BoardRenderer renderer(test::SmallRationalLens(), board);
+  const calibration::BoardRenderer renderer(test::SmallLens(), board);
   const auto poses = calibration::PlanCalibrationPoses(renderer, 40, 7);
   for (size_t i = 0; i < poses.size(); ++i) {
     char name[32];
@@ -136,7 +136,7 @@ TEST_F(IntrinsicsPanelTest, RenderedFolderCalibrateDropTheWorstByItsBarCancelSav
 
   Calibrate();
   const auto first = *controller()->result();
-  const calibration::CameraDifference d = calibration::CompareCameras(test::SmallRationalLens(), first.calibration.camera, 4,
+  const calibration::CameraDifference d = calibration::CompareCameras(test::SmallLens(), first.calibration.camera, 4,
                                                                         calibration::ConvexRegion([&] {
                                                                           std::vector<cv::Point2f> all;
                                                                           for (const auto& v : first.calibration.views)

@@ -84,6 +84,9 @@ cv::Mat DisplayController::ClassMask(const LiveFrame& f, const std::string& c) c
   if (c == "green") return f.trace.green_mask;
   if (c == "white") return f.trace.white_mask;
   if (c == "black") return f.trace.black_mask;
+  if (c == "ball_colour" && !f.trace.ball_mask.empty()) return f.trace.ball_mask;
+  // A class the pipeline did not compute on this frame (the ball stage off or without a field):
+  // from the config's range.
   for (const ColourClass& k : ColourClasses()) {
     if (c != k.key || f.frame.bgr.empty()) continue;
     cv::Mat hsv, mask;

@@ -72,8 +72,9 @@ class DisplayController : public QObject {
   const QImage& composed() const { return composed_; }
 
   static QString ModeName(ViewMode mode);
-  // A colour class's mask of a frame: the pipeline's own (its trace) for green, white and black;
-  // for other classes (the ball's colour) the range of the config applied to the frame here.
+  // A colour class's mask of a frame: the pipeline's own (its trace); for a class the pipeline did
+  // not compute on that frame (the ball's colour with the ball stage off), the config's range
+  // applied to the frame here.
   cv::Mat ClassMask(const LiveFrame& f, const std::string& colour_class) const;
 
  public slots:

@@ -7,7 +7,9 @@
 #include <QEvent>
 #include <QPointF>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <QRectF>
+#include <QScrollArea>
 #include <QString>
 #include <QWidget>
 
@@ -55,6 +57,20 @@ class Panel : public QWidget {
   void TitleChanged();
 
  protected:
+  // Puts `content` (the panel's controls) into the panel, scrolling vertically when the dock is
+  // shorter. Labels wrap to the dock's width unless `scroll_across` (content that needs its width,
+  // like the Kinematics panel's field diagram beside the magnifier).
+  void SetScrollingContent(QWidget* content, bool scroll_across = false) {
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    if (!scroll_across) scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    outer->addWidget(scroll);
+  }
+
   void changeEvent(QEvent* event) override {
     if (event->type() == QEvent::LanguageChange) {
       Retranslate();

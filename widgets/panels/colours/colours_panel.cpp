@@ -4,7 +4,6 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QScrollArea>
 #include <QVBoxLayout>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -115,13 +114,7 @@ ColoursPanel::ColoursPanel(const Workbench& bench, QWidget* parent) : Panel(pare
   suggest_row->addStretch(1);
   layout->addLayout(suggest_row);
   layout->addWidget(suggestion_text_);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidget(content);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
+  SetScrollingContent(content, /*scroll_across=*/true);
 
   connect(classes_, &QTabBar::currentChanged, this, [this] {
     SyncFromConfig();

@@ -8,7 +8,6 @@
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QPainter>
-#include <QScrollArea>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
@@ -234,14 +233,7 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
   l->addWidget(heat_scale_);
   l->addWidget(residuals_);
   l->addWidget(message_);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidget(content);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
+  SetScrollingContent(content);
 
   if (bench_.live) connect(bench_.live, &LiveController::InputChanged, this, &IntrinsicsPanel::UpdateSource);
   c_key_ = new QShortcut(QKeySequence(Qt::Key_C), this->window());

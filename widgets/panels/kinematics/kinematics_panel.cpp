@@ -6,7 +6,6 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QMessageBox>
-#include <QScrollArea>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -219,13 +218,7 @@ KinematicsPanel::KinematicsPanel(const Workbench& bench, QWidget* parent)
   layout->addWidget(table_box_);
   layout->addWidget(solve_box_);
   layout->addStretch(1);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidget(content);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
+  SetScrollingContent(content, /*scroll_across=*/true);
 
   // Wiring: the controller's state into the widgets.
   connect(controller_, &KinematicsController::PendingChanged, this, [this] {

@@ -5,7 +5,6 @@
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
-#include <QScrollArea>
 #include <QSettings>
 #include <QVBoxLayout>
 #include <cmath>
@@ -130,14 +129,7 @@ SamplesPanel::SamplesPanel(const Workbench& bench, QWidget* parent) : Panel(pare
   l->addWidget(result_);
   l->addWidget(stages_, 1);
   l->addWidget(scores_);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidget(content);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
+  SetScrollingContent(content);
 
   n_key_ = new QShortcut(QKeySequence(Qt::Key_N), this->window());
   n_key_->setContext(Qt::ApplicationShortcut);
