@@ -24,6 +24,8 @@ field_lines:
    field_erode_px: 0
    min_normal_px: 1.0
    min_report_length_m: 0.001
+   saturation_weight: 0
+   white_saturation_drop: 0
 centre_circle:
    unmerged_segments: 0
    check_image: 0

@@ -29,6 +29,11 @@ bool FieldLineOptions::Check(std::string* why) const {
   if (min_v_e < 0 || min_v_e > 2 * check_points) return fail("min_v_e: must be in [0, 2*check_points]");
   if (!(max_distance_m > 0)) return fail("max_distance_m: must be > 0");
   if (!(min_report_length_m > 0)) return fail("min_report_length_m: must be > 0");
+  if (!(saturation_weight >= 0 && saturation_weight <= 2)) return fail("saturation_weight: must be in [0, 2]");
+  if (white_saturation_drop < 0 || white_saturation_drop > 255) return fail("white_saturation_drop: must be in [0, 255]");
+  if (!(image_normal_half_px >= 1 && image_normal_half_px <= 50)) return fail("image_normal_half_px: must be in [1, 50]");
+  if (!(image_merge_distance_px > 0 && image_merge_distance_px <= 100)) return fail("image_merge_distance_px: must be in (0, 100]");
+  if (!(image_min_report_length_px > 0)) return fail("image_min_report_length_px: must be > 0");
   std::string w;
   if (!merge.Check(&w)) return fail("merge");
   return true;
@@ -37,8 +42,42 @@ bool FieldLineOptions::Check(std::string* why) const {
 std::vector<LineDetection> FieldLineResult::Reported(const FieldLineOptions& options) const {
   std::vector<LineDetection> out;
   for (const LineDetection& l : lines)
-    if (l.length_m() >= options.min_report_length_m) out.push_back(l);
+    if (image_space ? (l.b_px - l.a_px).norm() >= options.image_min_report_length_px : l.length_m() >= options.min_report_length_m)
+      out.push_back(l);
   return out;
+}
+
+double MedianFieldGradient(const cv::Mat& channel, const cv::Mat& field_mask, const cv::Rect& roi) {
+  cv::Mat gx, gy, magnitude;
+  cv::Sobel(channel(roi), gx, CV_32F, 1, 0, 3);
+  cv::Sobel(channel(roi), gy, CV_32F, 0, 1, 3);
+  cv::magnitude(gx, gy, magnitude);
+  const int channels[] = {0};
+  const int bins[] = {512};
+  const float range[] = {0, 1024};
+  const float* ranges[] = {range};
+  cv::Mat hist;
+  const cv::Mat mask = field_mask(roi);
+  cv::calcHist(&magnitude, 1, channels, mask, hist, 1, bins, ranges);
+  const double total = cv::sum(hist)[0];
+  if (total <= 0) return 0.0;
+  double seen = 0;
+  int bin = 0;
+  for (; bin < 511 && seen + hist.at<float>(bin) < total / 2; ++bin) seen += hist.at<float>(bin);
+  return (bin + 0.5) * 2.0;  // bins of 2
+}
+
+cv::Mat LineChannel(const FrameContext& ctx, const FieldLineOptions& o, const cv::Rect& roi) {
+  if (o.saturation_weight <= 0 || ctx.field_mask.empty()) return ctx.planes[2];
+  // S's weight is scaled so that its texture over the field adds no more than V's own: real grass
+  // is often far noisier in S than in V (and S's noise grows as 1 / V in dim light).
+  const double g_v = MedianFieldGradient(ctx.planes[2], ctx.field_mask, roi);
+  const double g_s = MedianFieldGradient(ctx.planes[1], ctx.field_mask, roi);
+  const double weight = o.saturation_weight * std::min(1.0, std::max(g_v, 1.0) / std::max(g_s, 1.0));
+  cv::Mat w = ctx.planes[2].clone();  // the context's V plane is shared: never write into it
+  const double s_grass = ctx.grass_median_s >= 0 ? ctx.grass_median_s : 128.0;
+  cv::addWeighted(ctx.planes[2](roi), 1.0, ctx.planes[1](roi), -weight, weight * s_grass, w(roi), CV_8U);
+  return w;
 }
 
 namespace {
@@ -50,35 +89,57 @@ bool InImage(const cv::Mat& m, int u, int v) { return u >= 0 && v >= 0 && u < m.
 bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& value, const cv::Mat& edges, const FieldLineOptions& o,
                       const Eigen::Vector2d& a_px, const Eigen::Vector2d& b_px, LineCandidate& out) {
   const Projection& proj = ctx.projection;
-  const auto ga = proj.PixelToGround(a_px, o.max_distance_m + 2.0);
-  const auto gb = proj.PixelToGround(b_px, o.max_distance_m + 2.0);
-  if (!ga || !gb) return false;
-  if (ga->norm() > o.max_distance_m || gb->norm() > o.max_distance_m) return false;
-  out.ground = {*ga, *gb};
+  const bool posed = ctx.frame.has_pose;
   out.a_px = a_px;
   out.b_px = b_px;
   out.v_w = out.v_g = out.v_e = 0;
-  const Segment2 g{*ga, *gb};
-  if (g.Length() < 1e-6) return false;
+  Eigen::Vector2d n(0, 0);  // posed: the ground normal of the line
+  if (posed) {
+    const auto ga = proj.PixelToGround(a_px, o.max_distance_m + 2.0);
+    const auto gb = proj.PixelToGround(b_px, o.max_distance_m + 2.0);
+    if (!ga || !gb) return false;
+    if (ga->norm() > o.max_distance_m || gb->norm() > o.max_distance_m) return false;
+    out.ground = {*ga, *gb};
+    if (out.ground.Length() < 1e-6) return false;
+    const Eigen::Vector2d u = out.ground.Direction();
+    n = {-u.y(), u.x()};
+  } else {
+    out.ground = {};
+  }
   // The normals run across the line in the image (perpendicular to the segment there) and are
   // normal_half_length_m long across the line on the ground: a ground-plane perpendicular itself
   // would, for an oblique far line, map almost along the line in the image.
-  const Eigen::Vector2d u = g.Direction(), n(-u.y(), u.x());
   const Eigen::Vector2d d_img = b_px - a_px;
   if (d_img.norm() < 1e-9) return false;
   const Eigen::Vector2d n_img = Eigen::Vector2d(-d_img.y(), d_img.x()).normalized();
+  const int rows = value.rows;
   std::vector<int> vs;
   std::vector<cv::Point> pts;
   for (int i = 0; i < o.check_points; ++i) {
     // Points at the centres of check_points equal parts of the segment, in the image.
     const double t = (i + 0.5) / o.check_points;
     const Eigen::Vector2d p_px = a_px + t * d_img;
-    const auto p_g = proj.PixelToGround(p_px, o.max_distance_m + 2.0);
-    const auto q_g = proj.PixelToGround(p_px + n_img, o.max_distance_m + 3.0);
-    if (!p_g || !q_g) continue;
-    const double m_per_px = std::abs((*q_g - *p_g).dot(n));
-    if (m_per_px < 1e-6) continue;
-    const double half_px = std::clamp(o.normal_half_length_m / m_per_px, o.min_normal_px, 40.0);
+    double half_px = 0;
+    if (posed) {
+      const auto p_g = proj.PixelToGround(p_px, o.max_distance_m + 2.0);
+      const auto q_g = proj.PixelToGround(p_px + n_img, o.max_distance_m + 3.0);
+      if (!p_g || !q_g) continue;
+      const double m_per_px = std::abs((*q_g - *p_g).dot(n));
+      if (m_per_px < 1e-6) continue;
+      half_px = std::clamp(o.normal_half_length_m / m_per_px, o.min_normal_px, 40.0);
+    } else {
+      const double row = std::clamp(p_px.y() / std::max(1, rows - 1), 0.0, 1.0);
+      half_px = std::max(o.min_normal_px, o.min_normal_px + (o.image_normal_half_px - o.min_normal_px) * row);
+      // A wide line (near the camera) covers a short normal: reach past its white run, up to 4x.
+      for (int grow = 0; grow < 2; ++grow) {
+        const auto on_white = [&](const Eigen::Vector2d& q) {
+          const int qu = cvRound(q.x()), qv = cvRound(q.y());
+          return InImage(value, qu, qv) && ctx.green_mask.at<uint8_t>(qv, qu) == 0;
+        };
+        if (!on_white(p_px - half_px * n_img) && !on_white(p_px + half_px * n_img)) break;
+        half_px *= 2;
+      }
+    }
     const Eigen::Vector2d e_minus = p_px - half_px * n_img, d = 2.0 * half_px * n_img;
     // Pixels along the normal from its - end to its + end.
     const int steps = std::max(2, static_cast<int>(std::ceil(std::max(std::abs(d.x()), std::abs(d.y())))));
@@ -95,7 +156,12 @@ bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& value, const cv::M
     const size_t bright = static_cast<size_t>(std::max_element(vs.begin(), vs.end()) - vs.begin());
     const int ends = std::max(vs.front(), vs.back());
     const cv::Point b = pts[bright];
-    if (vs[bright] - ends >= o.white_contrast || ctx.white_mask.at<uint8_t>(b) != 0) ++out.v_w;
+    // White: brighter than the normal's ends (and, with white_saturation_drop, less saturated than
+    // both: a bright grass blade is still green), or in the user's white class.
+    const cv::Mat& sat = ctx.planes[1];
+    const bool paler = o.white_saturation_drop <= 0 ||
+                       sat.at<uint8_t>(b) + o.white_saturation_drop <= std::min(sat.at<uint8_t>(pts.front()), sat.at<uint8_t>(pts.back()));
+    if ((vs[bright] - ends >= o.white_contrast && paler) || ctx.white_mask.at<uint8_t>(b) != 0) ++out.v_w;
     out.v_g += (ctx.green_mask.at<uint8_t>(pts.front()) != 0) + (ctx.green_mask.at<uint8_t>(pts.back()) != 0);
     // An ideal painted line gives a pair of edges, one on each side of its brightest pixel.
     bool edge_minus = false, edge_plus = false;
@@ -109,20 +175,23 @@ bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& value, const cv::M
   return out.v_w >= o.min_v_w && out.v_g >= o.min_v_g && out.v_e >= o.min_v_e;
 }
 
-FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions& o, cv::Mat* field_edges_out) {
+FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions& options, cv::Mat* field_edges_out) {
+  const FieldLineOptions& o = options;
   FieldLineResult out;
+  out.image_space = !ctx.frame.has_pose;
   if (field_edges_out) field_edges_out->release();
   if (ctx.field_mask.empty()) return out;
   // Work inside the field boundary's bounding box only (plus the blur's and Canny's reach).
   const cv::Rect image(0, 0, ctx.field_mask.cols, ctx.field_mask.rows);
   const cv::Rect roi = ctx.field_polygon.empty() ? image : cv::boundingRect(ctx.field_polygon) & image;
   if (roi.area() == 0) return out;
-  // The V the checks and Canny read: blurred inside the box (the context's V plane is shared:
-  // never blur it in place), the raw V elsewhere.
-  cv::Mat value = ctx.planes[2];
+  // The channel the checks and Canny read (V, or W with saturation_weight): blurred inside the
+  // box (the context's V plane is shared: never blur it in place), unblurred elsewhere.
+  const cv::Mat channel = LineChannel(ctx, o, roi);
+  cv::Mat value = channel;
   if (o.blur_px > 1) {
-    value = ctx.planes[2].clone();
-    cv::GaussianBlur(ctx.planes[2](roi), value(roi), cv::Size(o.blur_px, o.blur_px), 0);
+    value = channel.clone();
+    cv::GaussianBlur(channel(roi), value(roi), cv::Size(o.blur_px, o.blur_px), 0);
   }
   const cv::Mat v = value(roi);
   cv::Mat edges = cv::Mat::zeros(ctx.field_mask.size(), CV_8U);
@@ -147,15 +216,18 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
   for (cv::Vec4i& s : segments) s += cv::Vec4i(roi.x, roi.y, roi.x, roi.y);
   out.hough_segments = static_cast<int>(segments.size());
 
-  std::vector<Segment2> ground;
+  // Posed: the accepted segments merge on the ground (metres); without a pose in the image (px).
+  std::vector<Segment2> to_merge;
   for (const cv::Vec4i& s : segments) {
     LineCandidate c;
     if (!CheckLineSegment(ctx, value, edges, o, {s[0], s[1]}, {s[2], s[3]}, c)) continue;
-    ground.push_back(c.ground);
+    to_merge.push_back(out.image_space ? Segment2{c.a_px, c.b_px} : c.ground);
     out.accepted.push_back(c);
   }
+  MergeOptions merge = o.merge;
+  if (out.image_space) merge.max_distance = o.image_merge_distance_px;
   std::vector<std::vector<int>> sources;
-  const std::vector<Segment2> merged = MergeAll(ground, o.merge, &sources);
+  const std::vector<Segment2> merged = MergeAll(to_merge, merge, &sources);
   const double vgm = 2.0 * o.check_points, vem = 2.0 * o.check_points;
   for (size_t i = 0; i < merged.size(); ++i) {
     LineDetection l;
@@ -165,7 +237,7 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
     double w = 0, vw = 0, vg = 0, ve = 0;
     for (int k : sources[i]) {
       const LineCandidate& c = out.accepted[static_cast<size_t>(k)];
-      const double len = c.ground.Length();
+      const double len = to_merge[static_cast<size_t>(k)].Length();
       w += len;
       vw += len * c.v_w;
       vg += len * c.v_g;
@@ -175,6 +247,15 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
       l.v_w = static_cast<int>(std::lround(vw / w));
       l.v_g = static_cast<int>(std::lround(vg / w));
       l.v_e = static_cast<int>(std::lround(ve / w));
+    }
+    if (out.image_space) {
+      // No length in metres: eq. (1)'s check terms alone.
+      l.a_px = merged[i].a;
+      l.b_px = merged[i].b;
+      l.a_m = l.b_m = {0, 0};
+      l.probability = std::clamp(vg / std::max(w, 1e-12) / vgm, 0.0, 1.0) * std::clamp(ve / std::max(w, 1e-12) / vem, 0.0, 1.0);
+      out.lines.push_back(l);
+      continue;
     }
     l.probability = LineProbability(merged[i].Length(), vg / std::max(w, 1e-12), ve / std::max(w, 1e-12), vgm, vem);
     const auto pa = ctx.projection.EgoToPixel({l.a_m.x(), l.a_m.y(), 0.0});

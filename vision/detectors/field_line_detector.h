@@ -6,6 +6,10 @@
 // normals run across the line in the image, 5 cm across it on the ground: see CheckLineSegment);
 // accepted segments are projected to the ground and merged by Algorithms 2 and 3 (0.25 m, 15 deg);
 // each line gets the probability of eq. (1). The short merged lines feed the circle detector.
+// Beyond the paper (each with its switch, docs/pipeline.md "Field lines"): the channel Canny and the
+// white check read weighs in the saturation (painted lines are far less saturated than grass), the
+// white check wants the line paler than the grass beside it, and without a camera pose the same
+// checks run in image space (normals of a length in pixels, segments merged in the image).
 #include <string>
 #include <vector>
 
@@ -31,6 +35,9 @@ struct FieldLineOptions {
   // ends would sit on the line's own blurred edge. [1, 50]
   double min_normal_px = 4.0;
   int white_contrast = 10;           // V of the brightest normal pixel over its ends for the white check; [0, 255]
+  // ...and its S at least this far below both ends' (paint is far paler than grass; a bright blade
+  // of grass is not). Beyond the paper; 0: off. [0, 255]
+  int white_saturation_drop = 30;
   int min_v_w = 5;                   // thresholds on the counts (V_W of check_points, V_G and V_E of 2*check_points)
   int min_v_g = 11;
   int min_v_e = 10;
@@ -39,6 +46,20 @@ struct FieldLineOptions {
   // Merged lines this short get probability 0 from eq. (1) (L <= 1): they feed the circle detector
   // but are not reported as field lines. > 0
   double min_report_length_m = 1.0;
+  // The channel Canny and the white check read: W = V + w (S_grass - S) with w = saturation_weight
+  // * V_grass / 255 (S's noise grows as 1 / V: dim frames weigh it less), S_grass and V_grass the
+  // medians of this frame's grass (128 when unknown), saturated to 0..255. Lines whose V is only a
+  // little above the grass's while their S is far below it stand out in W; at the grass W equals
+  // V. 0: the paper's V. [0, 2]
+  double saturation_weight = 0.5;
+  // Without a camera pose (image space): the normals' half length at the image's bottom row, px,
+  // shrinking linearly to min_normal_px at the top row (a stand-in for the distance), doubled (up to
+// twice) while an end is not green (a wide line near the camera covers it); segments
+  // merge within image_merge_distance_px and merge.max_angle_deg; merged lines at least
+  // image_min_report_length_px long are reported, with eq. (1)'s check terms only (no length in m).
+  double image_normal_half_px = 8.0;          // [1, 50]
+  double image_merge_distance_px = 20.0;      // (0, 100]
+  double image_min_report_length_px = 40.0;   // > 0
   bool Check(std::string* why = nullptr) const;
 };
 
@@ -55,17 +76,27 @@ struct FieldLineResult {
   std::vector<LineDetection> Reported(const FieldLineOptions& options) const;
   std::vector<LineCandidate> accepted;   // segments that passed the checks
   int hough_segments = 0;                // before the checks
+  bool image_space = false;              // no pose: lines carry image coordinates only (a_m, b_m zero)
 };
 
-// Reads ctx.planes[2] (V), ctx.green_mask, ctx.white_mask, ctx.field_mask, ctx.projection.
+// Reads ctx.planes[1] and [2] (S, V), ctx.grass_median_s and _v, ctx.green_mask, ctx.white_mask, ctx.field_mask, ctx.projection.
 // With `field_edges` (for the GUI's edge view): Canny's edges inside the eroded field, as the Hough
 // transform saw them, CV_8U 0/255 of the image's size (an empty Mat when the stage had no field).
 FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions& options, cv::Mat* field_edges = nullptr);
 
 // The three checks of one image segment (exposed for tests): fills v_w, v_g, v_e; false when the
-// segment cannot be put on the ground (above the horizon, beyond max_distance_m).
-// `value` is the V channel the checks read (the blurred one Canny saw), `edges` Canny's output.
+// segment cannot be put on the ground (above the horizon, beyond max_distance_m; with a pose).
+// `value` is the channel the checks read (the blurred one Canny saw), `edges` Canny's output;
+// Without a pose the normals are in pixels.
 bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& value, const cv::Mat& edges, const FieldLineOptions& options,
                       const Eigen::Vector2d& a_px, const Eigen::Vector2d& b_px, LineCandidate& out);
+
+// The median L2 gradient magnitude (3x3 Sobel, as Canny computes it) of `channel` over the field
+// mask's pixels inside `roi`; 0 when the field has none there.
+double MedianFieldGradient(const cv::Mat& channel, const cv::Mat& field_mask, const cv::Rect& roi);
+
+// The channel the line stage reads inside `roi` (saturation_weight; the V plane itself when 0),
+// CV_8U of the image's size (pixels outside roi: V).
+cv::Mat LineChannel(const FrameContext& ctx, const FieldLineOptions& options, const cv::Rect& roi);
 
 }  // namespace sv::vision

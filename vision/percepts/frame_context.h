@@ -35,6 +35,7 @@ struct FrameContext {
   cv::Mat field_mask;                    // CV_8U 0/255 inside the field boundary polygon
   std::vector<cv::Point> field_polygon;  // the polygon, image pixels
   int grass_median_v = -1;               // median V of the green pixels inside it; -1: not measured
+  int grass_median_s = -1;               // their median S; -1: not measured
 
   // Set by the ball stage: its colour mask (CV_8U 0/255, the ball's colour class relative to the
   // field's brightness) and the balls found (the obstacle stage leaves their dark patches alone).

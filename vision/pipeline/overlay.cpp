@@ -99,7 +99,10 @@ std::vector<OverlayShape> BuildOverlay(const Detections& d, const Projection& pr
     for (size_t i = 0; i < d.lines.size(); ++i) {
       const LineDetection& l = d.lines[i];
       ShapeList s(OverlayLayer::kLines, static_cast<int>(i), out);
-      s.GroundPolyline(proj, l.a_m, l.b_m, kLineColour, t);
+      if (d.pose_known)
+        s.GroundPolyline(proj, l.a_m, l.b_m, kLineColour, t);
+      else  // image-space lines (no pose): straight in the image
+        s.Add(Kind::kPolyline, kLineColour, t, {Rounded(l.a_px), Rounded(l.b_px)});
       if (o.labels && l.probability > 0) s.Label(0.5 * (l.a_px + l.b_px), l.probability, kLineColour);
     }
   if (o.circle && d.centre_circle) {

@@ -1,6 +1,7 @@
 #include "vision/pipeline/pipeline_stages.h"
 
 #include <algorithm>
+#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 
@@ -14,22 +15,25 @@
 namespace sv::vision {
 namespace {
 
-// The median V of the green pixels inside the field (-1 with fewer than 100 of them).
-int GrassMedianV(const FrameContext& ctx) {
+// The median S and V of the green pixels inside the field ({-1, -1} with fewer than 100 of them).
+std::pair<int, int> GrassMedianSV(const FrameContext& ctx) {
   cv::Mat grass;
   cv::bitwise_and(ctx.green_mask, ctx.field_mask, grass);
-  const int channels[] = {0};
   const int bins[] = {256};
   const float range[] = {0, 256};
   const float* ranges[] = {range};
-  cv::Mat hist;
-  cv::calcHist(&ctx.planes[2], 1, channels, grass, hist, 1, bins, ranges);
-  const double total = cv::sum(hist)[0];
-  if (total < 100) return -1;
-  double seen = 0;
-  int median = 0;
-  for (; median < 255 && seen + hist.at<float>(median) < total / 2; ++median) seen += hist.at<float>(median);
-  return median;
+  auto median_of = [&](const cv::Mat& plane) {
+    const int channels[] = {0};
+    cv::Mat hist;
+    cv::calcHist(&plane, 1, channels, grass, hist, 1, bins, ranges);
+    const double total = cv::sum(hist)[0];
+    if (total < 100) return -1;
+    double seen = 0;
+    int median = 0;
+    for (; median < 255 && seen + hist.at<float>(median) < total / 2; ++median) seen += hist.at<float>(median);
+    return median;
+  };
+  return {median_of(ctx.planes[1]), median_of(ctx.planes[2])};
 }
 
 // A colour class whose v_min follows the field's brightness (RelativeWhiteOptions): lowered to
@@ -60,18 +64,18 @@ void BallStage(StageState& s, const PipelineConfig& config) {
   s.out.ball_candidates = std::move(r.candidates);
 }
 
-// On the ground: not without a pose.
+// On the ground with a pose; without one in image space (field_line_detector.h).
 void LinesStage(StageState& s, const PipelineConfig& config) {
-  if (!s.ctx.frame.has_pose) {
-    if (s.line_edges) s.line_edges->release();
-    return;
-  }
   s.lines = DetectFieldLines(s.ctx, config.field_lines, s.line_edges);
-  for (const LineDetection& l : s.lines.lines) s.ctx.field_lines_m.push_back({l.a_m, l.b_m});
+  if (!s.lines.image_space)
+    for (const LineDetection& l : s.lines.lines) s.ctx.field_lines_m.push_back({l.a_m, l.b_m});
   s.out.lines = s.lines.Reported(config.field_lines);
 }
 
-void CircleStage(StageState& s, const PipelineConfig& config) { s.out.centre_circle = DetectCentreCircle(s.ctx, s.lines, config); }
+// Algorithm 1 works on the ground: not without a pose.
+void CircleStage(StageState& s, const PipelineConfig& config) {
+  if (!s.lines.image_space) s.out.centre_circle = DetectCentreCircle(s.ctx, s.lines, config);
+}
 
 void GoalPostsStage(StageState& s, const PipelineConfig& config) { s.out.goal_posts = DetectGoalPosts(s.ctx, config.goal_posts).posts; }
 
@@ -128,7 +132,7 @@ FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config
   FieldBoundaryResult field = DetectFieldBoundary(ctx, config.field_boundary);
   ctx.field_mask = std::move(field.field_mask);
   ctx.field_polygon = std::move(field.polygon);
-  if (config.relative_white.enabled && !ctx.field_mask.empty()) ctx.grass_median_v = GrassMedianV(ctx);
+  if (!ctx.field_mask.empty()) std::tie(ctx.grass_median_s, ctx.grass_median_v) = GrassMedianSV(ctx);
   if (const auto white = RelativeToTheField(config.white, ctx, config.relative_white)) InRange(ctx.planes, *white, ctx.white_relative_mask);
   return field;
 }

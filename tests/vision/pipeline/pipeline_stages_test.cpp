@@ -83,12 +83,16 @@ TEST(PipelineStagesTest, TraceHandsOutTheImagesAndTimesWithoutChangingDetections
     EXPECT_GE(trace.stage_ms[i].second, 0.0);
   }
 
-  // Without a pose the line stage does not run: no edge image.
+  // Without a pose the line stage runs in image space: its edges, and lines with image
+  // coordinates only; the centre circle (on the ground) is not looked for.
   Frame no_pose = frame;
   no_pose.has_pose = false;
-  pipeline.Process(no_pose, &trace);
-  EXPECT_TRUE(trace.line_edges.empty());
+  const Detections image_space = pipeline.Process(no_pose, &trace);
+  EXPECT_GT(cv::countNonZero(trace.line_edges), 100);
   EXPECT_FALSE(trace.field_mask.empty());
+  EXPECT_FALSE(image_space.lines.empty());
+  for (const LineDetection& l : image_space.lines) EXPECT_EQ(l.a_m, Eigen::Vector2d::Zero());
+  EXPECT_FALSE(image_space.centre_circle.has_value());
 }
 
 }  // namespace
