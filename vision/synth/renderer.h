@@ -39,6 +39,14 @@
 
 namespace sv::vision {
 
+namespace render_detail {
+// Normalized-plane bounds of a culling tile's valid pixel rays.
+struct TileBounds {
+  float x0, y0, x1, y1;
+  bool any = false;
+};
+}  // namespace render_detail
+
 // The least exposure-scaled irradiance at which the carpet counts as visible: grass then records at
 // about V 30 of 255, where a camera still shows it as green.
 inline constexpr float kVisibleIrradiance = 0.06f;
@@ -76,10 +84,7 @@ class Renderer {
                       const OwnBody& own_body = {}) const;
 
  private:
-  struct TileBounds {
-    float x0, y0, x1, y1;  // normalized-plane bounds of the tile's valid pixel rays
-    bool any = false;
-  };
+  using TileBounds = render_detail::TileBounds;
   Camera camera_;
   FieldDimensions field_;
   Options options_;
