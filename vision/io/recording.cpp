@@ -164,6 +164,8 @@ Result<Recording> ReadRecording(const std::filesystem::path& folder) {
   if (const Json* l = header->Find("lightings"); l && l->is_array())
     for (const Json& x : l->as_array())
       if (x.is_string()) rec.header.lightings.push_back(x.as_string());
+  if (const Json* v = header->Find("variety"); v && v->is_string()) rec.header.variety = v->as_string();
+  if (const Json* l = header->Find("lens"); l && l->is_string()) rec.header.lens = l->as_string();
 
   const Status meta = ReadJsonLines(folder / "metadata.jsonl", [&](const Json& j, int) -> Status {
     auto f = RecordedFrameFromJson(j);
@@ -208,6 +210,8 @@ Status RecordingWriter::WriteHeader() {
   h.Set("source", header_.source);
   if (header_.seed) h.Set("seed", static_cast<double>(*header_.seed));
   h.Set("lightings", Json::ArrayOf(header_.lightings));
+  if (header_.variety) h.Set("variety", *header_.variety);
+  if (header_.lens) h.Set("lens", *header_.lens);
   return WriteFileAtomically(folder_ / "recording.json", h.Dump(2) + "\n");
 }
 

@@ -31,6 +31,8 @@ struct RecordingHeader {
   std::string source;               // "synth", "camera /dev/video0", ...
   std::optional<uint64_t> seed;     // rendered recordings
   std::vector<std::string> lightings;  // conditions present (rendered recordings)
+  std::optional<std::string> variety;  // rendered: "some" or "wide" (absent: none, as in older recordings)
+  std::optional<std::string> lens;     // rendered with variety: the variety lens chosen (absent: the given camera)
 };
 
 // One line of metadata.jsonl.

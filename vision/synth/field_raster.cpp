@@ -30,6 +30,35 @@ double ValueNoise(double x, double y, uint64_t seed) {
 
 uint16_t ToU16(double v) { return static_cast<uint16_t>(std::lround(std::clamp(v, 0.0, 1.0) * 65535.0)); }
 
+double LinearFromSrgb(double s) { return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4); }
+
+// Linear albedo of the 8-bit sRGB colour (r, g, b) with its HSV hue shifted and saturation and
+// value scaled; unchanged options give exactly AlbedoFromSrgb(r, g, b).
+Eigen::Vector3f GrassAlbedo(int r, int g, int b, const FieldRaster::Options& o) {
+  if (o.grass_hue_shift_deg == 0.0 && o.grass_saturation == 1.0 && o.grass_value == 1.0) return AlbedoFromSrgb(r, g, b);
+  const double c[3] = {r / 255.0, g / 255.0, b / 255.0};
+  const double mx = std::max({c[0], c[1], c[2]}), mn = std::min({c[0], c[1], c[2]}), d = mx - mn;
+  double h = 0.0;  // degrees
+  if (d > 0) {
+    if (mx == c[0])
+      h = 60.0 * std::fmod((c[1] - c[2]) / d + 6.0, 6.0);
+    else if (mx == c[1])
+      h = 60.0 * ((c[2] - c[0]) / d + 2.0);
+    else
+      h = 60.0 * ((c[0] - c[1]) / d + 4.0);
+  }
+  const double sat = std::clamp((mx > 0 ? d / mx : 0.0) * o.grass_saturation, 0.0, 1.0);
+  const double val = std::clamp(mx * o.grass_value, 0.0, 1.0);
+  h = std::fmod(h + o.grass_hue_shift_deg + 360.0, 360.0);
+  const double chroma = val * sat, x = chroma * (1.0 - std::abs(std::fmod(h / 60.0, 2.0) - 1.0)), m = val - chroma;
+  double rgb[3] = {0, 0, 0};
+  const int sector = static_cast<int>(h / 60.0) % 6;
+  const double table[6][3] = {{chroma, x, 0}, {x, chroma, 0}, {0, chroma, x}, {0, x, chroma}, {x, 0, chroma}, {chroma, 0, x}};
+  for (int k = 0; k < 3; ++k) rgb[k] = table[sector][k] + m;
+  return {static_cast<float>(LinearFromSrgb(rgb[0])), static_cast<float>(LinearFromSrgb(rgb[1])),
+          static_cast<float>(LinearFromSrgb(rgb[2]))};
+}
+
 }  // namespace
 
 bool FieldRaster::Options::Check(std::string* why) const {
@@ -42,6 +71,10 @@ bool FieldRaster::Options::Check(std::string* why) const {
   if (!(stripe_width_m > 0)) return fail("stripe_width_m: must be positive");
   if (!(stripe_contrast >= 0 && stripe_contrast <= 0.5)) return fail("stripe_contrast: must be in [0, 0.5]");
   if (!(fine_noise >= 0 && fine_noise <= 0.5)) return fail("fine_noise: must be in [0, 0.5]");
+  if (!(paint_wear >= 0 && paint_wear <= 1)) return fail("paint_wear: must be in [0, 1]");
+  if (!(grass_hue_shift_deg >= -60 && grass_hue_shift_deg <= 60)) return fail("grass_hue_shift_deg: must be in [-60, 60]");
+  if (!(grass_saturation >= 0 && grass_saturation <= 2)) return fail("grass_saturation: must be in [0, 2]");
+  if (!(grass_value >= 0.2 && grass_value <= 2)) return fail("grass_value: must be in [0.2, 2]");
   return true;
 }
 
@@ -96,7 +129,7 @@ FieldRaster::FieldRaster(const FieldDimensions& field, const Options& o) {
             [&](double x, double y) { return std::abs(std::hypot(x, y) - rc) <= lw / 2; });
 
   // Grass: base colour, mowing stripes, patchy wear, fine blade noise; then the paint over it.
-  const Eigen::Vector3f grass = AlbedoFromSrgb(48, 124, 40), grass_dark = AlbedoFromSrgb(40, 104, 38);
+  const Eigen::Vector3f grass = GrassAlbedo(48, 124, 40, o), grass_dark = GrassAlbedo(40, 104, 38, o);
   const Eigen::Vector3f paint = AlbedoFromSrgb(232, 236, 228);
   l0.rgba.resize(4 * n);
   for (int j = 0; j < l0.h; ++j) {
@@ -104,7 +137,8 @@ FieldRaster::FieldRaster(const FieldDimensions& field, const Options& o) {
     for (int i = 0; i < l0.w; ++i) {
       const double x = -half_x_ + (i + 0.5) * s;
       const size_t k = static_cast<size_t>(j) * static_cast<size_t>(l0.w) + static_cast<size_t>(i);
-      const int stripe = static_cast<int>(std::floor((x + half_x_) / o.stripe_width_m));
+      const int stripe = static_cast<int>(
+          std::floor((o.stripes_along_y ? y + half_y_ : x + half_x_) / o.stripe_width_m));
       const double stripe_gain = 1.0 + (stripe % 2 == 0 ? o.stripe_contrast : -o.stripe_contrast);
       const double patch =
           ValueNoise(x / 1.3, y / 1.3, o.seed ^ 0x1111) * 0.05 + ValueNoise(x / 0.11, y / 0.11, o.seed ^ 0x2222) * 0.06;
@@ -112,7 +146,13 @@ FieldRaster::FieldRaster(const FieldDimensions& field, const Options& o) {
       const double blade = (HashUnit(h) - 0.5) * 2.0 * o.fine_noise;
       const double tint = ValueNoise(x / 0.4, y / 0.4, o.seed ^ 0x3333) * 0.5 + 0.5;  // 0..1 dark-green share
       const double gain = stripe_gain * (1.0 + patch) * (1.0 + blade);
-      const double cov = std::popcount(bits[k]) / static_cast<double>(kSub * kSub);
+      double cov = std::popcount(bits[k]) / static_cast<double>(kSub * kSub);
+      if (o.paint_wear > 0 && cov > 0) {  // patches where the paint is worn: smooth noise at ~0.3 m
+        const double worn = std::clamp(ValueNoise(x / 0.3, y / 0.3, o.seed ^ 0x4444) * 0.5 + 0.5 +
+                                           0.25 * ValueNoise(x / 0.07, y / 0.07, o.seed ^ 0x5555),
+                                       0.0, 1.0);
+        cov *= 1.0 - o.paint_wear * worn;
+      }
       const double m = o.paint_mix * cov;
       for (int c = 0; c < 3; ++c) {
         const double g = gain * (grass[c] + tint * 0.6 * (grass_dark[c] - grass[c]));

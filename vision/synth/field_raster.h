@@ -24,6 +24,12 @@ class FieldRaster {
     double stripe_width_m = 0.75;   // mowing stripes along x (bands across the field), m; > 0
     double stripe_contrast = 0.07;  // relative brightness change between stripes; [0, 0.5]
     double fine_noise = 0.14;       // relative brightness noise per texel (grass blades); [0, 0.5]
+    bool stripes_along_y = false;   // true: the stripes' bands run along x (stripe index from y)
+    double paint_wear = 0.0;        // worn paint: coverage drops by up to this share in patches of
+                                    // ~0.3 m (coverage, the alpha, is what remains); [0, 1]
+    double grass_hue_shift_deg = 0.0;  // grass hue shift (HSV), + towards blue-green; [-60, 60]
+    double grass_saturation = 1.0;     // scale of the grass' HSV saturation; [0, 2]
+    double grass_value = 1.0;          // scale of the grass' HSV value; [0.2, 2]
     uint64_t seed = 1;              // of the grass noise
     bool Check(std::string* why = nullptr) const;
   };

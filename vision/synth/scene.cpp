@@ -1,5 +1,6 @@
 #include "vision/synth/scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vision/core/error.h"
@@ -126,21 +127,22 @@ Eigen::Isometry3d AddLeg(std::vector<Primitive>& out, std::vector<ContactShadow>
                          const Eigen::Isometry3d& field_from_robot, double side, const RobotLook& look,
                          const Eigen::Vector3d& foot_half, uint16_t foot_id, uint16_t body_id) {
   const Eigen::Vector3f black = AlbedoFromSrgb(16, 16, 18);
-  const double foot_y = 0.07;
+  const double foot_y = std::max(0.07 * look.width_scale, foot_half.y() + 0.015), hs = look.height_scale;
   const double fx = 0.02 + side * look.stride_m / 2;
   const Eigen::Isometry3d field_from_foot =
       AddPart(out, field_from_robot, {fx, side * foot_y, foot_half.z()}, foot_half, black, foot_id);
   shadows.push_back({field_from_foot.translation().head<2>(), 0.09, 0.45});
-  AddPart(out, field_from_robot, {fx - 0.02, side * foot_y, 0.145}, {0.035, 0.035, 0.105}, look.limb_albedo,
-          body_id);  // shank
-  AddPart(out, field_from_robot, {0.5 * fx - 0.01, side * foot_y, 0.345}, {0.04, 0.045, 0.1}, look.body_albedo,
-          body_id);  // thigh
+  AddPart(out, field_from_robot, {fx - 0.02, side * foot_y, 0.145 * hs}, {0.035, 0.035, 0.105 * hs},
+          look.limb_albedo, body_id);  // shank
+  AddPart(out, field_from_robot, {0.5 * fx - 0.01, side * foot_y, 0.345 * hs}, {0.04, 0.045, 0.1 * hs},
+          look.body_albedo, body_id);  // thigh
   return field_from_foot;
 }
 
 void AddHip(std::vector<Primitive>& out, const Eigen::Isometry3d& field_from_robot, const RobotLook& look,
             uint16_t body_id) {
-  AddPart(out, field_from_robot, {0.0, 0.0, 0.47}, {0.06, 0.11, 0.03}, look.limb_albedo, body_id);
+  AddPart(out, field_from_robot, {0.0, 0.0, 0.47 * look.height_scale}, {0.06, 0.11 * look.width_scale, 0.03},
+          look.limb_albedo, body_id);
 }
 
 }  // namespace
@@ -199,20 +201,25 @@ int AddRobot(Scene& scene, const FieldPose& pose, const RobotLook& look) {
                   double pitch = 0.0) {
     AddPart(scene.primitives, field_from_robot, centre, half, albedo, r.body_id, pitch);
   };
+  SV_REQUIRE(look.height_scale >= 0.5 && look.height_scale <= 1.5 && look.width_scale >= 0.5 && look.width_scale <= 2,
+             "robot look: height_scale must be in [0.5, 1.5], width_scale in [0.5, 2]");
+  SV_REQUIRE((look.foot_half_size.array() > 0).all(), "robot look: foot_half_size must be positive");
+  r.foot_half_size = look.foot_half_size;
+  const double hs = look.height_scale, arm_y = 0.155 * look.width_scale;
   for (int i = 0; i < 2; ++i) {
     const size_t f = static_cast<size_t>(i);
     const double side = i == 0 ? 1.0 : -1.0;  // left, right
     r.foot_ids[f] = scene.NewId();
     r.field_from_foot[f] = AddLeg(scene.primitives, scene.contact_shadows, field_from_robot, side, look,
                                   r.foot_half_size, r.foot_ids[f], r.body_id);
-    part({0.0, side * 0.155, 0.58}, {0.03, 0.03, 0.16}, look.body_albedo, side * look.arm_swing_rad);  // arm
-    part({0.0, side * 0.155, 0.70}, {0.033, 0.033, 0.04}, look.marker_albedo, side * look.arm_swing_rad);
+    part({0.0, side * arm_y, 0.58 * hs}, {0.03, 0.03, 0.16 * hs}, look.body_albedo, side * look.arm_swing_rad);  // arm
+    part({0.0, side * arm_y, 0.70 * hs}, {0.033, 0.033, 0.04 * hs}, look.marker_albedo, side * look.arm_swing_rad);
   }
   AddHip(scene.primitives, field_from_robot, look, r.body_id);
-  part({0.0, 0.0, 0.63}, {0.07, 0.12, 0.13}, look.body_albedo);     // torso
-  part({0.0, 0.0, 0.78}, {0.025, 0.025, 0.02}, look.limb_albedo);   // neck
-  part({0.0, 0.0, 0.86}, {0.055, 0.065, 0.06}, look.body_albedo);   // head
-  part({0.05, 0.0, 0.87}, {0.01, 0.025, 0.015}, look.limb_albedo);  // camera bezel
+  part({0.0, 0.0, 0.63 * hs}, {0.07, 0.12 * look.width_scale, 0.13 * hs}, look.body_albedo);  // torso
+  part({0.0, 0.0, 0.78 * hs}, {0.025, 0.025, 0.02 * hs}, look.limb_albedo);                   // neck
+  part({0.0, 0.0, 0.86 * hs}, {0.055, 0.065, 0.06 * hs}, look.body_albedo);                   // head
+  part({0.05, 0.0, 0.87 * hs}, {0.01, 0.025, 0.015 * hs}, look.limb_albedo);                  // camera bezel
   GroupFrom(scene, first);
   scene.robots.push_back(r);
   return static_cast<int>(scene.robots.size()) - 1;

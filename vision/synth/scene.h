@@ -122,13 +122,17 @@ struct BallLook {
 // Adds a ball resting on the ground at ground_in_field; returns its index in scene.balls.
 int AddBall(Scene& scene, const Eigen::Vector2d& ground_in_field, const BallLook& look = {});
 
-// Appearance of another robot: ~0.9 m tall, light body, black feet (0.2 x 0.1 x 0.04 m).
+// Appearance of another robot: ~0.9 m tall, light body, black feet (0.2 x 0.1 x 0.04 m), at the
+// default proportions (scales 1); MakeOwnBody uses only the colours and the stride.
 struct RobotLook {
   Eigen::Vector3f body_albedo{0.75f, 0.75f, 0.75f};
   Eigen::Vector3f limb_albedo{0.5f, 0.5f, 0.5f};
   Eigen::Vector3f marker_albedo{0.05f, 0.6f, 0.8f};  // team marker (arms)
   double stride_m = 0.0;                             // left foot ahead by this much (walking)
   double arm_swing_rad = 0.0;
+  double height_scale = 1.0;  // AddRobot: heights of the legs, body and head (centres and extents); [0.5, 1.5]
+  double width_scale = 1.0;   // AddRobot: width of torso and hip, spread of the arms and legs; [0.5, 2]
+  Eigen::Vector3d foot_half_size{0.1, 0.05, 0.02};  // AddRobot: the feet (SceneRobot::foot_half_size), m
 };
 // Adds a robot standing at pose (its ego frame); returns its index in scene.robots.
 int AddRobot(Scene& scene, const FieldPose& pose, const RobotLook& look = {});

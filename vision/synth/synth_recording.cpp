@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 
 #include "vision/core/atomic_file.h"
@@ -47,6 +48,7 @@ Result<SynthSummary> WriteSynthRecording(const SynthOptions& o, const SynthProgr
   so.seed = o.seed;
   so.lightings = o.lightings;
   so.motion_blur = o.motion_blur;
+  so.variety = o.variety;
   so.field = o.field;
   so.robot = o.robot.description;
   so.offset = o.robot.offset;
@@ -59,7 +61,17 @@ Result<SynthSummary> WriteSynthRecording(const SynthOptions& o, const SynthProgr
   SynthSummary summary;
   summary.lightings = sequence.LightingsPresent();
   for (const Lighting l : summary.lightings) header.lightings.push_back(ToString(l));
-  auto writer = RecordingWriter::Create(o.out, o.camera, o.robot, header);
+  const bool vary = o.variety != Variety::kNone;
+  CameraModel camera_model = o.camera;
+  if (vary) {
+    header.variety = ToString(o.variety);
+    if (o.lens_from_variety) {
+      VarietyLens lens = DrawLens(o.variety, o.seed);
+      header.lens = lens.name;
+      camera_model = std::move(lens.camera);
+    }
+  }
+  auto writer = RecordingWriter::Create(o.out, camera_model, o.robot, header);
   if (!writer) return writer.failure();
 
   std::error_code ec;
@@ -70,11 +82,19 @@ Result<SynthSummary> WriteSynthRecording(const SynthOptions& o, const SynthProgr
   std::unique_ptr<std::FILE, FileCloser> truth_file(std::fopen(truth_path.c_str(), "wb"));
   if (!truth_file) return Error{truth_path.string() + ": cannot create"};
 
-  const Camera camera(o.camera);
-  const Renderer renderer(camera, o.field, o.renderer);
+  const Camera camera(camera_model);
+  // One renderer per carpet (its field raster); without variety there is one carpet, block 0.
+  std::optional<Renderer> renderer;
+  int64_t renderer_block = -1;
   for (int64_t i = 0; i < o.frames; ++i) {
     const SynthFrameSpec spec = sequence.Frame(i);
-    const RenderOutput image = renderer.Render(*spec.scene, spec.field_from_camera, spec.illumination, spec.own_body);
+    if (!renderer || spec.carpet_block != renderer_block) {
+      Renderer::Options ro = o.renderer;
+      if (vary) spec.carpet.ApplyTo(ro.field_raster);
+      renderer.emplace(camera, spec.scene->field, ro);
+      renderer_block = spec.carpet_block;
+    }
+    const RenderOutput image = renderer->Render(*spec.scene, spec.field_from_camera, spec.illumination, spec.own_body);
     const Projection projection(camera, spec.ego_from_camera);
     FrameTruth truth = BuildFrameTruth(*spec.scene, projection, spec.robot_pose, image, o.truth);
     truth.index = i;

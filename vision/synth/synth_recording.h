@@ -28,7 +28,10 @@ struct SynthOptions {
   uint64_t seed = 1;          // [0, kMaxSynthSeed]
   std::vector<Lighting> lightings{kAllLightings.begin(), kAllLightings.end()};  // equal consecutive blocks
   bool motion_blur = false;
+  Variety variety = Variety::kNone;  // how far the looks vary (variety.h); written to recording.json unless kNone
   CameraModel camera = DefaultWideAngleCamera();
+  bool lens_from_variety = false;    // with variety: camera is replaced by DrawLens(variety, seed) (the CLI
+                                     // sets it when no --camera is given); ignored with kNone
   RobotConfig robot;  // description and offset of the camera robot
   FieldDimensions field;
   Renderer::Options renderer;

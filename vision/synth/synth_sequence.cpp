@@ -17,6 +17,19 @@ Eigen::Matrix3d RandomRotation(Rng& rng) {
   return q.normalized().toRotationMatrix();
 }
 
+// A robot's colours and proportions under variety: black to dark grey bodies for a share of them.
+void VaryRobot(Rng& r, const SceneVariety& v, RobotLook& look) {
+  if (r.Chance(v.dark_robot_share)) {
+    const int body = r.UniformInt(14, 70), limb = r.UniformInt(10, 45);
+    look.body_albedo = Srgb(body, body, body + 2);
+    look.limb_albedo = Srgb(limb, limb, limb);
+  }
+  look.height_scale = r.Uniform(v.height_scale_min, v.height_scale_max);
+  look.width_scale = r.Uniform(v.width_scale_min, v.width_scale_max);
+  const double feet = r.Uniform(v.foot_scale_min, v.foot_scale_max);
+  look.foot_half_size = Eigen::Vector3d(0.1 * feet, 0.05 * feet, 0.02);
+}
+
 struct Placement {
   std::vector<std::pair<Eigen::Vector2d, double>> taken;  // centre, clearance radius
   bool Free(const Eigen::Vector2d& p, double r) const {
@@ -35,8 +48,10 @@ Eigen::Vector2d Around(Rng& rng, const FieldPose& robot, double bearing, double 
 
 }  // namespace
 
-Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& robot, double look) {
+Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& robot, double look,
+                    const SceneVariety& variety) {
   Scene s = MakeFieldScene(field);
+  Rng vrng(variety.seed);
   const double hx = field.length_m / 2, hy = field.width_m / 2;
   const double cx = hx + field.border_strip_m, cy = hy + field.border_strip_m;  // carpet
   Placement place;
@@ -60,6 +75,7 @@ Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& rob
       look_r.marker_albedo = (i % 2 == 0) == team_cyan ? Srgb(20, 170, 220) : Srgb(210, 40, 150);
       look_r.stride_m = rng.Uniform(-0.06, 0.06);
       look_r.arm_swing_rad = rng.Uniform(-0.25, 0.25);
+      if (variety.enabled) VaryRobot(vrng, variety, look_r);
       AddRobot(s, {p.x(), p.y(), yaw}, look_r);
       place.taken.push_back({p, 0.3});
       break;
@@ -89,12 +105,13 @@ Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& rob
   }
 
   // Beyond the carpet: people and white clutter, between the carpet and the walls.
-  auto outside = [&](double margin_min, double margin_max) {
-    const int side = rng.UniformInt(0, 3);
-    const double m = rng.Uniform(margin_min, margin_max);
-    if (side < 2) return Eigen::Vector2d(rng.Uniform(-cx - 1.0, cx + 1.0), (side == 0 ? 1 : -1) * (cy + m));
-    return Eigen::Vector2d((side == 2 ? 1 : -1) * (cx + m), rng.Uniform(-cy - 1.0, cy + 1.0));
+  auto outside_with = [&](Rng& r, double margin_min, double margin_max) {
+    const int side = r.UniformInt(0, 3);
+    const double m = r.Uniform(margin_min, margin_max);
+    if (side < 2) return Eigen::Vector2d(r.Uniform(-cx - 1.0, cx + 1.0), (side == 0 ? 1 : -1) * (cy + m));
+    return Eigen::Vector2d((side == 2 ? 1 : -1) * (cx + m), r.Uniform(-cy - 1.0, cy + 1.0));
   };
+  auto outside = [&](double margin_min, double margin_max) { return outside_with(rng, margin_min, margin_max); };
   const std::array<Eigen::Vector3f, 8> shirts{Srgb(40, 60, 140),  Srgb(230, 230, 228), Srgb(160, 30, 35),
                                               Srgb(40, 40, 42),   Srgb(90, 90, 95),    Srgb(220, 180, 60),
                                               Srgb(120, 80, 160), Srgb(50, 120, 70)};
@@ -132,6 +149,31 @@ Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& rob
       AddBox(s, p, yaw, {rng.Uniform(1.5, 2.0), 0.7, 0.75}, white);  // table with a cloth
     }
   }
+  if (!variety.enabled) return s;
+
+  // Variety: more people in shirts of any colour, white trusses and standing boards.
+  const int n_extra = vrng.UniformInt(variety.extra_people_min, variety.extra_people_max);
+  for (int i = 0; i < n_extra; ++i) {
+    const Eigen::Vector2d p = outside_with(vrng, 0.25, 2.6);
+    const double yaw = std::atan2(-p.y(), -p.x()) + vrng.Uniform(-0.8, 0.8);
+    const double height = vrng.Uniform(1.5, 1.95);
+    const Eigen::Vector3f shirt = Srgb(vrng.UniformInt(15, 245), vrng.UniformInt(15, 245), vrng.UniformInt(15, 245));
+    const int t = vrng.UniformInt(20, 140);
+    AddPerson(s, p, yaw, height, shirt, Srgb(t, t, vrng.UniformInt(20, 140)));
+  }
+  const int n_white = vrng.UniformInt(variety.white_things_min, variety.white_things_max);
+  for (int i = 0; i < n_white; ++i) {
+    const Eigen::Vector2d p = outside_with(vrng, 0.3, 2.6);
+    const double yaw = std::atan2(-p.y(), -p.x()) + M_PI / 2 + vrng.Uniform(-0.3, 0.3);
+    const int w = vrng.UniformInt(225, 250);
+    const Eigen::Vector3f white = Srgb(w, w, w - 3);
+    if (vrng.Chance(0.5)) {  // a truss: a thin white column, 1.8..3 m
+      const double side = vrng.Uniform(0.06, 0.14);
+      AddBox(s, p, yaw, {side, side, vrng.Uniform(1.8, 3.0)}, white);
+    } else {  // a standing board
+      AddBox(s, p, yaw, {vrng.Uniform(0.8, 2.5), 0.03, vrng.Uniform(1.2, 2.2)}, white);
+    }
+  }
   return s;
 }
 
@@ -164,6 +206,9 @@ struct SynthSequence::Segment {
   std::shared_ptr<const Scene> scene;
   Rng light_rng{0};  // copied per frame: DrawIllumination draws the same count for every condition
   Eigen::Vector2d look_at{0, 0};
+  SegmentLook look;  // variety (defaults with kNone)
+  int64_t carpet_block = 0;
+  CarpetLook carpet;
 };
 
 SynthSequence::SynthSequence(SynthSequenceOptions options) : options_(std::move(options)) {
@@ -209,6 +254,13 @@ std::shared_ptr<const SynthSequence::Segment> SynthSequence::SegmentAt(int64_t k
   seg->yaw_freq = rng.Uniform(0.2, 0.7);
   seg->yaw_phase = rng.Uniform(0, 2 * M_PI);
   seg->pitch0 = rng.Uniform(0.25, 0.85);
+  const bool vary = options_.variety != Variety::kNone;
+  if (vary) {
+    seg->look = DrawSegmentLook(options_.variety, options_.seed, k);
+    seg->pitch0 = seg->look.pitch_min_rad + (seg->look.pitch_max_rad - seg->look.pitch_min_rad) * (seg->pitch0 - 0.25) / 0.6;
+    seg->carpet_block = k / kCarpetBlockSegments;
+  }
+  seg->carpet = DrawCarpetLook(options_.variety, options_.seed, seg->carpet_block, f);
   seg->pitch_amp = rng.Uniform(0.03, 0.15);
   seg->pitch_freq = rng.Uniform(0.2, 0.6);
   seg->pitch_phase = rng.Uniform(0, 2 * M_PI);
@@ -219,7 +271,9 @@ std::shared_ptr<const SynthSequence::Segment> SynthSequence::SegmentAt(int64_t k
   const double b = seg->start.theta_rad + seg->yaw0;
   seg->look_at =
       Eigen::Vector2d(seg->start.x_m + look_distance * std::cos(b), seg->start.y_m + look_distance * std::sin(b));
-  seg->scene = std::make_shared<const Scene>(GenerateScene(f, rng, seg->start, seg->yaw0));
+  FieldDimensions scene_field = f;
+  scene_field.line_width_m = seg->carpet.line_width_m;
+  seg->scene = std::make_shared<const Scene>(GenerateScene(scene_field, rng, seg->start, seg->yaw0, seg->look.scene));
   seg->light_rng = rng;
   cached_index_ = k;
   cached_ = seg;
@@ -258,6 +312,7 @@ SynthFrameSpec SynthSequence::Frame(int64_t index) {
   ks.torso_roll_rad = sway * 0.035 * std::sin(step);
   ks.torso_pitch_rad = seg->lean + sway * 0.015 * std::sin(2 * step);
   ks.torso_height_m = options_.robot.torso_height_m - (seg->walking ? 0.01 + 0.004 * std::cos(2 * step) : 0.0);
+  if (options_.variety != Variety::kNone) ks.torso_height_m += seg->look.torso_height_offset_m;
   const double yaw_limit = std::min(1.2, options_.robot.head_yaw_limit_rad);
   ks.head_yaw_rad = std::clamp(seg->yaw0 + seg->yaw_amp * std::sin(2 * M_PI * seg->yaw_freq * tau + seg->yaw_phase),
                                -yaw_limit, yaw_limit);
@@ -273,9 +328,15 @@ SynthFrameSpec SynthSequence::Frame(int64_t index) {
 
   Rng light = seg->light_rng;
   s.illumination = DrawIllumination(s.lighting, light, {seg->start.x_m, seg->start.y_m}, seg->look_at, options_.field);
+  if (options_.variety != Variety::kNone) seg->look.light.ApplyTo(s.illumination);
+  s.carpet_block = seg->carpet_block;
+  s.carpet = seg->carpet;
   Rng frame_rng(HashCombine(options_.seed ^ 0xF4A3E5ULL, static_cast<uint64_t>(index)));
   s.illumination.noise_seed = frame_rng.Next();
-  const double blur_len = frame_rng.Uniform(2.5, 7.0), blur_angle = frame_rng.Uniform(0, M_PI);
+  double blur_len = frame_rng.Uniform(2.5, 7.0);
+  const double blur_angle = frame_rng.Uniform(0, M_PI);
+  if (options_.variety != Variety::kNone)  // the same draw, mapped onto the look's range
+    blur_len = seg->look.blur_min_px + (seg->look.blur_max_px - seg->look.blur_min_px) * (blur_len - 2.5) / 4.5;
   if (options_.motion_blur) {
     s.illumination.motion_blur_px = static_cast<float>(blur_len);
     s.illumination.motion_blur_angle_rad = static_cast<float>(blur_angle);

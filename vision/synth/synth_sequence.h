@@ -15,6 +15,11 @@
 // The lighting of frame i is lightings[floor(i * L / frames)] (L conditions in equal consecutive
 // blocks). Timestamps are i * frame_step_s. With motion_blur, every frame gets a linear blur of
 // 2.5..7 px in a random direction.
+// With variety (variety.h) other than kNone, each segment also has a look: its carpet (per block of
+// kCarpetBlockSegments segments: SynthFrameSpec::carpet, the scene's field line width), light,
+// torso height, head pitch range, other robots and what stands beyond the carpet, and the blur
+// length range. The draws above stay as they are; the look only maps or adds to them, from streams
+// of its own, so kNone gives exactly the frames without variety.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
@@ -27,13 +32,17 @@
 #include "vision/synth/lighting.h"
 #include "vision/synth/rng.h"
 #include "vision/synth/scene.h"
+#include "vision/synth/variety.h"
 
 namespace sv::vision {
 
 // A random scene for one segment: the field furniture of MakeFieldScene plus balls, other robots,
 // people and clutter. Objects on the field keep clear of the camera robot at `robot_pose`; about
 // two thirds of the balls and half of the robots lie within ~1 rad of `look_bearing_rad` (ego).
-Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& robot_pose, double look_bearing_rad);
+// variety.enabled: the robots' colours and proportions and extra people and white things beyond
+// the carpet are drawn from variety's own stream (rng draws the same values as without).
+Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& robot_pose, double look_bearing_rad,
+                    const SceneVariety& variety = {});
 
 struct SynthSequenceOptions {
   int64_t frames = 40;  // [1, 1000000]
@@ -42,6 +51,7 @@ struct SynthSequenceOptions {
   bool motion_blur = false;                                                     // blur every frame (see above)
   double frame_step_s = 1.0 / 30.0;                                             // between timestamps, s; (0, 10]
   int segment_frames = 10;  // frames per random pose and scene; [1, 10000]
+  Variety variety = Variety::kNone;  // how far the looks vary (variety.h); kNone: the one look
   FieldDimensions field;
   RobotDescription robot;
   KinematicOffset offset;  // the robot's torso-camera offset (zero: the nominal model)
@@ -61,6 +71,8 @@ struct SynthFrameSpec {
   std::shared_ptr<const Scene> scene;  // shared by the frames of a segment
   OwnBody own_body;                    // the camera robot's legs at robot_pose (Renderer::Render's own_body)
   Illumination illumination;
+  int64_t carpet_block = 0;  // segment / kCarpetBlockSegments with variety, else 0 (one carpet)
+  CarpetLook carpet;         // the carpet of the block (kNone: defaults; the renderer's options stand)
 };
 
 class SynthSequence {

@@ -39,7 +39,8 @@ int RunSynth(const Argv& argv, std::ostream& out, std::ostream&) {
                 {"--seed", "S", "random seed, 0..2^53-1 (default 1); the same seed gives the same recording"},
                 {"--lighting", "L", "normal, poor, natural, dark, or all: four equal consecutive blocks (default)"},
                 {"--blur", "", "add linear motion blur (2.5..7 px, random direction) to every frame"},
-                {"--camera", "FILE", "camera file (OpenCV or ROS YAML); default: the built-in 150 deg lens"},
+                {"--variety", "V", "none (default), some or wide: how far carpet, light, robot height, lens, robots, clutter and blur vary (docs/formats.md)"},
+                {"--camera", "FILE", "camera file (OpenCV or ROS YAML); default: the built-in 150 deg lens (with --variety some|wide: one of three lenses, from the seed)"},
                 {"--robot", "FILE", "robot config (description and torso-camera offset) of the camera robot; default: built in"}});
   if (!args.ParseOrHelp(argv, out)) return 0;
   if (!args.positionals().empty()) throw UsageError("synth: unexpected argument " + args.positionals()[0]);
@@ -50,6 +51,12 @@ int RunSynth(const Argv& argv, std::ostream& out, std::ostream&) {
   o.seed = ParseSeed(args);
   o.lightings = ParseLighting(args);
   o.motion_blur = args.Flag("--blur");
+  const std::string variety = args.Value("--variety", "none");
+  if (const auto v = vision::VarietyFromString(variety))
+    o.variety = *v;
+  else
+    throw UsageError("synth: --variety: expected none, some or wide, got '" + variety + "'");
+  o.lens_from_variety = !args.Value("--camera");
   try {
     o.camera = LoadCameraOrDefault(args);
   } catch (const UsageError& e) {
@@ -66,7 +73,9 @@ int RunSynth(const Argv& argv, std::ostream& out, std::ostream&) {
   if (!summary) throw UsageError("synth: --out: " + summary.error());
   out << "wrote " << summary->frames_written << " frames to " << o.out.string() << " (lighting:";
   for (const vision::Lighting l : summary->lightings) out << " " << vision::ToString(l);
-  out << ", seed " << o.seed << (o.motion_blur ? ", motion blur" : "") << ")\n";
+  out << ", seed " << o.seed << (o.motion_blur ? ", motion blur" : "");
+  if (o.variety != vision::Variety::kNone) out << ", variety " << vision::ToString(o.variety);
+  out << ")\n";
   return 0;
 }
 
