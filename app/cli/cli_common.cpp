@@ -1,6 +1,7 @@
 #include "app/cli/cli_common.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "vision/camera/camera.h"
 #include "vision/camera/camera_file.h"
@@ -33,6 +34,38 @@ vision::PipelineConfig LoadPipelineConfigOrDefault(const CliArgs& args, const st
     config.ball_model = shipped.value();
   }
   return config;
+}
+
+std::vector<CliArgs::Option> FrameInputOptions() {
+  return {{"--camera", "FILE", "image folders and videos: camera file (OpenCV or ROS YAML) for images of its size"},
+          {"--hfov-deg", "DEG", "image folders and videos: field of view of the pinhole stand-in for other sizes (default 70)"}};
+}
+
+FrameInput OpenFrameInput(const CliArgs& args, const std::string& command, const std::string& input) {
+  FrameInput in;
+  in.input = input;
+  in.stand_in_hfov_rad = args.Number("--hfov-deg", 70.0, 1.0, 179.0) * M_PI / 180.0;
+  if (vision::IsCameraInput(input))
+    throw UsageError(command + ": " + input + ": expected a recording, an image folder or a video, not a camera");
+  auto opened = vision::OpenFrameSource(input);
+  if (!opened) throw UsageError(command + ": " + opened.error());
+  in.kind = opened->kind;
+  in.camera = opened->camera;
+  in.source = std::move(opened).value().source;
+  if (!in.camera && args.Value("--camera")) {
+    auto file = vision::ReadCameraFile(*args.Value("--camera"));
+    if (!file) throw UsageError(command + ": --camera: " + file.error());
+    in.camera = file->camera;
+  }
+  return in;
+}
+
+const vision::Pipeline& PipelineForFrame(const FrameInput& in, vision::PipelinesBySize& pipelines, const vision::Frame& frame,
+                                         const std::string& command) {
+  if (in.kind == vision::InputKind::kRecording && in.camera && frame.bgr.size() != in.camera->image_size())
+    throw UsageError(command + ": " + (std::filesystem::path(in.input) / frame.name).string() + ": " + std::to_string(frame.bgr.cols) +
+                     "x" + std::to_string(frame.bgr.rows) + " does not match the recording's camera.yaml");
+  return pipelines.For(frame.bgr.size());
 }
 
 double Median(std::vector<double> v) {

@@ -1,13 +1,19 @@
 #pragma once
 // Helpers shared by the CLI's commands: loading the inputs every command takes the same way.
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli/cli_args.h"
 #include "vision/camera/camera_model.h"
 #include "vision/core/json.h"
 #include "vision/geometry/robot_config.h"
+#include "vision/io/frame_source.h"
+#include "vision/io/open_frame_source.h"
 #include "vision/pipeline/pipeline_config.h"
+#include "vision/pipeline/pipelines_by_size.h"
 
 namespace sv::app {
 
@@ -19,6 +25,30 @@ vision::CameraModel LoadCameraOrDefault(const CliArgs& args, const std::string& 
 // The ball model: --ball-model FILE when the command has that option and it is given, else the
 // shipped one (resources/models/ball_cascade.yaml); a bad model file is a UsageError naming it.
 vision::PipelineConfig LoadPipelineConfigOrDefault(const CliArgs& args, const std::string& option = "--config");
+
+// The input of a command that reads frames, as the GUI takes it: a recording folder (its frames
+// with their poses, its own camera), a folder of images or a video (no pose: the pipeline runs
+// its image-space rules). Cameras are no input here.
+struct FrameInput {
+  std::string input;                           // as the user named it, for messages
+  vision::InputKind kind = vision::InputKind::kRecording;
+  std::unique_ptr<vision::FrameSource> source;
+  // The recording's camera; else --camera FILE's (for images of its size); else none.
+  std::optional<vision::CameraModel> camera;
+  double stand_in_hfov_rad = 0.0;              // --hfov-deg: the pinhole stand-in for other sizes
+};
+
+// The options FrameInput reads (--camera, --hfov-deg), to append to a command's own.
+std::vector<CliArgs::Option> FrameInputOptions();
+
+// Opens `input` for `command`. A missing input, a folder without images, a file that is no
+// video, a camera device or a bad --camera file is a UsageError naming the input and the problem.
+FrameInput OpenFrameInput(const CliArgs& args, const std::string& command, const std::string& input);
+
+// The pipeline for `frame` of `in`: one per image size (PipelinesBySize, built on first use). A
+// recording's frames must be the size of its camera.yaml (else a UsageError naming the frame).
+const vision::Pipeline& PipelineForFrame(const FrameInput& in, vision::PipelinesBySize& pipelines, const vision::Frame& frame,
+                                         const std::string& command);
 
 // Writes `offset` into the robot config at `path`: the file's other keys are kept when it exists,
 // else `base` supplies them. A bad file or a failed write is a UsageError naming `command`.

@@ -1,8 +1,11 @@
 // soccer-vision-cli: the headless front end over sv_vision and sv_calibration.
 // Exit codes: 0 success; 2 bad command line or bad input (one line on stderr saying which input
 // and what is wrong); 1 an internal error.
+#include <cstdlib>
 #include <exception>
 #include <iostream>
+
+#include <opencv2/core/utils/logger.hpp>
 
 #include "app/cli/cli_args.h"
 #include "app/cli/commands.h"
@@ -26,6 +29,10 @@ void PrintHelp(std::ostream& out) {
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
   sv::vision::KeepFrameBuffersInHeap();
+  // OpenCV's own log lines (a file that is no video makes its back ends print a dozen) would break
+  // the promise of one line on stderr per bad input; the CLI says what went wrong itself.
+  // OPENCV_LOG_LEVEL, when set, still decides.
+  if (!std::getenv("OPENCV_LOG_LEVEL")) cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help") {
     PrintHelp(std::cout);
     return argc < 2 ? 2 : 0;

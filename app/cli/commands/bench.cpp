@@ -1,5 +1,5 @@
-// bench: the pipeline's cost per stage over a recording, single-threaded, after one warm-up pass,
-// against a floor: cv::cvtColor to HSV + cv::Canny on V + cv::HoughLinesP with the pipeline's own
+// bench: the pipeline's cost per stage over a recording, a folder of images or a video,
+// single-threaded, after one warm-up pass, against a floor: cv::cvtColor to HSV + cv::Canny on V + cv::HoughLinesP with the pipeline's own
 // line parameters, on the same frames.
 #include <chrono>
 #include <iomanip>
@@ -11,7 +11,6 @@
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
 #include "vision/core/json.h"
-#include "vision/io/recording.h"
 #include "vision/pipeline/pipeline.h"
 
 namespace sv::app {
@@ -59,40 +58,47 @@ vision::Json ToJson(const Stat& s) {
 }  // namespace
 
 int RunBench(const Argv& argv, std::ostream& out, std::ostream&) {
-  CliArgs args("bench",
-               {{"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
-                {"--ball-model", "FILE", "ball model (train-ball); default: resources/models/ball_cascade.yaml"},
-                {"--frames", "N", "time N frames spread evenly over the recording (default: all)"},
-                {"--json", "", "print one JSON object"}},
-               "DIR");
+  std::vector<CliArgs::Option> options = {
+      {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
+      {"--ball-model", "FILE", "ball model (train-ball); default: resources/models/ball_cascade.yaml"},
+      {"--frames", "N", "time N frames spread evenly over the input (default: all)"},
+      {"--json", "", "print one JSON object"}};
+  for (auto& o : FrameInputOptions()) options.push_back(o);
+  CliArgs args("bench", options, "INPUT (a recording, a folder of images or a video)");
   if (!args.ParseOrHelp(argv, out)) return 0;
-  if (args.positionals().size() != 1) throw UsageError("bench: expected one recording folder (see --help)");
+  if (args.positionals().size() != 1) throw UsageError("bench: expected one recording, image folder or video (see --help)");
   const int wanted = args.Integer("--frames", 0, 1, 1000000);
   const vision::PipelineConfig config = LoadPipelineConfigOrDefault(args);
-  auto source = vision::RecordingSource::Open(args.positionals()[0]);
-  if (!source) throw UsageError(source.error());
-  const vision::Pipeline pipeline(vision::Camera((*source)->recording().camera), config);
+  FrameInput in = OpenFrameInput(args, "bench", args.positionals()[0]);
+  vision::PipelinesBySize pipelines(in.camera, config, in.stand_in_hfov_rad);
   cv::setNumThreads(1);  // the paper's budget is one core
 
-  // All frames, or `wanted` of them spread evenly over the recording (only those are decoded).
-  const size_t recorded = (*source)->recording().frames.size();
-  const size_t count = wanted > 0 ? std::min(recorded, static_cast<size_t>(wanted)) : recorded;
+  // All frames, or `wanted` of them spread evenly over the input (only those are decoded; a
+  // source that cannot seek gives its first `wanted`).
+  const std::optional<int64_t> known = in.source->FrameCount();
+  const int64_t recorded = known.value_or(-1);
+  const bool spread = wanted > 0 && recorded > wanted;
   std::vector<vision::Frame> frames;
   vision::Frame f;
-  for (size_t k = 0; k < count; ++k) {
-    if (count < recorded) (*source)->Seek(k * recorded / count);
-    const vision::ReadResult r = (*source)->Read(f);
+  for (int64_t k = 0; wanted == 0 || static_cast<int64_t>(frames.size()) < wanted; ++k) {
+    if (spread) {
+      if (k >= wanted) break;
+      in.source->Seek(k * recorded / wanted);
+    }
+    const vision::ReadResult r = in.source->Read(f);
     if (r.status == vision::ReadStatus::kEnd) break;
-    if (r.status != vision::ReadStatus::kFrame) continue;
-    if (f.bgr.size() != pipeline.camera().model().image_size()) throw UsageError("bench: " + f.name + ": size does not match camera.yaml");
+    if (r.status == vision::ReadStatus::kBadFrame) continue;
+    if (r.status != vision::ReadStatus::kFrame) throw UsageError("bench: " + in.input + ": " + r.message);
+    (void)PipelineForFrame(in, pipelines, f, "bench");  // checks the size, builds the pipeline outside the timing
     frames.push_back(f);
+    frames.back().bgr = f.bgr.clone();
   }
-  if (frames.empty()) throw UsageError("bench: " + args.positionals()[0] + ": no readable frames");
+  if (frames.empty()) throw UsageError("bench: " + in.input + ": no readable frames");
 
-  for (const auto& frame : frames) (void)pipeline.Process(frame);  // warm-up pass
+  for (const auto& frame : frames) (void)pipelines.For(frame.bgr.size()).Process(frame);  // warm-up pass
   std::vector<double> total, floor, hsv, fb, ball, lines, circle, posts, obstacles;
   for (const auto& frame : frames) {
-    const vision::Detections d = pipeline.Process(frame);
+    const vision::Detections d = pipelines.For(frame.bgr.size()).Process(frame);
     total.push_back(d.times.total_ms);
     hsv.push_back(d.times.hsv_ms);
     fb.push_back(d.times.field_boundary_ms);

@@ -1,5 +1,6 @@
-// detect: runs the vision pipeline over a recording and writes one JSON object per frame with
-// every detection (docs/formats.md, "Detections").
+// detect: runs the vision pipeline over a recording, a folder of images or a video and writes one
+// JSON object per frame with every detection (docs/formats.md, "Detections"). Image folders and
+// videos have no pose: the pipeline runs its image-space rules, and each line names its image.
 #include <ostream>
 
 #include "app/cli/cli_common.h"
@@ -10,27 +11,41 @@
 namespace sv::app {
 
 int RunDetect(const Argv& argv, std::ostream& out, std::ostream& err) {
-  CliArgs args("detect",
-               {{"--out", "FILE", "detections file to write (JSON lines); required"},
-                {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
-                {"--ball-model", "FILE", "ball model (train-ball); default: resources/models/ball_cascade.yaml"},
-                {"--quiet", "", "no summary line"}},
-               "DIR");
+  std::vector<CliArgs::Option> options = {
+      {"--out", "FILE", "detections file to write (JSON lines); required"},
+      {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
+      {"--ball-model", "FILE", "ball model (train-ball); default: resources/models/ball_cascade.yaml"},
+      {"--quiet", "", "no summary line"}};
+  for (auto& o : FrameInputOptions()) options.push_back(o);
+  CliArgs args("detect", options, "INPUT (a recording, a folder of images or a video)");
   if (!args.ParseOrHelp(argv, out)) return 0;
-  if (args.positionals().size() != 1) throw UsageError("detect: expected one recording folder (see --help)");
+  if (args.positionals().size() != 1) throw UsageError("detect: expected one recording, image folder or video (see --help)");
   const std::string out_path = args.Required("--out");
   const vision::PipelineConfig config = LoadPipelineConfigOrDefault(args);
+  FrameInput in = OpenFrameInput(args, "detect", args.positionals()[0]);
   if (config.ball.enabled && !config.ball_model)
     if (auto m = vision::DefaultBallModel(); !m) err << "soccer-vision-cli: detect: warning: no ball detection: " << m.error() << "\n";
-  auto run = vision::RunPipelineOnRecording(args.positionals()[0], config);
-  if (!run) throw UsageError(run.error());
-  for (const std::string& s : run->skipped) err << "soccer-vision-cli: detect: skipped " << s << "\n";
-  if (vision::Status s = vision::WriteDetectionsFile(out_path, run->detections); !s) throw UsageError(s.error());
+
+  vision::PipelinesBySize pipelines(in.camera, config, in.stand_in_hfov_rad);
+  std::vector<vision::Detections> detections;
+  vision::Frame frame;
+  while (true) {
+    const vision::ReadResult r = in.source->Read(frame);
+    if (r.status == vision::ReadStatus::kEnd) break;
+    if (r.status == vision::ReadStatus::kBadFrame) {
+      err << "soccer-vision-cli: detect: skipped " << r.message << "\n";
+      continue;
+    }
+    if (r.status != vision::ReadStatus::kFrame) throw UsageError("detect: " + in.input + ": " + r.message);
+    detections.push_back(PipelineForFrame(in, pipelines, frame, "detect").Process(frame));
+  }
+  if (vision::Status s = vision::WriteDetectionsFile(out_path, detections); !s) throw UsageError(s.error());
   if (!args.Flag("--quiet")) {
     double total = 0;
-    for (const auto& d : run->detections) total += d.times.total_ms;
-    const size_t n = run->detections.size();
-    out << "detect: " << n << " frames, mean " << (n ? total / n : 0.0) << " ms per frame -> " << out_path << "\n";
+    for (const auto& d : detections) total += d.times.total_ms;
+    const size_t n = detections.size();
+    out << "detect: " << n << " frames (" << vision::ToString(in.kind) << (in.kind == vision::InputKind::kRecording ? "" : ", no pose")
+        << "), mean " << (n ? total / n : 0.0) << " ms per frame -> " << out_path << "\n";
   }
   return 0;
 }

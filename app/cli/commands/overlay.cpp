@@ -9,9 +9,7 @@
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
-#include "vision/camera/camera_file.h"
 #include "vision/core/atomic_file.h"
-#include "vision/io/open_frame_source.h"
 #include "vision/io/recording.h"
 #include "vision/pipeline/overlay.h"
 #include "vision/pipeline/pipeline.h"
@@ -48,50 +46,41 @@ void DrawTruth(cv::Mat& image, const vision::FrameTruth& t, const vision::Projec
 }  // namespace
 
 int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
-  CliArgs args("overlay",
-               {{"--out", "DIR", "folder for the annotated PNGs (created); required"},
-                {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
-                {"--camera", "FILE", "image folders and videos: camera file for images of its size"},
-                {"--hfov-deg", "DEG", "image folders: field of view of the pinhole stand-in for other sizes (default 70)"},
-                {"--truth", "", "rendered recordings: also draw what is expected observable (white, thin)"},
-                {"--first", "N", "first frame index (default 0)"},
-                {"--count", "N", "number of frames (default: all)"}},
-               "DIR");
+  std::vector<CliArgs::Option> options = {
+      {"--out", "DIR", "folder for the annotated PNGs (created); required"},
+      {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
+      {"--truth", "", "rendered recordings: also draw what is expected observable (white, thin)"},
+      {"--first", "N", "first frame index (default 0)"},
+      {"--count", "N", "number of frames (default: all)"}};
+  for (auto& o : FrameInputOptions()) options.push_back(o);
+  CliArgs args("overlay", options, "INPUT (a recording, a folder of images or a video)");
   if (!args.ParseOrHelp(argv, out)) return 0;
-  if (args.positionals().size() != 1) throw UsageError("overlay: expected one recording or image folder (see --help)");
-  const std::filesystem::path in = args.positionals()[0], out_dir = args.Required("--out");
+  if (args.positionals().size() != 1) throw UsageError("overlay: expected one recording, image folder or video (see --help)");
+  const std::filesystem::path in_path = args.positionals()[0], out_dir = args.Required("--out");
   const int first = args.Integer("--first", 0, 0, 100000000);
   const int count = args.Integer("--count", 100000000, 1, 100000000);
-  const double hfov = args.Number("--hfov-deg", 70.0, 1.0, 179.0) * M_PI / 180.0;
   const vision::PipelineConfig config = LoadPipelineConfigOrDefault(args);
 
-  std::unique_ptr<vision::FrameSource> source;
-  std::optional<vision::CameraModel> camera;
   std::vector<vision::FrameTruth> truth;
   if (args.Flag("--truth")) {
-    auto t = vision::ReadGroundTruth(in.string());
+    auto t = vision::ReadGroundTruth(in_path.string());
     if (!t) throw UsageError("overlay: --truth: " + t.error());
     truth = std::move(t).value();
   }
-  if (vision::IsCameraInput(in.string()))
-    throw UsageError("overlay: " + in.string() + ": expected a recording, an image folder or a video, not a camera");
-  auto opened = vision::OpenFrameSource(in.string());
-  if (!opened) throw UsageError(opened.error());
-  camera = opened->camera;
-  source = std::move(opened).value().source;
-  if (!camera && args.Value("--camera")) camera = LoadCameraOrDefault(args);
+  FrameInput in = OpenFrameInput(args, "overlay", in_path.string());
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw UsageError("overlay: " + out_dir.string() + ": cannot create: " + ec.message());
 
-  vision::PipelinesBySize pipelines(camera, config, hfov);
+  vision::PipelinesBySize pipelines(in.camera, config, in.stand_in_hfov_rad);
   vision::Frame frame;
   int written = 0;
   while (written < count) {
-    const vision::ReadResult r = source->Read(frame);
+    const vision::ReadResult r = in.source->Read(frame);
     if (r.status == vision::ReadStatus::kEnd) break;
+    if (r.status == vision::ReadStatus::kFailed) throw UsageError("overlay: " + in.input + ": " + r.message);
     if (r.status != vision::ReadStatus::kFrame || frame.index < first) continue;
-    const vision::Pipeline& pipeline = pipelines.For(frame.bgr.size());
+    const vision::Pipeline& pipeline = PipelineForFrame(in, pipelines, frame, "overlay");
     const vision::Detections d = pipeline.Process(frame);
     cv::Mat image = frame.bgr.clone();
     vision::OverlayOptions o;
