@@ -25,6 +25,7 @@ int RunOverlay(const Argv& args, std::ostream& out, std::ostream& err);
 int RunBench(const Argv& args, std::ostream& out, std::ostream& err);
 int RunConfigDefaults(const Argv& args, std::ostream& out, std::ostream& err);
 int RunEvaluate(const Argv& args, std::ostream& out, std::ostream& err);
+int RunScoreReal(const Argv& args, std::ostream& out, std::ostream& err);
 int RunSynth(const Argv& args, std::ostream& out, std::ostream& err);
 int RunCalibrateIntrinsics(const Argv& args, std::ostream& out, std::ostream& err);
 int RunBoard(const Argv& args, std::ostream& out, std::ostream& err);
