@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/core/error.h"
+#include "vision/evaluation/matching.h"
 #include "vision/pipeline/pipelines_by_size.h"
 
 namespace sv::vision {
@@ -115,18 +116,9 @@ RealScore ScoreRealFrame(const Detections& d, cv::Size image_size, const std::ve
       polygon.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
   if (!segmentation.empty()) {
     fb.with_mask = 1;
-    cv::Mat ours = cv::Mat::zeros(image_size, CV_8U);
-    if (polygon.size() >= 3) {
-      std::vector<cv::Point> pts;
-      for (const auto& p : polygon) pts.emplace_back(cvRound(p.x), cvRound(p.y));
-      cv::fillPoly(ours, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(255));
-    }
+    // The rule of the rendered recordings' evaluator (matching.h): vertices kept to 1/256 px.
     const cv::Mat truth = segmentation > kSegmentationBackground;
-    cv::Mat inter, uni;
-    cv::bitwise_and(truth, ours, inter);
-    cv::bitwise_or(truth, ours, uni);
-    const int u = cv::countNonZero(uni);
-    const double iou = u > 0 ? static_cast<double>(cv::countNonZero(inter)) / u : 0.0;
+    const double iou = d.field_boundary.found ? PolygonMaskIoU(d.field_boundary.polygon_px, truth) : 0.0;
     fb.iou_sum = d.field_boundary.found ? iou : 0.0;
     fb.found = d.field_boundary.found && iou >= options.boundary_min_iou;
     fb.false_detections = d.field_boundary.found && iou < options.boundary_false_iou;
