@@ -123,7 +123,7 @@ TEST_F(GoalMouthTest, APostLikeBarBetweenTwoPostsIsNotAPost) {
   // the crossbar passes every test a post passes; between two posts a goal's width apart it can
   // only be part of the goal.
   GoalPostOptions no_crossbar;
-  no_crossbar.crossbar_distance_m = 10.0;
+  no_crossbar.posed_rules.crossbar_distance_m = 10.0;
   r = Detect(no_crossbar);
   ASSERT_EQ(r.posts.size(), 2u);
   for (const auto& p : r.posts) EXPECT_GT(std::abs(p.base_m.y() - 1.0), 0.5) << p.base_m.transpose();
@@ -132,7 +132,7 @@ TEST_F(GoalMouthTest, APostLikeBarBetweenTwoPostsIsNotAPost) {
   });
   EXPECT_TRUE(mouth);
   GoalPostOptions off = no_crossbar;
-  off.goal_mouth_rule = false;
+  off.set_filters.goal_mouth_rule = false;
   EXPECT_EQ(Detect(off).posts.size(), 3u);
 }
 
@@ -146,15 +146,15 @@ TEST_F(ThinBarTest, AThinGreyBarIsNotAPost) {
   // crossbar: with the goal-mouth rule off and no crossbar asked for, only the bar test tells it
   // from a post.
   GoalPostOptions o;
-  o.goal_mouth_rule = false;
-  o.crossbar_distance_m = 10.0;
+  o.set_filters.goal_mouth_rule = false;
+  o.posed_rules.crossbar_distance_m = 10.0;
   const GoalPostResult r = Detect(o);
   EXPECT_EQ(r.posts.size(), 2u);
   for (const auto& p : r.posts) EXPECT_GT(std::abs(p.base_m.y() - 1.0), 0.5) << p.base_m.transpose();
   EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
     return j.reason == "not a bright bar as wide as a post";
   }));
-  o.min_bar_fraction = 0;
+  o.appearance.min_bar_fraction = 0;
   EXPECT_EQ(Detect(o).posts.size(), 3u);
 }
 
@@ -173,7 +173,7 @@ TEST_F(WallBehindTest, APostWhoseUpperPartMeetsAWhiteWallIsFoundWhole) {
   };
   EXPECT_TRUE(found(r));
   GoalPostOptions o;
-  o.extend_up = false;
+  o.posed_rules.extend_up = false;
   EXPECT_FALSE(found(Detect(o)));
 }
 
@@ -186,7 +186,7 @@ TEST_F(FaintLineTest, AFaintGoalLineCountsWhereTheFieldLineStageFoundIt) {
   // 8 V levels over the grass: too little for the ring alone (base_line_contrast 12). (Noiseless,
   // the line-through-base test would see it at once: off here, see NoisyFaintLineTest.)
   GoalPostOptions ring;
-  ring.line_through_min_t = 0;
+  ring.posed_rules.line_through_min_t = 0;
   const GoalPostResult alone = Detect(ring);
   EXPECT_TRUE(alone.posts.empty());
   EXPECT_TRUE(std::any_of(alone.rejected.begin(), alone.rejected.end(), [](const GoalPostResult::Rejection& j) {
@@ -199,7 +199,7 @@ TEST_F(FaintLineTest, AFaintGoalLineCountsWhereTheFieldLineStageFoundIt) {
   EXPECT_TRUE(Detect(ring, {{{2.6, -2.0}, {2.6, 4.0}}}).posts.empty());
   // ...nor does a found line with the rule off.
   GoalPostOptions off = ring;
-  off.base_on_found_line_m = 0;
+  off.posed_rules.base_on_found_line_m = 0;
   EXPECT_TRUE(Detect(off, goal_line).posts.empty());
 }
 
@@ -228,8 +228,8 @@ const Eigen::Vector2d kLeftPost(3.05, -0.3);
 // Only the line-through-base test may show the goal line: the ring and the found-line rule off.
 GoalPostOptions LineThroughOnly() {
   GoalPostOptions o;
-  o.base_line_contrast = 255;
-  o.base_on_found_line_m = 0;
+  o.posed_rules.base_line_contrast = 255;
+  o.posed_rules.base_on_found_line_m = 0;
   return o;
 }
 
@@ -243,10 +243,10 @@ TEST_F(NoisyDimLineTest, ADimGoalLineUnderNoiseShowsAlongItsLength) {
   // (The noise breaks the crossbar's white mask near the left post's top; the crossbar rule is
   // not under test here.)
   GoalPostOptions o = LineThroughOnly();
-  o.crossbar_distance_m = 10;
+  o.posed_rules.crossbar_distance_m = 10;
   EXPECT_EQ(Detect(o).posts.size(), 2u);
   GoalPostOptions off = o;
-  off.line_through_min_t = 0;
+  off.posed_rules.line_through_min_t = 0;
   EXPECT_TRUE(Detect(off).posts.empty());
 }
 
@@ -271,7 +271,7 @@ TEST_F(RadialLineTest, ALineRunningAwayFromTheCameraIsNotTheGoalLine) {
   // field line under a white robot's leg does.
   EXPECT_EQ(PostAt(Detect(LineThroughOnly()), kLeftPost), nullptr);
   GoalPostOptions any_direction = LineThroughOnly();
-  any_direction.line_through_min_angle_deg = 0;
+  any_direction.posed_rules.line_through_min_angle_deg = 0;
   EXPECT_NE(PostAt(Detect(any_direction), kLeftPost), nullptr);
 }
 
@@ -284,7 +284,7 @@ TEST_F(PillarBehindTest, APostContinuedUpByAPillarBehindIsCutAtItsTop) {
   // In the image the pillar continues the left post upwards: the candidate on the post's left
   // edge, walked on up, runs up the pillar to twice the post's height.
   GoalPostOptions no_trim;
-  no_trim.trim_long = false;
+  no_trim.posed_rules.trim_long = false;
   EXPECT_TRUE(RejectedFor(Detect(no_trim), "too long for its distance"));
   // Cut at the expected top instead, it is judged as a post, and found with its top there.
   const GoalPostResult r = Detect(GoalPostOptions{});
@@ -311,7 +311,7 @@ TEST_F(DimCrossbarTest, AGreyCrossbarInADarkHallIsFoundByItsLocalBrightness) {
     return std::any_of(x.posts.begin(), x.posts.end(), [&](const GoalPostDetection& p) { return (p.base_m - post).norm() < 0.3; });
   };
   GoalPostOptions global_only;
-  global_only.crossbar_local_contrast = 0;
+  global_only.candidates.crossbar_local_contrast = 0;
   const GoalPostResult without = Detect(global_only);
   EXPECT_FALSE(found(without));
   // Against the dark hall (V 60) the crossbar is bright: found, and the post with it.
@@ -365,7 +365,7 @@ class WalkToPostBaseTest : public ::testing::Test {
   }
   Eigen::Vector2d Walk(std::optional<double> width_px, bool recentre = true) const {
     GoalPostOptions o;
-    o.recentre_base = recentre;
+    o.base.recentre_base = recentre;
     return WalkToPostBase(white_, value_, saturation_, {90, 100}, {90, 20}, [&](const Eigen::Vector2d&) { return width_px; }, o);
   }
   cv::Mat white_{200, 200, CV_8UC1, cv::Scalar(0)};
@@ -426,7 +426,7 @@ TEST_F(WindowShowsColourTest, ANoisyGreyPostInTintedDimLightIsNotColoured) {
     cv::Mat(grey + noise).convertTo(bgr, CV_8UC3);
     coloured += Colour(bgr);
     // What the test of the pixels' mean saturation (before the mean colour) saw.
-    pixels_saturated += cv::mean(planes_[1])[0] >= GoalPostOptions{}.hue_saturation_min;
+    pixels_saturated += cv::mean(planes_[1])[0] >= GoalPostOptions{}.appearance.hue_saturation_min;
   }
   EXPECT_GE(pixels_saturated, 60);  // the noise makes the pixels "coloured" in a third of them or more
   EXPECT_LE(coloured, 10);          // the mean colour in 5 % at most (two noisy pixels of different hue)
@@ -497,8 +497,8 @@ TEST_F(DropPostsOnRobotsTest, TheBodyLeansWithTheLensAtTheImagesSide) {
   p.base_px = on_body;
   const GoalPostOptions o;
   ASSERT_GT(p.base_m.norm(), robot.ego_m.norm());
-  const bool beside_the_feet = p.base_px.x() < robot.box_px[0] - o.on_robot_margin_px ||
-                               p.base_px.x() > robot.box_px[0] + robot.box_px[2] + o.on_robot_margin_px;
+  const bool beside_the_feet = p.base_px.x() < robot.box_px[0] - o.set_filters.on_robot_margin_px ||
+                               p.base_px.x() > robot.box_px[0] + robot.box_px[2] + o.set_filters.on_robot_margin_px;
   ASSERT_TRUE(beside_the_feet) << "the scene does not lean enough to test the axis";
   std::vector<GoalPostDetection> posts = {p};
   EXPECT_EQ(DropPostsOnRobots(posts, {robot}, proj_, o), 1);
@@ -513,10 +513,10 @@ TEST_F(DropPostsOnRobotsTest, ARobotsArmsReachPastItsFeet) {
   p.base_px = on_arm;
   GoalPostOptions o;
   ASSERT_GT(p.base_m.norm(), robot.ego_m.norm());
-  ASSERT_LT(on_arm.x(), robot.box_px[0] - o.on_robot_margin_px) << "the arm point is not beside the feet";
+  ASSERT_LT(on_arm.x(), robot.box_px[0] - o.set_filters.on_robot_margin_px) << "the arm point is not beside the feet";
   std::vector<GoalPostDetection> posts = {p};
   EXPECT_EQ(DropPostsOnRobots(posts, {robot}, proj_, o), 1);
-  o.robot_half_width_m = 0;  // the feet's width alone
+  o.set_filters.robot_half_width_m = 0;  // the feet's width alone
   posts = {p};
   EXPECT_EQ(DropPostsOnRobots(posts, {robot}, proj_, o), 0);
 }
@@ -548,7 +548,7 @@ TEST_F(DropPostsOnRobotsTest, RobotsBehindOrBesideThePostLeaveIt) {
   EXPECT_DOUBLE_EQ(posts[0].probability, 0.5);  // untouched
   // Off: nothing is dropped even where a robot stands in front.
   GoalPostOptions off;
-  off.on_robot_margin_px = -1;
+  off.set_filters.on_robot_margin_px = -1;
   EXPECT_EQ(DropPostsOnRobots(posts, {RobotAt({2.0, 0.05})}, proj_, off), 0);
 }
 
@@ -597,9 +597,9 @@ TEST_F(NoPoseGoalTest, APaintedLineMostlyInsideTheFieldIsNoPost) {
   // end; the locally bright crossbar search would merge the board with the hall's bright rim along
   // the field's edge beside it, a crossbar ending elsewhere, so it is off here too.)
   GoalPostOptions off;
-  off.no_pose_min_above_field = 0;
-  off.no_pose_bar_test = false;
-  off.crossbar_local_contrast = 0;
+  off.image_rules.no_pose_min_above_field = 0;
+  off.image_rules.no_pose_bar_test = false;
+  off.candidates.crossbar_local_contrast = 0;
   EXPECT_TRUE(PostAt(Detect(off), 301));
 }
 
@@ -617,7 +617,7 @@ TEST_F(NoPoseGoalTest, ABoardsEdgeIsNoBrightBarAsWideAsAPost) {
   }));
   // Without the rule the board's edge passes every other image-space test.
   GoalPostOptions off;
-  off.no_pose_bar_test = false;
+  off.image_rules.no_pose_bar_test = false;
   EXPECT_TRUE(PostAt(Detect(off), 480));
 }
 
@@ -634,7 +634,7 @@ TEST_F(NoPoseGoalTest, AGreyCrossbarIsFoundByItsLocalBrightness) {
   EXPECT_TRUE(PostAt(r, 200));
   EXPECT_TRUE(PostAt(r, 400));
   GoalPostOptions off;
-  off.crossbar_local_contrast = 0;
+  off.candidates.crossbar_local_contrast = 0;
   const GoalPostResult r_off = Detect(off);
   EXPECT_FALSE(PostAt(r_off, 200));
   EXPECT_FALSE(PostAt(r_off, 400));

@@ -76,7 +76,7 @@ TEST_F(ObstacleDetectorTest, FindsTheRobotAtItsFeetAndRejectsTheFlatPatch) {
 
 TEST_F(ObstacleDetectorTest, WithoutTheStandingCheckThePatchIsAnObstacle) {
   ObstacleOptions o;
-  o.min_standing_fraction = 0;
+  o.ground_rules.min_standing_fraction = 0;
   const ObstacleResult r = Detect(o);
   ASSERT_EQ(r.obstacles.size(), 2u);
   const bool patch = std::any_of(r.obstacles.begin(), r.obstacles.end(),
@@ -103,13 +103,13 @@ TEST_F(ObstacleDetectorTest, OnlyWithinTheDistanceInterval) {
            });
   };
   ObstacleOptions near_only;
-  near_only.max_distance_m = 1.5;
+  near_only.ground_rules.max_distance_m = 1.5;
   EXPECT_TRUE(outside(Detect(near_only)));
   ObstacleOptions far_only;
-  far_only.min_distance_m = 2.5;
+  far_only.ground_rules.min_distance_m = 2.5;
   EXPECT_TRUE(outside(Detect(far_only)));
   ObstacleOptions defaults;
-  defaults.min_standing_fraction = 0;  // the flat patch counts too: two obstacles, both inside
+  defaults.ground_rules.min_standing_fraction = 0;  // the flat patch counts too: two obstacles, both inside
   EXPECT_EQ(Detect(defaults).obstacles.size(), 2u);
 }
 
@@ -127,15 +127,15 @@ TEST_F(ShadowPatchTest, APitchDarkPatchIsAShadowNotAFoot) {
   // Even without the standing check, a patch far darker than lit black is not an obstacle in a
   // dark hall.
   ObstacleOptions o;
-  o.min_standing_fraction = 0;
+  o.ground_rules.min_standing_fraction = 0;
   const ObstacleResult r = Detect(o);
   EXPECT_TRUE(r.dark_hall);
-  EXPECT_GT(r.unlit_share, o.dark_hall_share);
+  EXPECT_GT(r.unlit_share, o.image_rules.dark_hall_share);
   ASSERT_EQ(r.obstacles.size(), 1u);
   EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
   EXPECT_TRUE(RejectedAsShadow(r));
   // With the shadow rule off too, the patch counts.
-  o.shadow_ratio = 0;
+  o.image_rules.shadow_ratio = 0;
   EXPECT_EQ(Detect(o).obstacles.size(), 2u);
 }
 
@@ -154,13 +154,13 @@ class FeetInTheirShadeInADarkHallTest : public FeetInTheirShadeTest {
 TEST_F(FeetInTheirShadeTest, InALitHallTheyAreFeet) {
   const ObstacleResult r = Detect(ObstacleOptions{});
   EXPECT_FALSE(r.dark_hall);
-  EXPECT_LT(r.unlit_share, ObstacleOptions{}.dark_hall_share);
+  EXPECT_LT(r.unlit_share, ObstacleOptions{}.image_rules.dark_hall_share);
   ASSERT_EQ(r.obstacles.size(), 1u);
   EXPECT_NEAR(r.obstacles[0].ego_m.x(), 1.95, 0.1);
   EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
   // With the shadow rules applied in every light, they are taken for a shadow.
   ObstacleOptions always;
-  always.dark_hall_share = 0;
+  always.image_rules.dark_hall_share = 0;
   const ObstacleResult r_always = Detect(always);
   EXPECT_TRUE(r_always.obstacles.empty());
   EXPECT_TRUE(RejectedAsShadow(r_always));
@@ -222,7 +222,7 @@ TEST_F(BallAndShadowTest, ABallsShadowAtTheFieldEdgeIsNotARobot) {
   // Without the ball rule the shadow passes every other check (the wall behind the ball looks
   // like a body standing there).
   ObstacleOptions off;
-  off.ball_diameter_m = 0;
+  off.ground_rules.ball_diameter_m = 0;
   const ObstacleResult r_off = Detect(off);
   ASSERT_EQ(r_off.obstacles.size(), 2u);
   EXPECT_TRUE(std::any_of(r_off.obstacles.begin(), r_off.obstacles.end(),
@@ -237,7 +237,7 @@ TEST_F(BallAndShadowTest, AShadowJoinedToTheFeetDoesNotMoveTheirGroundPoint) {
   EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
   // Without the solid part the blurred rim at the shadow's tip becomes the "foot".
   ObstacleOptions off;
-  off.solid_ratio = 0;
+  off.image_rules.solid_ratio = 0;
   const ObstacleResult r_off = Detect(off);
   ASSERT_EQ(r_off.obstacles.size(), 1u);
   EXPECT_LT(r_off.obstacles[0].ego_m.x(), 1.8);
@@ -248,12 +248,12 @@ TEST_F(BallAndShadowTest, AShadowWhoseOnlyBrightPixelsAreItsRimIsNotAFoot) {
   // not "made only of shadow pixels", but nothing of it survives the 3x3 opening.
   Render(/*ball=*/false, /*shadow=*/false, /*dark_patch=*/true);
   ObstacleOptions o;
-  o.min_standing_fraction = 0;  // the rule under test alone
+  o.ground_rules.min_standing_fraction = 0;  // the rule under test alone
   const ObstacleResult r = Detect(o);
   ASSERT_EQ(r.obstacles.size(), 1u);
   EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
   EXPECT_TRUE(HasRejection(r, "a shadow (only its rim"));
-  o.solid_ratio = 0;
+  o.image_rules.solid_ratio = 0;
   EXPECT_EQ(Detect(o).obstacles.size(), 2u);
 }
 
@@ -271,14 +271,14 @@ TEST(BallPatches, ADarkPatchOnABallsRimIsNotARobot) {
   const test::GroundColour ground = PlainField;
   const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
   ObstacleOptions o;
-  o.min_standing_fraction = 0;
+  o.ground_rules.min_standing_fraction = 0;
   const ObstacleResult r = DetectIn(bgr, proj, ground, o);
   ASSERT_EQ(r.obstacles.size(), 1u);  // the robot: its white legs reach far above a ball's height
   EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
   EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
                           [](const ObstacleResult::Rejection& j) { return j.reason == "a dark patch of a ball"; }));
   // Without the ball rules the rim patch is a robot at the ball.
-  o.ball_diameter_m = 0;
+  o.ground_rules.ball_diameter_m = 0;
   const ObstacleResult r_off = DetectIn(bgr, proj, ground, o);
   ASSERT_EQ(r_off.obstacles.size(), 2u);
   EXPECT_TRUE(std::any_of(r_off.obstacles.begin(), r_off.obstacles.end(),
@@ -302,13 +302,13 @@ TEST(BallPatches, APatchOnTheShadedSideOfABallIsNotARobot) {
   };
   const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
   ObstacleOptions o;
-  o.min_standing_fraction = 0;  // the rule under test alone
+  o.ground_rules.min_standing_fraction = 0;  // the rule under test alone
   const ObstacleResult r = DetectIn(bgr, proj, ground, o);
   EXPECT_TRUE(r.obstacles.empty());
   EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
                           [](const ObstacleResult::Rejection& j) { return j.reason == "a dark patch of a ball"; }));
   // Without the ball rules the rim patch is a robot at the ball.
-  o.ball_diameter_m = 0;
+  o.ground_rules.ball_diameter_m = 0;
   const ObstacleResult r_off = DetectIn(bgr, proj, ground, o);
   EXPECT_TRUE(std::any_of(r_off.obstacles.begin(), r_off.obstacles.end(),
                           [](const ObstacleDetection& d) { return std::abs(d.ego_m.y() + 0.13) < 0.1 && d.ego_m.x() < 1.8; }));
@@ -329,12 +329,12 @@ TEST(BallPatches, APatchOfANearBallInFrontOfThinWhiteIsNotARobot) {
   const test::GroundColour ground = PlainField;
   const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
   ObstacleOptions o;
-  o.min_standing_fraction = 0;
+  o.ground_rules.min_standing_fraction = 0;
   const ObstacleResult r = DetectIn(bgr, proj, ground, o);
   EXPECT_TRUE(r.obstacles.empty());
   EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
                           [](const ObstacleResult::Rejection& j) { return j.reason == "a dark patch of a ball"; }));
-  o.ball_diameter_m = 0;
+  o.ground_rules.ball_diameter_m = 0;
   EXPECT_EQ(DetectIn(bgr, proj, ground, o).obstacles.size(), 1u);
 }
 
@@ -353,7 +353,7 @@ TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {
   const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
   auto detect = [&](const ObstacleOptions& o) { return DetectIn(bgr, proj, ground, o); };
   ObstacleOptions apart;
-  apart.touching_feet_px = -1;
+  apart.grouping.touching_feet_px = -1;
   ASSERT_EQ(detect(apart).obstacles.size(), 2u) << "the scene does not separate the feet on the ground";
   const ObstacleResult one = detect(ObstacleOptions{});
   ASSERT_EQ(one.obstacles.size(), 1u);
@@ -372,13 +372,13 @@ TEST(ObstacleWidth, AStripWiderThanARobotsFeetIsNoRobot) {
   };
   const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, RobotTwoMetresAhead(), ground, kLitHall);
   ObstacleOptions o;
-  o.min_standing_fraction = 0;  // the rule under test alone (nothing stands on the strip)
+  o.ground_rules.min_standing_fraction = 0;  // the rule under test alone (nothing stands on the strip)
   const ObstacleResult r = DetectIn(bgr, proj, ground, o);
   ASSERT_EQ(r.obstacles.size(), 1u);
   EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
   EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
                           [](const ObstacleResult::Rejection& j) { return j.reason == "wider than a robot's feet"; }));
-  o.max_width_m = 1.5;
+  o.ground_rules.max_width_m = 1.5;
   EXPECT_EQ(DetectIn(bgr, proj, ground, o).obstacles.size(), 2u);
 }
 
@@ -398,7 +398,7 @@ TEST(ObstaclePostInShade, ALoneTallThinDarkBarIsAPostNotARobot) {
   }));
   // Without the rule the post is an obstacle at its foot.
   ObstacleOptions off;
-  off.post_min_height_m = 0;
+  off.grouping.post_min_height_m = 0;
   const ObstacleResult both = DetectIn(bgr, proj, PlainField, off);
   ASSERT_EQ(both.obstacles.size(), 2u);
   EXPECT_TRUE(std::any_of(both.obstacles.begin(), both.obstacles.end(),

@@ -97,41 +97,41 @@ TEST(PipelineConfigTest, ThePaperConfigSwitchesEveryAddedRuleOff) {
   // Goal posts: one Hough over the white mask's edges at full resolution, the paper's rejections
   // (crossbar beyond 2 m) and the hue check only.
   const GoalPostOptions& g = c.goal_posts;
-  EXPECT_EQ(g.scale, 1);
-  EXPECT_GE(g.strip_px, 640);
-  EXPECT_FALSE(g.value_edges);
-  EXPECT_FALSE(g.require_line_at_base);
-  EXPECT_EQ(g.line_through_min_t, 0.0);
-  EXPECT_FALSE(g.trim_long);
-  EXPECT_EQ(g.min_height_ratio, 0.0);
-  EXPECT_EQ(g.crossbar_distance_m, 2.0);
-  EXPECT_EQ(g.base_search_gap_px, 0);
-  EXPECT_FALSE(g.recentre_base);
-  EXPECT_FALSE(g.extend_up);
-  EXPECT_EQ(g.grass_on_axis_px, 0);
-  EXPECT_EQ(g.crossbar_local_contrast, 0);
-  EXPECT_EQ(g.min_bar_fraction, 0.0);
-  EXPECT_EQ(g.back_frame_min_m, 5.0);  // the back-frame rule for posts exactly 5 m apart only: in effect off
-  EXPECT_EQ(g.back_frame_max_m, 5.0);
-  EXPECT_FALSE(g.goal_mouth_rule);
-  EXPECT_EQ(g.min_field_under_base, 0.0);
-  EXPECT_EQ(g.on_robot_margin_px, -1);
-  EXPECT_EQ(g.hue_points, 10);
+  EXPECT_EQ(g.candidates.scale, 1);
+  EXPECT_GE(g.candidates.strip_px, 640);
+  EXPECT_FALSE(g.candidates.value_edges);
+  EXPECT_FALSE(g.posed_rules.require_line_at_base);
+  EXPECT_EQ(g.posed_rules.line_through_min_t, 0.0);
+  EXPECT_FALSE(g.posed_rules.trim_long);
+  EXPECT_EQ(g.posed_rules.min_height_ratio, 0.0);
+  EXPECT_EQ(g.posed_rules.crossbar_distance_m, 2.0);
+  EXPECT_EQ(g.base.base_search_gap_px, 0);
+  EXPECT_FALSE(g.base.recentre_base);
+  EXPECT_FALSE(g.posed_rules.extend_up);
+  EXPECT_EQ(g.base.grass_on_axis_px, 0);
+  EXPECT_EQ(g.candidates.crossbar_local_contrast, 0);
+  EXPECT_EQ(g.appearance.min_bar_fraction, 0.0);
+  EXPECT_EQ(g.set_filters.back_frame_min_m, 5.0);  // the back-frame rule for posts exactly 5 m apart only: in effect off
+  EXPECT_EQ(g.set_filters.back_frame_max_m, 5.0);
+  EXPECT_FALSE(g.set_filters.goal_mouth_rule);
+  EXPECT_EQ(g.posed_rules.min_field_under_base, 0.0);
+  EXPECT_EQ(g.set_filters.on_robot_margin_px, -1);
+  EXPECT_EQ(g.appearance.hue_points, 10);
   // Obstacles: black components, large enough, in the distance interval, the body masked.
   const ObstacleOptions& o = c.obstacles;
-  EXPECT_EQ(o.touching_feet_px, -1);
-  EXPECT_EQ(o.open_px, 0);
-  EXPECT_EQ(o.darkness_ratio, 1.0);
-  EXPECT_EQ(o.surround_min_px, 1);
-  EXPECT_EQ(o.max_white_surround, 1.0);
-  EXPECT_GE(o.max_width_m, 10.0);
-  EXPECT_EQ(o.min_green_below, 0.0);
-  EXPECT_EQ(o.post_min_height_m, 0.0);
-  EXPECT_EQ(o.shadow_ratio, 0.0);
-  EXPECT_EQ(o.solid_ratio, 0.0);
-  EXPECT_EQ(o.min_standing_fraction, 0.0);
-  EXPECT_EQ(o.ball_diameter_m, 0.0);
-  EXPECT_EQ(o.min_area_px, d.obstacles.min_area_px);
+  EXPECT_EQ(o.grouping.touching_feet_px, -1);
+  EXPECT_EQ(o.candidates.open_px, 0);
+  EXPECT_EQ(o.image_rules.darkness_ratio, 1.0);
+  EXPECT_EQ(o.image_rules.surround_min_px, 1);
+  EXPECT_EQ(o.image_rules.max_white_surround, 1.0);
+  EXPECT_GE(o.ground_rules.max_width_m, 10.0);
+  EXPECT_EQ(o.image_rules.min_green_below, 0.0);
+  EXPECT_EQ(o.grouping.post_min_height_m, 0.0);
+  EXPECT_EQ(o.image_rules.shadow_ratio, 0.0);
+  EXPECT_EQ(o.image_rules.solid_ratio, 0.0);
+  EXPECT_EQ(o.ground_rules.min_standing_fraction, 0.0);
+  EXPECT_EQ(o.ground_rules.ball_diameter_m, 0.0);
+  EXPECT_EQ(o.candidates.min_area_px, d.obstacles.candidates.min_area_px);
   // The colour classes are the defaults'.
   for (const auto& [a, b] : {std::pair{c.green, d.green}, {c.white, d.white}, {c.black, d.black}}) {
     EXPECT_EQ(a.h_min, b.h_min);
