@@ -136,6 +136,45 @@ struct GoalPostImageRuleOptions {
   // ...and the bright-bar test (min_bar_fraction) with the post's width taken as its pixel length
   // times post_diameter_m / goal_height_m: a board's or banner's edge is bright on one side only.
   bool no_pose_bar_test = true;
+  // Beyond the paper: what a goal post is, where the image alone must tell (docs/pipeline.md,
+  // "Frames without a pose"). Its base stands on the field boundary or inside the field: not above
+  // the field polygon's top edge at its column by more than no_pose_base_tolerance of its length
+  // (base_in_field lets the base lie base_field_margin_px outside the mask in any direction;
+  // white verticals in the hall end above the field's edge). [0, 1]
+  bool no_pose_base_on_field = false;
+  double no_pose_base_tolerance = 0.1;
+  // It is part of a goal (the rule crossbar_bar_or_partner): it meets its crossbar, or it has a
+  // partner post; with both switches on either suffices (a post whose partner is hidden or out of
+  // the image still meets its crossbar; a crossbar lost against a white wall still spans to the
+  // partner), with one on that one is needed.
+  // It meets its crossbar: from its top a bright bar as thick as the post (its length times
+  // post_diameter_m / goal_height_m) runs along a crossbar candidate that ends there
+  // (crossbar_at_top), over no_pose_min_crossbar_ratio of the post's length (the bright-bar test,
+  // min_bar_fraction of ten points): a wall's or a board's top edge, the face of a screen below it,
+  // or a fence's thin rail is no such bar. A goal's crossbar is about goal_width_m / goal_height_m
+  // times a post's length in the image seen head on, foreshortened seen from the side: 0.5 keeps
+  // views up to about 75 deg from head on. [0.05, 3]
+  bool no_pose_crossbar_bar = true;
+  double no_pose_min_crossbar_ratio = 0.5;
+  // It has a partner: another candidate that passed the rules before this one, standing at the
+  // goal's width (GoalPartners). With a pinhole camera whose height is at most
+  // no_pose_partner_camera_ratio times the crossbar's (humanoid and MSL robots), two posts of one
+  // goal seen from in front of it satisfy: the nearer is at most no_pose_partner_max_length_ratio
+  // times as long (the far one's distance over the near one's: 1 + goal width / nearest distance;
+  // 3 for a 2-2.6 m goal from 1 m); their bases are at most (goal_width_m / goal_height_m) times
+  // the longer's length apart across the image (a goal's width at the nearer post's distance), and
+  // two post widths at least; their base rows differ by at most camera ratio times the length
+  // difference (rows below the horizon go as camera height over distance, lengths as goal height
+  // over distance); the two bounds widened by no_pose_partner_tolerance of the longer length (lens,
+  // tilt, roll). [1, 10]; [0, 10]; [0, 1]
+  bool no_pose_require_partner = true;
+  double no_pose_partner_max_length_ratio = 3.0;
+  double no_pose_partner_camera_ratio = 1.0;
+  double no_pose_partner_tolerance = 0.3;
+  // A post between two partners (its base at 0.1-0.9 of the way across) that is shorter than the
+  // length interpolated between theirs by more than a tenth stands behind the goal's line, inside
+  // the goal: the net's pole, the back frame, something beyond the goal (a set filter).
+  bool no_pose_goal_mouth_rule = true;
 };
 
 // The set filters, over the posts that passed their chain: duplicates, the net's back frame, the
@@ -255,6 +294,15 @@ void VisitGoalPostOptions(G& g, V& v) {
   v.Bool("no_pose_require_crossbar", i.no_pose_require_crossbar, "without a pose: a crossbar must be near the post's top");
   v.Bool("no_pose_bar_test", i.no_pose_bar_test, "without a pose: the bright-bar test, the width from the post's length");
   v.Real("duplicate_distance_px", s.duplicate_distance_px, 0, 500, "without a pose: posts with closer bases are one post, px");
+  v.Bool("no_pose_base_on_field", i.no_pose_base_on_field, "without a pose: a post's base is not above the field's top edge (beyond the paper)");
+  v.Real("no_pose_base_tolerance", i.no_pose_base_tolerance, 0, 1, "...by more than this fraction of its length");
+  v.Bool("no_pose_crossbar_bar", i.no_pose_crossbar_bar, "without a pose: the crossbar at a post's top is a bright bar as thick as the post (beyond the paper)");
+  v.Real("no_pose_min_crossbar_ratio", i.no_pose_min_crossbar_ratio, 0.05, 3, "...over this fraction of the post's length");
+  v.Bool("no_pose_require_partner", i.no_pose_require_partner, "without a pose: a post has a partner at the goal's width (beyond the paper)");
+  v.Real("no_pose_partner_max_length_ratio", i.no_pose_partner_max_length_ratio, 1, 10, "...at most this many times as long, or as short");
+  v.Real("no_pose_partner_camera_ratio", i.no_pose_partner_camera_ratio, 0, 10, "...the camera's height over the crossbar's, at most (base rows)");
+  v.Real("no_pose_partner_tolerance", i.no_pose_partner_tolerance, 0, 1, "...the bounds widened by this fraction of the longer post's length");
+  v.Bool("no_pose_goal_mouth_rule", i.no_pose_goal_mouth_rule, "without a pose: a shorter post between two partners is inside the goal (beyond the paper)");
 }
 
 }  // namespace sv::vision

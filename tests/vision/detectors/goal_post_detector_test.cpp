@@ -595,10 +595,13 @@ TEST_F(NoPoseGoalTest, APaintedLineMostlyInsideTheFieldIsNoPost) {
   // Without the rule, and without the bright-bar test (the line is 5 px wide; a post 330 px long
   // would be 27 px), the line passes every other image-space test. (Its "crossbar" is the board's
   // end; the locally bright crossbar search would merge the board with the hall's bright rim along
-  // the field's edge beside it, a crossbar ending elsewhere, so it is off here too.)
+  // the field's edge beside it, a crossbar ending elsewhere, so it is off here too; that "crossbar"
+  // is no bar and the line has no partner, so crossbar_bar_or_partner is off as well.)
   GoalPostOptions off;
   off.image_rules.no_pose_min_above_field = 0;
   off.image_rules.no_pose_bar_test = false;
+  off.image_rules.no_pose_crossbar_bar = false;
+  off.image_rules.no_pose_require_partner = false;
   off.candidates.crossbar_local_contrast = 0;
   EXPECT_TRUE(PostAt(Detect(off), 301));
 }
@@ -640,6 +643,24 @@ TEST_F(NoPoseGoalTest, AGreyCrossbarIsFoundByItsLocalBrightness) {
   EXPECT_FALSE(PostAt(r_off, 400));
   EXPECT_TRUE(std::any_of(r_off.rejected.begin(), r_off.rejected.end(),
                           [](const GoalPostResult::Rejection& j) { return j.reason == "no crossbar near the top"; }));
+}
+
+// A shorter white bar between the two posts (the net's pole behind the goal line) is inside the
+// goal: the no-pose goal mouth rule drops it.
+TEST_F(NoPoseGoalTest, AShorterBarBetweenTwoPartnersIsInsideTheGoal) {
+  cv::rectangle(bgr_, cv::Rect(248, 95, 5, 55), cv::Scalar(235, 235, 235), cv::FILLED);  // rows 95..149, on the field's edge
+  cv::rectangle(bgr_, cv::Rect(248, 95, 50, 5), cv::Scalar(235, 235, 235), cv::FILLED);  // its own "crossbar"
+  GoalPostOptions off;
+  off.image_rules.no_pose_goal_mouth_rule = false;
+  const GoalPostResult r_off = Detect(off);
+  ASSERT_TRUE(PostAt(r_off, 250)) << "the pole must pass the chain for the test to mean anything";
+  const GoalPostResult r = Detect(GoalPostOptions{});
+  EXPECT_TRUE(PostAt(r, 200));
+  EXPECT_TRUE(PostAt(r, 400));
+  EXPECT_FALSE(PostAt(r, 250));
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
+    return j.reason == "inside a goal's mouth (net, back frame or beyond)";
+  }));
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ TEST(GoalPostRuleTablesTest, NamesAreUniquePerChainAndSharedNamesShareTheirPredi
 }
 
 // A goal in a foreign image (no pose; pinhole 640 x 480): grey hall above row 150, grass below,
-// posts 9 px wide at x 196..204 and 396..404 from row 60 to 170, a crossbar along rows 60..66, a
+// posts 9 px wide at x 196..204 and 396..404 from row 60 to 170, a crossbar along rows 60..68, a
 // painted line up the field, a white board at the right (x >= 520, rows 60..150), and a
 // red-and-blue striped bar (a robot's coloured parts) at x 460..468.
 class ImageRulesTest : public ::testing::Test {
@@ -44,13 +44,17 @@ class ImageRulesTest : public ::testing::Test {
     const cv::Scalar white(235, 235, 235);
     cv::rectangle(bgr_, cv::Rect(196, 60, 9, 111), white, cv::FILLED);
     cv::rectangle(bgr_, cv::Rect(396, 60, 9, 111), white, cv::FILLED);
-    cv::rectangle(bgr_, cv::Rect(196, 60, 209, 7), white, cv::FILLED);
+    cv::rectangle(bgr_, cv::Rect(196, 60, 209, 9), white, cv::FILLED);  // as thick as the posts
     cv::line(bgr_, {300, 470}, {304, 141}, white, 5);
     cv::rectangle(bgr_, cv::Rect(520, 60, 120, 90), white, cv::FILLED);
     for (int v = 60; v < 170; v += 10) cv::rectangle(bgr_, cv::Rect(460, v, 9, 5), (v / 10) % 2 ? cv::Scalar(40, 40, 220) : cv::Scalar(220, 60, 40), cv::FILLED);
     scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_, PipelineConfig{}, test::WithoutPose{});
   }
-  PostRuleInputs In() const { return {scene_->ctx(), options_, scene_->ctx().white_mask, crossbar_ends_px_}; }
+  PostRuleInputs In() const {
+    PostRuleInputs in{scene_->ctx(), options_, scene_->ctx().white_mask, crossbar_ends_px_, crossbars_px_};
+    in.peers = &peers_;
+    return in;
+  }
   static PostCandidate Between(Eigen::Vector2d base_px, Eigen::Vector2d top_px) {
     PostCandidate c;
     c.base_px = base_px;
@@ -72,6 +76,8 @@ class ImageRulesTest : public ::testing::Test {
   std::unique_ptr<test::SceneFrame> scene_;
   GoalPostOptions options_;
   std::vector<Eigen::Vector2d> crossbar_ends_px_{{196, 63}, {404, 63}};
+  std::vector<Segment2> crossbars_px_{{{196, 63}, {404, 63}}};
+  std::vector<PostCandidate> peers_;
 };
 
 TEST_F(ImageRulesTest, BaseInField) {
@@ -113,6 +119,48 @@ TEST_F(ImageRulesTest, BrightBar) {
   EXPECT_FALSE(Passes("bright_bar", Between({520, 150}, {520, 60}), In()));  // the board's edge: bright on one side
 }
 
+TEST_F(ImageRulesTest, BaseNotAboveField) {
+  options_.image_rules.no_pose_base_on_field = true;
+  EXPECT_TRUE(Passes("base_not_above_field", LeftPost(), In()));
+  // 20 px above the field's edge (row 150): more than a tenth of its 90 px.
+  EXPECT_FALSE(Passes("base_not_above_field", Between({200, 130}, {200, 40}), In()));
+  options_.image_rules.no_pose_base_on_field = false;
+  EXPECT_TRUE(Passes("base_not_above_field", Between({200, 130}, {200, 40}), In()));
+}
+
+TEST_F(ImageRulesTest, CrossbarBarOrPartner) {
+  options_.image_rules.no_pose_require_partner = false;  // the crossbar bar alone
+  EXPECT_TRUE(Passes("crossbar_bar_or_partner", LeftPost(), In()));
+  // The board's left edge and its top edge: a "crossbar" with the board's face under it, no bar.
+  crossbars_px_ = {{{520, 60}, {639, 60}}};
+  const PostCandidate board_edge = Between({520, 150}, {520, 60});
+  EXPECT_FALSE(Passes("crossbar_bar_or_partner", board_edge, In()));
+  // A partner instead: the right post, with the crossbar bar off, is the left post's.
+  options_.image_rules.no_pose_crossbar_bar = false;
+  options_.image_rules.no_pose_require_partner = true;
+  EXPECT_FALSE(Passes("crossbar_bar_or_partner", LeftPost(), In()));
+  peers_ = {LeftPost(), Between({400, 170}, {400, 60})};
+  EXPECT_TRUE(Passes("crossbar_bar_or_partner", LeftPost(), In()));
+  options_.image_rules.no_pose_require_partner = false;  // both off: passes
+  EXPECT_TRUE(Passes("crossbar_bar_or_partner", board_edge, In()));
+}
+
+TEST(GoalPartnersTest, TheTwoPostsOfAGoalAreAndOtherPairsAreNot) {
+  const GoalPostOptions o;  // 2.6 m wide, 1.2 m high: partners up to 2.17 + 0.3 lengths apart
+  auto post = [](double u, double base_v, double length) {
+    PostCandidate c;
+    c.base_px = {u, base_v};
+    c.top_px = {u, base_v - length};
+    return c;
+  };
+  EXPECT_TRUE(GoalPartners(post(200, 170, 100), post(400, 170, 100), o));   // head on
+  EXPECT_TRUE(GoalPartners(post(200, 190, 120), post(300, 175, 90), o));    // obliquely: the far one shorter and higher
+  EXPECT_FALSE(GoalPartners(post(200, 170, 100), post(500, 170, 100), o));  // 3 lengths apart: wider than a goal
+  EXPECT_FALSE(GoalPartners(post(200, 170, 100), post(210, 170, 100), o));  // two edges of one post
+  EXPECT_FALSE(GoalPartners(post(200, 170, 100), post(300, 170, 25), o));   // 4 times as long
+  EXPECT_FALSE(GoalPartners(post(200, 170, 100), post(300, 100, 100), o));  // as long, but its base 70 px higher
+}
+
 // A goal seen from the default robot (head pitched 0.35 rad, turned 0.3 rad) through the 150 deg
 // lens, as in goal_post_detector_test.cpp: posts 0.1 m wide, 1.2 m high, based at (3.05, -0.3)
 // and (3.05, 2.3) on a white goal line (x = 3.0), a crossbar, green carpet, a grey hall.
@@ -133,7 +181,7 @@ class PosedRulesTest : public ::testing::Test {
     scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
     PrepareField(scene_->ctx(), PipelineConfig{});
   }
-  PostRuleInputs In() const { return {scene_->ctx(), options_, scene_->ctx().white_mask, crossbar_ends_px_}; }
+  PostRuleInputs In() const { return {scene_->ctx(), options_, scene_->ctx().white_mask, crossbar_ends_px_, crossbars_px_}; }
   // A candidate from the ground point `base_m` up to `height_m`, measured as the chain would
   // have it when it reaches the rule (base on the ground, the expected top, the post's width).
   PostCandidate Post(const Eigen::Vector2d& base_m, double height_m = 1.2) const {
@@ -162,6 +210,7 @@ class PosedRulesTest : public ::testing::Test {
   std::unique_ptr<test::SceneFrame> scene_;
   GoalPostOptions options_;
   std::vector<Eigen::Vector2d> crossbar_ends_px_;
+  std::vector<Segment2> crossbars_px_;
   const Eigen::Vector2d left_{3.05, -0.3};
 };
 

@@ -198,8 +198,9 @@ TEST(RealImagesTest, MslFieldBoundaryGoalPostsAndRobotsWhereTheLabelsSay) {
   RecordProperty("robots", std::to_string(robots.found) + "/" + std::to_string(robots.labelled) + " found, " +
                                std::to_string(robots.false_detections) + " of " + std::to_string(robots.detections) + " false");
   // Measured (these thresholds sit just under it, to catch regressions): 190 of 218 on-field
-  // objects inside the boundary; 28 of 67 labelled posts found, 24 of 54 detections off every
-  // label (26 of 67 and 83 of 113 before the bright-bar test without a pose: the white boards' and
+  // objects inside the boundary; 27 of 67 labelled posts found, 17 of 46 detections off every
+  // label (28 of 67 and 24 of 54 before the crossbar-bar-or-partner and goal mouth rules without a
+  // pose; 26 of 67 and 83 of 113 before the bright-bar test without a pose: the white boards' and
   // banners' edges; 24 of 67 and 21 of 47 with it but without the locally bright crossbars). Without a camera pose the goal-post rules are image-space only, and MSL
   // goals are far and thin: see docs/pipeline.md.
   EXPECT_EQ(frames, 40);

@@ -185,9 +185,12 @@ PostCandidates FindPostCandidates(const FrameContext& ctx, const cv::Mat& white_
     if (const auto n = normalized(s); n && AngleToVertical(*n, up) >= o.min_horizontal_angle_deg) out.horizontal.push_back(*n);
   out.vertical = MergeAll(out.vertical, o.merge);
   out.horizontal = MergeAll(out.horizontal, o.merge);
-  for (const Segment2& h : out.horizontal)
+  for (const Segment2& h : out.horizontal) {
     for (const Eigen::Vector2d& e : {h.a, h.b})
       if (const auto p = cam.NormalizedToPixel(e)) out.crossbar_ends_px.push_back(*p);
+    const auto a = cam.NormalizedToPixel(h.a), b = cam.NormalizedToPixel(h.b);
+    if (a && b) out.crossbars_px.push_back({*a, *b});
+  }
   return out;
 }
 

@@ -18,6 +18,7 @@ struct PostCandidates {
   std::vector<Segment2> vertical;    // merged, normalized plane
   std::vector<Segment2> horizontal;  // merged, normalized plane
   std::vector<Eigen::Vector2d> crossbar_ends_px;  // the horizontal candidates' endpoints, pixels
+  std::vector<Segment2> crossbars_px;             // the horizontal candidates whose both ends map to pixels, pixels
 };
 
 // `white_mask`: the white mask the posts are judged by (ctx.white_relative_mask, or ctx.white_mask).

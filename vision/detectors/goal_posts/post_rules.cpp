@@ -253,6 +253,55 @@ bool CrossbarAtTop(Candidate& c, const In& in) {
                      [&](const Eigen::Vector2d& e) { return (e - c.top_px).norm() < radius; });
 }
 
+// Its base stands on the field boundary or inside the field (no_pose_base_on_field): not above the
+// field polygon's top edge at its column by more than no_pose_base_tolerance of its length.
+bool BaseNotAboveField(Candidate& c, const In& in) {
+  const GoalPostImageRuleOptions& i = in.options.image_rules;
+  if (!i.no_pose_base_on_field) return true;
+  const cv::Mat& field = in.ctx.field_mask;
+  const int u = std::clamp(cvRound(c.base_px.x()), 0, field.cols - 1);
+  int top = 0;
+  while (top < field.rows && field.at<uint8_t>(top, u) == 0) ++top;
+  return top < field.rows && c.base_px.y() >= top - i.no_pose_base_tolerance * (c.top_px - c.base_px).norm();
+}
+
+// It meets its crossbar (no_pose_crossbar_bar): along a crossbar candidate with an end near its top
+// (as crossbar_at_top), from one post width beyond the top over no_pose_min_crossbar_ratio of its
+// length, a bright bar as thick as the post (BarFraction >= min_bar_fraction).
+bool CrossbarIsABar(const Candidate& c, const In& in) {
+  const GoalPostOptions& o = in.options;
+  const double length = (c.top_px - c.base_px).norm();
+  const double radius = o.appearance.crossbar_search_ratio * length;
+  const double width = std::max(2.0, length * o.post_diameter_m / o.goal_height_m);
+  const double reach = o.image_rules.no_pose_min_crossbar_ratio * length;
+  for (const Segment2& s : in.crossbars_px)
+    for (const bool a_near : {true, false}) {
+      const Eigen::Vector2d near = a_near ? s.a : s.b, far = a_near ? s.b : s.a;
+      if (!((near - c.top_px).norm() < radius) || (far - near).norm() < 1.0) continue;
+      const Eigen::Vector2d along = (far - near).normalized();
+      const Eigen::Vector2d from = c.top_px + along * width;
+      if (BarFraction(in.ctx.planes[2], in.ctx.projection.camera(), from, from + along * reach, width, o.appearance.bar_contrast) >=
+          o.appearance.min_bar_fraction)
+        return true;
+    }
+  return false;
+}
+
+// It has a partner among the candidates that passed the rules before this one.
+bool HasPartner(const Candidate& c, const In& in) {
+  return in.peers && std::any_of(in.peers->begin(), in.peers->end(), [&](const PostCandidate& p) { return GoalPartners(c, p, in.options); });
+}
+
+// What makes a goal: with no_pose_crossbar_bar its crossbar is a bright bar as thick as the post,
+// with no_pose_require_partner it has a partner; with both, either does (a post whose partner is
+// hidden or out of the image still meets its crossbar; a crossbar lost against a white wall still
+// spans to the partner). Passes with neither on.
+bool CrossbarBarOrPartner(Candidate& c, const In& in) {
+  const GoalPostImageRuleOptions& i = in.options.image_rules;
+  if (!i.no_pose_crossbar_bar && !i.no_pose_require_partner) return true;
+  return (i.no_pose_crossbar_bar && CrossbarIsABar(c, in)) || (i.no_pose_require_partner && HasPartner(c, in));
+}
+
 constexpr std::string_view kOutside = "base outside the field";
 constexpr std::string_view kHue = "hue not homogeneous (a white robot?)";
 constexpr std::string_view kBar = "not a bright bar as wide as a post";
@@ -285,12 +334,14 @@ const std::vector<PostRule>& PosedPostRules() {
 const std::vector<PostRule>& ImagePostRules() {
   static const std::vector<PostRule> rules = {
       {"base_in_field", kOutside, BaseInField},
+      {"base_not_above_field", "base above the field's edge", BaseNotAboveField},
       {"long_enough_in_pixels", "too short", LongEnoughInPixels},
       {"top_outside_field", "top inside the field", TopOutsideField},
       {"mostly_above_field", "mostly inside the field (a painted line?)", MostlyAboveField},
       {"crossbar_at_top", kNoCrossbar, CrossbarAtTop},
       {"hue_homogeneous", kHue, HueHomogeneous},
       {"bright_bar", kBar, BrightBar},
+      {"crossbar_bar_or_partner", "neither a crossbar bar nor a partner post (no goal)", CrossbarBarOrPartner, /*needs_peers=*/true},
   };
   return rules;
 }
@@ -304,10 +355,23 @@ const PostRule& PostRuleNamed(std::string_view name) {
   throw std::invalid_argument(std::string(__FILE__) + ":" + std::to_string(__LINE__) + ": no goal-post rule " + std::string(name));
 }
 
-const PostRule* FirstFailedRule(const std::vector<PostRule>& rules, PostCandidate& candidate, const PostRuleInputs& in) {
-  for (const PostRule& r : rules)
-    if (!r.passes(candidate, in)) return &r;
+const PostRule* FirstFailedRule(const std::vector<PostRule>& rules, size_t begin, size_t end, PostCandidate& candidate,
+                                const PostRuleInputs& in) {
+  for (size_t k = begin; k < end && k < rules.size(); ++k)
+    if (!rules[k].passes(candidate, in)) return &rules[k];
   return nullptr;
+}
+
+bool GoalPartners(const PostCandidate& a, const PostCandidate& b, const GoalPostOptions& o) {
+  const GoalPostImageRuleOptions& i = o.image_rules;
+  const double la = (a.top_px - a.base_px).norm(), lb = (b.top_px - b.base_px).norm();
+  const double longer = std::max(la, lb), shorter = std::min(la, lb);
+  if (!(shorter > 0) || longer > i.no_pose_partner_max_length_ratio * shorter) return false;
+  const double gap = std::abs(a.base_px.x() - b.base_px.x());
+  if (gap < 2.0 * longer * o.post_diameter_m / o.goal_height_m || gap < o.set_filters.duplicate_distance_px) return false;
+  const double tolerance = i.no_pose_partner_tolerance * longer;
+  if (gap > o.goal_width_m / o.goal_height_m * longer + tolerance) return false;
+  return std::abs(a.base_px.y() - b.base_px.y()) <= i.no_pose_partner_camera_ratio * (longer - shorter) + tolerance;
 }
 
 }  // namespace sv::vision::goal_posts

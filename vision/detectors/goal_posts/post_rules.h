@@ -10,8 +10,10 @@
 // post standing there; top high enough and above the horizon; a painted line at its base (the
 // cheap ring first, the line through the base last, for it costs most); the field under the base;
 // a crossbar near the expected top; then the shared appearance rules (hue homogeneity, bright bar).
-// Without one (ImagePostRules): base on the field, a minimum pixel length, top outside the field,
-// mostly outside the field, a crossbar near the top, then the shared appearance rules.
+// Without one (ImagePostRules): base on the field, and not above the field's top edge; a minimum
+// pixel length; top outside the field; mostly outside the field; a crossbar near the top, which is
+// a bright bar as thick as the post; the shared appearance rules; then a partner post at the goal's
+// width (GoalPostImageRuleOptions).
 #include <string_view>
 #include <vector>
 
@@ -29,6 +31,10 @@ struct PostRuleInputs {
   const GoalPostOptions& options;
   const cv::Mat& white_mask;                            // as for FindPostCandidates
   const std::vector<Eigen::Vector2d>& crossbar_ends_px; // PostCandidates::crossbar_ends_px
+  const std::vector<Segment2>& crossbars_px;            // PostCandidates::crossbars_px
+  // The candidates that passed the chain's rules before the first that needs peers (has_partner);
+  // nullptr before then.
+  const std::vector<PostCandidate>* peers = nullptr;
 };
 
 struct PostRule {
@@ -36,6 +42,9 @@ struct PostRule {
   std::string_view rejection;  // the reason recorded when it fails; empty: dropped without a record
   // Does the candidate pass? May refine it (see above).
   bool (*passes)(PostCandidate& candidate, const PostRuleInputs& in);
+  // It judges a candidate against the others (PostRuleInputs::peers): the chain runs in two passes,
+  // the rules before it over every candidate first.
+  bool needs_peers = false;
 };
 
 const std::vector<PostRule>& PosedPostRules();
@@ -47,7 +56,12 @@ const std::vector<PostRule>& PostRulesFor(const FrameContext& ctx);
 // The rule `name` of either chain; throws std::invalid_argument for an unknown name (tests).
 const PostRule& PostRuleNamed(std::string_view name);
 
-// Runs `rules` on `candidate` in order: nullptr when it passes them all, else the rule that failed.
-const PostRule* FirstFailedRule(const std::vector<PostRule>& rules, PostCandidate& candidate, const PostRuleInputs& in);
+// Runs rules[begin, end) on `candidate` in order: nullptr when it passes them all, else the rule that failed.
+const PostRule* FirstFailedRule(const std::vector<PostRule>& rules, size_t begin, size_t end, PostCandidate& candidate,
+                                const PostRuleInputs& in);
+
+// Are `a` and `b` (without a pose) the two posts of one goal as the image shows them? See
+// GoalPostImageRuleOptions::no_pose_require_partner.
+bool GoalPartners(const PostCandidate& a, const PostCandidate& b, const GoalPostOptions& options);
 
 }  // namespace sv::vision::goal_posts

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vision/detectors/goal_post_detector.h"
+#include "vision/detectors/goal_posts/post_rules.h"
 #include "vision/detectors/paper_probabilities.h"
 
 namespace sv::vision {
@@ -58,6 +59,35 @@ std::vector<GoalPostDetection> DropInsideGoalMouths(const std::vector<GoalPostDe
   std::vector<GoalPostDetection> kept;
   for (size_t k = 0; k < posts.size(); ++k) {
     if (inside[k]) rejected.push_back({posts[k].base_px, posts[k].top_px, "inside a goal's mouth (net or back frame)"});
+    else kept.push_back(posts[k]);
+  }
+  return kept;
+}
+
+std::vector<GoalPostDetection> DropInsideImageGoalMouths(const std::vector<GoalPostDetection>& posts, const GoalPostOptions& o,
+                                                         std::vector<GoalPostResult::Rejection>& rejected) {
+  if (!o.image_rules.no_pose_goal_mouth_rule || posts.size() <= 2) return posts;
+  auto candidate = [](const GoalPostDetection& d) {
+    PostCandidate c;
+    c.base_px = d.base_px;
+    c.top_px = d.top_px;
+    return c;
+  };
+  auto length = [](const GoalPostDetection& d) { return (d.top_px - d.base_px).norm(); };
+  std::vector<bool> inside(posts.size(), false);
+  for (size_t i = 0; i < posts.size(); ++i)
+    for (size_t j = i + 1; j < posts.size(); ++j) {
+      if (!GoalPartners(candidate(posts[i]), candidate(posts[j]), o)) continue;
+      const double du = posts[j].base_px.x() - posts[i].base_px.x();
+      for (size_t k = 0; k < posts.size(); ++k) {
+        if (k == i || k == j) continue;
+        const double t = (posts[k].base_px.x() - posts[i].base_px.x()) / du;
+        if (t > 0.1 && t < 0.9 && length(posts[k]) < 0.9 * ((1 - t) * length(posts[i]) + t * length(posts[j]))) inside[k] = true;
+      }
+    }
+  std::vector<GoalPostDetection> kept;
+  for (size_t k = 0; k < posts.size(); ++k) {
+    if (inside[k]) rejected.push_back({posts[k].base_px, posts[k].top_px, "inside a goal's mouth (net, back frame or beyond)"});
     else kept.push_back(posts[k]);
   }
   return kept;

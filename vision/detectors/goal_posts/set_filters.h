@@ -27,6 +27,13 @@ std::vector<GoalPostDetection> DropBackFrames(const std::vector<GoalPostDetectio
 std::vector<GoalPostDetection> DropInsideGoalMouths(const std::vector<GoalPostDetection>& posts, const GoalPostOptions& options,
                                                     std::vector<GoalPostResult::Rejection>& rejected);
 
+// Without a pose and with no_pose_goal_mouth_rule: a post whose base lies between two partners'
+// (GoalPartners; 0.1-0.9 of the way across) and which is shorter than the length interpolated
+// between theirs by more than a tenth stands behind the goal's line (net, back frame, something
+// beyond the goal): dropped, recorded in `rejected`.
+std::vector<GoalPostDetection> DropInsideImageGoalMouths(const std::vector<GoalPostDetection>& posts, const GoalPostOptions& options,
+                                                         std::vector<GoalPostResult::Rejection>& rejected);
+
 // Eq. (3) over the posts' bases; without a pose two posts take n = 1's 3/4 (no ground distance).
 void SetGoalProbability(std::vector<GoalPostDetection>& posts, bool posed, const GoalPostOptions& options);
 
