@@ -10,6 +10,8 @@
 # ranges and the paper's own thresholds: the defaults. docs/pipeline.md lists every added rule.
 relative_white:
    enabled: 0
+relative_black:
+   enabled: 0
 field_boundary:
    scale: 1
    open_px: 0

@@ -73,7 +73,8 @@ cv::Mat LineChannel(const FrameContext& ctx, const FieldLineOptions& o, const cv
   // is often far noisier in S than in V (and S's noise grows as 1 / V in dim light).
   const double g_v = MedianFieldGradient(ctx.planes[2], ctx.field_mask, roi);
   const double g_s = MedianFieldGradient(ctx.planes[1], ctx.field_mask, roi);
-  const double weight = o.saturation_weight * std::min(1.0, std::max(g_v, 1.0) / std::max(g_s, 1.0));
+  const double ratio = std::min(1.0, std::max(g_v, 1.0) / std::max(g_s, 1.0));
+  const double weight = o.saturation_weight * ratio;
   cv::Mat w = ctx.planes[2].clone();  // the context's V plane is shared: never write into it
   const double s_grass = ctx.grass_median_s >= 0 ? ctx.grass_median_s : 128.0;
   cv::addWeighted(ctx.planes[2](roi), 1.0, ctx.planes[1](roi), -weight, weight * s_grass, w(roi), CV_8U);

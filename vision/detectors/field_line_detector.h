@@ -51,7 +51,7 @@ struct FieldLineOptions {
   // medians of this frame's grass (128 when unknown), saturated to 0..255. Lines whose V is only a
   // little above the grass's while their S is far below it stand out in W; at the grass W equals
   // V. 0: the paper's V. [0, 2]
-  double saturation_weight = 0.5;
+  double saturation_weight = 0.35;
   // Without a camera pose (image space): the normals' half length at the image's bottom row, px,
   // shrinking linearly to min_normal_px at the top row (a stand-in for the distance), doubled (up to
 // twice) while an end is not green (a wide line near the camera covers it); segments

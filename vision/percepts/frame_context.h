@@ -27,7 +27,8 @@ struct FrameContext {
   // CV_8U 0/255: white with v_min following the field's brightness (RelativeWhiteOptions), set
   // after the field boundary for the goal posts; empty when off (then white_mask serves).
   cv::Mat white_relative_mask;
-  cv::Mat black_mask;             // CV_8U 0/255: the user's black range
+  cv::Mat black_mask;             // CV_8U 0/255: the user's black range (v_max lowered after the field
+                                  // boundary in dim light: RelativeBlackOptions)
   cv::Mat below_horizon;          // CV_8U 0/255: rays pointing below the horizontal; may be empty
                                   // (the field boundary then computes it at its own scale)
 

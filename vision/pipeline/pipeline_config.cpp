@@ -94,6 +94,14 @@ class WriteVisitor {
 
 }  // namespace
 
+bool RelativeBlackOptions::Check(std::string* why) const {
+  if (!(factor >= 0.05 && factor <= 1)) {
+    if (why) *why = "factor: must be in [0.05, 1]";
+    return false;
+  }
+  return true;
+}
+
 bool RelativeWhiteOptions::Check(std::string* why) const {
   auto fail = [&](const char* m) {
     if (why) *why = m;
@@ -128,6 +136,7 @@ bool PipelineConfig::Check(std::string* why) const {
   if (!black.Check(&w)) return fail("black");
   if (!ball_colour.Check(&w)) return fail("ball_colour");
   if (!relative_white.Check(&w)) return fail("relative_white");
+  if (!relative_black.Check(&w)) return fail("relative_black");
   if (!field_boundary.Check(&w)) return fail("field_boundary");
   if (!ball.Check(&w)) return fail("ball");
   if (!field_lines.Check(&w)) return fail("field_lines");

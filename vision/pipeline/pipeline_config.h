@@ -42,6 +42,15 @@ struct RelativeWhiteOptions {
   bool Check(std::string* why = nullptr) const;
 };
 
+// Beyond the paper: black's v_max follows the field's brightness in dim light, lowered to factor
+// times the grass's median V when that is lower (in a dim hall the grass itself reaches the
+// absolute black range, and its dark pixels join the feet).
+struct RelativeBlackOptions {
+  bool enabled = true;
+  double factor = 0.4;  // of the median V of the green pixels inside the field boundary; [0.05, 1]
+  bool Check(std::string* why = nullptr) const;
+};
+
 struct PipelineConfig {
   // The user's colour classes (tuned once per venue; the same for every lighting at that venue).
   HsvRange green{30, 90, 60, 255, 25, 255};
@@ -53,6 +62,7 @@ struct PipelineConfig {
   // brightness relative to the field holds it. A venue with coloured balls sets its colour here.
   HsvRange ball_colour{0, 179, 0, 90, 50, 255};
   RelativeWhiteOptions relative_white;
+  RelativeBlackOptions relative_black;
   FieldBoundaryOptions field_boundary;
   BallOptions ball;
   FieldLineOptions field_lines;

@@ -19,6 +19,10 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("factor", c.relative_white.factor, 1, 5, "of the median V of the green pixels inside the field boundary");
     v.Int("v_floor", c.relative_white.v_floor, 0, 255, "lowest v_min this may give");
   });
+  v.Section("relative_black", "beyond the paper: black's v_max follows the field's brightness in dim light", [&] {
+    v.Bool("enabled", c.relative_black.enabled, "lower black.v_max to factor times the field's median V when that is lower");
+    v.Real("factor", c.relative_black.factor, 0.05, 1, "of the median V of the green pixels inside the field boundary");
+  });
   v.Section("field_boundary", "green regions below the horizon, hull in the undistorted plane", [&] {
     FieldBoundaryOptions& f = c.field_boundary;
     v.Int("scale", f.scale, 1, 4, "components are found at 1/scale resolution");

@@ -134,6 +134,14 @@ FieldBoundaryResult PrepareField(FrameContext& ctx, const PipelineConfig& config
   ctx.field_polygon = std::move(field.polygon);
   if (!ctx.field_mask.empty()) std::tie(ctx.grass_median_s, ctx.grass_median_v) = GrassMedianSV(ctx);
   if (const auto white = RelativeToTheField(config.white, ctx, config.relative_white)) InRange(ctx.planes, *white, ctx.white_relative_mask);
+  if (config.relative_black.enabled && ctx.grass_median_v >= 0) {
+    const int v_max = static_cast<int>(config.relative_black.factor * ctx.grass_median_v);
+    if (v_max < config.black.v_max) {
+      HsvRange black = config.black;
+      black.v_max = std::max(v_max, black.v_min);
+      InRange(ctx.planes, black, ctx.black_mask);
+    }
+  }
   return field;
 }
 

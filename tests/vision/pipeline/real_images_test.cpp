@@ -127,18 +127,24 @@ TEST(RealImagesTest, BallsAmongTheCandidatesAndWhatTheCascadeMakesOfThem) {
   EXPECT_LE(msl.balls.false_detections, 2);
 }
 
-// The Bit-Bots masks' line pixels are scored too: the masks have lines, so the recall's
-// denominator is positive; without a pose the pipeline runs no line stage (pipeline_stages.cpp),
-// so nothing is detected and both rates are 0.
+// The field lines against the Bit-Bots masks' line pixels (value 1; docs/evaluation.md "Real
+// frames": precision by length within 3 px of the mask, recall of the mask's skeleton). Without a
+// pose the line stage runs in image space. Measured (thresholds just under it): 27 segments,
+// precision 59.9 %, recall 54.8 % of 2394 skeleton px (V alone, saturation_weight 0: 62.5 % and
+// 50.8 %; the faint-lined Humanoid League frame gains, the NAO frame's noisy turf loses a little).
 TEST(RealImagesTest, BitBotsFieldLinesAreScoredAgainstTheLineMasks) {
   SV_REQUIRE_SHARED_DATA();
   const RealScore& t = Scored(RealDataset::kBitBots).total;
   RecordProperty("line_skeleton_px", static_cast<int>(t.lines.skeleton_px));
   RecordProperty("line_segments", static_cast<int>(t.lines.segments));
+  RecordProperty("line_precision", std::to_string(t.lines.Precision()));
+  RecordProperty("line_recall", std::to_string(t.lines.Recall()));
   EXPECT_EQ(t.line_frames, 2);
   EXPECT_GT(t.lines.skeleton_px, 100);
   EXPECT_LE(t.lines.covered_skeleton_px, t.lines.skeleton_px);
   EXPECT_LE(t.lines.on_mask_length_px, t.lines.length_px + 1e-9);
+  EXPECT_GE(t.lines.Precision(), 0.55);
+  EXPECT_GE(t.lines.Recall(), 0.5);
 }
 
 }  // namespace
