@@ -39,7 +39,7 @@ GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& o
   const bool posed = ctx.frame.has_pose;
   out.posts = DropDuplicates(std::move(passed), posed, o);
   if (posed) out.posts = DropInsideGoalMouths(DropBackFrames(out.posts, o), o, out.rejected);
-  else out.posts = DropInsideImageGoalMouths(out.posts, o, out.rejected);
+  else out.posts = DropFences(DropInsideImageGoalMouths(out.posts, o, out.rejected), o, out.rejected);
   SetGoalProbability(out.posts, posed, o);
   return out;
 }

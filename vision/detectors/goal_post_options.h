@@ -175,6 +175,10 @@ struct GoalPostImageRuleOptions {
   // length interpolated between theirs by more than a tenth stands behind the goal's line, inside
   // the goal: the net's pole, the back frame, something beyond the goal (a set filter).
   bool no_pose_goal_mouth_rule = true;
+  // A goal shows two posts: three or more of about one length (within 25 % of each other), with
+  // bases on about one row (within a quarter of their length) and about evenly spaced (each gap
+  // within 0.75-1.33 of the next) are a fence's or a railing's uprights, not posts (a set filter).
+  bool no_pose_fence_rule = true;
 };
 
 // The set filters, over the posts that passed their chain: duplicates, the net's back frame, the
@@ -303,6 +307,7 @@ void VisitGoalPostOptions(G& g, V& v) {
   v.Real("no_pose_partner_camera_ratio", i.no_pose_partner_camera_ratio, 0, 10, "...the camera's height over the crossbar's, at most (base rows)");
   v.Real("no_pose_partner_tolerance", i.no_pose_partner_tolerance, 0, 1, "...the bounds widened by this fraction of the longer post's length");
   v.Bool("no_pose_goal_mouth_rule", i.no_pose_goal_mouth_rule, "without a pose: a shorter post between two partners is inside the goal (beyond the paper)");
+  v.Bool("no_pose_fence_rule", i.no_pose_fence_rule, "without a pose: three or more evenly spaced verticals of one length are a fence (beyond the paper)");
 }
 
 }  // namespace sv::vision

@@ -9,6 +9,7 @@
 
 #include "tests/support/raycast_scene.h"
 #include "vision/detectors/goal_posts/post_measures.h"
+#include "vision/detectors/goal_posts/set_filters.h"
 #include "vision/pipeline/pipeline.h"
 #include "vision/pipeline/pipeline_stages.h"
 
@@ -159,6 +160,33 @@ TEST(GoalPartnersTest, TheTwoPostsOfAGoalAreAndOtherPairsAreNot) {
   EXPECT_FALSE(GoalPartners(post(200, 170, 100), post(210, 170, 100), o));  // two edges of one post
   EXPECT_FALSE(GoalPartners(post(200, 170, 100), post(300, 170, 25), o));   // 4 times as long
   EXPECT_FALSE(GoalPartners(post(200, 170, 100), post(300, 100, 100), o));  // as long, but its base 70 px higher
+}
+
+// A goal shows two posts: three alike, evenly spaced verticals are a fence; two, or three of
+// which one is shorter, uneven or on another row, are not.
+TEST(DropFencesTest, ThreeAlikeEvenlySpacedVerticalsAreAFence) {
+  const GoalPostOptions o;
+  auto post = [](double u, double base_v, double length) {
+    GoalPostDetection d;
+    d.base_px = {u, base_v};
+    d.top_px = {u, base_v - length};
+    return d;
+  };
+  std::vector<GoalPostResult::Rejection> rejected;
+  EXPECT_TRUE(DropFences({post(100, 200, 80), post(160, 202, 84), post(222, 199, 78)}, o, rejected).empty());
+  EXPECT_EQ(rejected.size(), 3u);
+  rejected.clear();
+  // In any order; a fourth, lone post far off stays.
+  EXPECT_EQ(DropFences({post(222, 199, 78), post(500, 260, 150), post(100, 200, 80), post(160, 202, 84)}, o, rejected).size(), 1u);
+  rejected.clear();
+  EXPECT_EQ(DropFences({post(100, 200, 80), post(300, 200, 80)}, o, rejected).size(), 2u);             // a goal
+  EXPECT_EQ(DropFences({post(100, 200, 80), post(160, 200, 80), post(300, 200, 80)}, o, rejected).size(), 3u);  // uneven
+  EXPECT_EQ(DropFences({post(100, 200, 80), post(160, 200, 50), post(220, 200, 80)}, o, rejected).size(), 3u);  // one shorter
+  EXPECT_EQ(DropFences({post(100, 200, 80), post(160, 250, 80), post(220, 200, 80)}, o, rejected).size(), 3u);  // another row
+  EXPECT_TRUE(rejected.empty());
+  GoalPostOptions off = o;
+  off.image_rules.no_pose_fence_rule = false;
+  EXPECT_EQ(DropFences({post(100, 200, 80), post(160, 202, 84), post(222, 199, 78)}, off, rejected).size(), 3u);
 }
 
 // A goal seen from the default robot (head pitched 0.35 rad, turned 0.3 rad) through the 150 deg

@@ -81,15 +81,16 @@ TEST(RealImagesTest, MslFieldBoundaryGoalPostsAndRobotsWhereTheLabelsSay) {
   RecordProperty("robots", Describe(t.robots));
   // Measured (these thresholds sit just under it, to catch regressions): 190 of 218 on-field
   // objects (balls, robots: the bottom centre of each box within 10 px of the boundary) inside
-  // it; 27 of 67 labelled posts found, 17 of 46 detections off every label (28 of 67 and 24 of 54
-  // without the crossbar-bar-or-partner and goal-mouth rules). Without a camera pose the
-  // goal-post rules are image-space only, and MSL goals are far and thin: see docs/pipeline.md.
+  // it; 24 of 67 labelled posts found, 11 of 37 detections off every label (27 of 67 and 17 of 46
+  // without the fence rule, 28 of 67 and 24 of 54 without the crossbar-bar-or-partner and
+  // goal-mouth rules either). Without a camera pose the goal-post rules are image-space only, and
+  // MSL goals are far and thin: see docs/pipeline.md.
   EXPECT_EQ(t.frames, 40);
   ASSERT_GT(fb.objects, 0);
   EXPECT_GE(static_cast<double>(fb.objects_inside) / static_cast<double>(fb.objects), 0.85) << fb.objects_inside << "/" << fb.objects;
   ASSERT_GT(t.goal_posts.labelled, 0);
-  EXPECT_GE(t.goal_posts.FoundShare(), 0.38) << Describe(t.goal_posts);
-  EXPECT_LE(t.goal_posts.FalseShare(), 0.4) << Describe(t.goal_posts);
+  EXPECT_GE(t.goal_posts.FoundShare(), 0.35) << Describe(t.goal_posts);
+  EXPECT_LE(t.goal_posts.FalseShare(), 0.3) << Describe(t.goal_posts);
   // Robots (black bases) by the obstacle detector's image-space rules: 106 of 178 labelled found, 8
   // of 118 detections in no robot's box (most misses are far robots whose black is a few pixels).
   ASSERT_GT(t.robots.labelled, 0);

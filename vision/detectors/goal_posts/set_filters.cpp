@@ -93,6 +93,41 @@ std::vector<GoalPostDetection> DropInsideImageGoalMouths(const std::vector<GoalP
   return kept;
 }
 
+std::vector<GoalPostDetection> DropFences(const std::vector<GoalPostDetection>& posts, const GoalPostOptions& o,
+                                          std::vector<GoalPostResult::Rejection>& rejected) {
+  if (!o.image_rules.no_pose_fence_rule || posts.size() < 3) return posts;
+  std::vector<size_t> order(posts.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return posts[a].base_px.x() < posts[b].base_px.x(); });
+  auto length = [&](size_t k) { return (posts[k].top_px - posts[k].base_px).norm(); };
+  // Whether post b continues a fence whose last two uprights are a (and before it, prev).
+  auto alike = [&](size_t a, size_t b) {
+    const double la = length(a), lb = length(b);
+    return std::max(la, lb) <= 1.25 * std::min(la, lb) &&
+           std::abs(posts[a].base_px.y() - posts[b].base_px.y()) <= 0.25 * std::max(la, lb);
+  };
+  auto gap = [&](size_t a, size_t b) { return posts[b].base_px.x() - posts[a].base_px.x(); };
+  std::vector<bool> fence(posts.size(), false);
+  size_t start = 0;  // the run order[start..i] holds alike, evenly spaced posts
+  for (size_t i = 1; i <= order.size(); ++i) {
+    bool continues = i < order.size() && alike(order[i - 1], order[i]) && gap(order[i - 1], order[i]) > 0;
+    if (continues && i - start >= 2) {
+      const double g0 = gap(order[i - 2], order[i - 1]), g1 = gap(order[i - 1], order[i]);
+      continues = g1 >= 0.75 * g0 && g1 <= g0 / 0.75;
+    }
+    if (continues) continue;
+    if (i - start >= 3)
+      for (size_t k = start; k < i; ++k) fence[order[k]] = true;
+    start = i < order.size() && i >= 1 && alike(order[i - 1], order[i]) ? i - 1 : i;
+  }
+  std::vector<GoalPostDetection> kept;
+  for (size_t k = 0; k < posts.size(); ++k) {
+    if (fence[k]) rejected.push_back({posts[k].base_px, posts[k].top_px, "a fence's upright (three or more alike, evenly spaced)"});
+    else kept.push_back(posts[k]);
+  }
+  return kept;
+}
+
 void SetGoalProbability(std::vector<GoalPostDetection>& posts, bool posed, const GoalPostOptions& o) {
   std::vector<Eigen::Vector2d> bases_m;
   for (const GoalPostDetection& p : posts) bases_m.push_back(p.base_m);

@@ -34,6 +34,12 @@ std::vector<GoalPostDetection> DropInsideGoalMouths(const std::vector<GoalPostDe
 std::vector<GoalPostDetection> DropInsideImageGoalMouths(const std::vector<GoalPostDetection>& posts, const GoalPostOptions& options,
                                                          std::vector<GoalPostResult::Rejection>& rejected);
 
+// Without a pose and with no_pose_fence_rule: runs of three or more posts (in the order of their
+// bases across the image) of about one length, on about one row and about evenly spaced are a
+// fence's uprights: dropped, recorded in `rejected`.
+std::vector<GoalPostDetection> DropFences(const std::vector<GoalPostDetection>& posts, const GoalPostOptions& options,
+                                          std::vector<GoalPostResult::Rejection>& rejected);
+
 // Eq. (3) over the posts' bases; without a pose two posts take n = 1's 3/4 (no ground distance).
 void SetGoalProbability(std::vector<GoalPostDetection>& posts, bool posed, const GoalPostOptions& options);
 
