@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detectors/masked_median.h"
 #include "vision/detectors/paper_probabilities.h"
 #include "vision/detectors/probabilistic_hough.h"
 
@@ -52,19 +53,8 @@ double MedianFieldGradient(const cv::Mat& channel, const cv::Mat& field_mask, co
   cv::Sobel(channel(roi), gx, CV_32F, 1, 0, 3);
   cv::Sobel(channel(roi), gy, CV_32F, 0, 1, 3);
   cv::magnitude(gx, gy, magnitude);
-  const int channels[] = {0};
-  const int bins[] = {512};
-  const float range[] = {0, 1024};
-  const float* ranges[] = {range};
-  cv::Mat hist;
-  const cv::Mat mask = field_mask(roi);
-  cv::calcHist(&magnitude, 1, channels, mask, hist, 1, bins, ranges);
-  const double total = cv::sum(hist)[0];
-  if (total <= 0) return 0.0;
-  double seen = 0;
-  int bin = 0;
-  for (; bin < 511 && seen + hist.at<float>(bin) < total / 2; ++bin) seen += hist.at<float>(bin);
-  return (bin + 0.5) * 2.0;  // bins of 2
+  const int bin = MaskedMedianBin(magnitude, field_mask(roi), 512, 1024, 1);
+  return bin < 0 ? 0.0 : (bin + 0.5) * 2.0;  // bins of 2
 }
 
 cv::Mat LineChannel(const FrameContext& ctx, const FieldLineOptions& o, const cv::Rect& roi) {

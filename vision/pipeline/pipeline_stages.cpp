@@ -9,6 +9,7 @@
 #include "vision/detectors/circle_detection.h"
 #include "vision/detectors/circle_evidence.h"
 #include "vision/detectors/goal_post_detector.h"
+#include "vision/detectors/masked_median.h"
 #include "vision/detectors/obstacle_detector.h"
 #include "vision/detectors/paper_probabilities.h"
 
@@ -19,21 +20,7 @@ namespace {
 std::pair<int, int> GrassMedianSV(const FrameContext& ctx) {
   cv::Mat grass;
   cv::bitwise_and(ctx.green_mask, ctx.field_mask, grass);
-  const int bins[] = {256};
-  const float range[] = {0, 256};
-  const float* ranges[] = {range};
-  auto median_of = [&](const cv::Mat& plane) {
-    const int channels[] = {0};
-    cv::Mat hist;
-    cv::calcHist(&plane, 1, channels, grass, hist, 1, bins, ranges);
-    const double total = cv::sum(hist)[0];
-    if (total < 100) return -1;
-    double seen = 0;
-    int median = 0;
-    for (; median < 255 && seen + hist.at<float>(median) < total / 2; ++median) seen += hist.at<float>(median);
-    return median;
-  };
-  return {median_of(ctx.planes[1]), median_of(ctx.planes[2])};
+  return {MaskedMedianBin(ctx.planes[1], grass, 256, 256, 100), MaskedMedianBin(ctx.planes[2], grass, 256, 256, 100)};
 }
 
 // A colour class whose v_min follows the field's brightness (RelativeWhiteOptions): lowered to

@@ -100,7 +100,7 @@ std::vector<GoalPostDetection> DropFences(const std::vector<GoalPostDetection>& 
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return posts[a].base_px.x() < posts[b].base_px.x(); });
   auto length = [&](size_t k) { return (posts[k].top_px - posts[k].base_px).norm(); };
-  // Whether post b continues a fence whose last two uprights are a (and before it, prev).
+  // Whether two posts are alike: about one length, their bases on about one row.
   auto alike = [&](size_t a, size_t b) {
     const double la = length(a), lb = length(b);
     return std::max(la, lb) <= 1.25 * std::min(la, lb) &&
@@ -118,7 +118,7 @@ std::vector<GoalPostDetection> DropFences(const std::vector<GoalPostDetection>& 
     if (continues) continue;
     if (i - start >= 3)
       for (size_t k = start; k < i; ++k) fence[order[k]] = true;
-    start = i < order.size() && i >= 1 && alike(order[i - 1], order[i]) ? i - 1 : i;
+    start = i < order.size() && alike(order[i - 1], order[i]) ? i - 1 : i;
   }
   std::vector<GoalPostDetection> kept;
   for (size_t k = 0; k < posts.size(); ++k) {
