@@ -3,7 +3,6 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLibraryInfo>
@@ -22,6 +21,7 @@
 #include "widgets/panels/parameters/parameters_panel.h"
 #include "widgets/panels/pipeline/pipeline_panel.h"
 #include "widgets/panels/samples/samples_panel.h"
+#include "widgets/core/file_dialogs.h"
 
 namespace sv::app {
 
@@ -208,12 +208,12 @@ void MainWindow::BuildMenus() {
   Actions& a = *a_;
   a.file = menuBar()->addMenu(QString());
   a.open_folder = a.file->addAction(QString(), this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a recording or a folder of images"));
+    const QString dir = widgets::ChooseDirectory(this, tr("Open a recording or a folder of images"));
     if (!dir.isEmpty()) OpenInput(dir);
   });
   a.open_folder->setShortcut(QKeySequence::Open);
   a.open_video = a.file->addAction(QString(), this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Open a video"), {}, tr("Videos (*.avi *.mp4 *.mkv *.mov);;All files (*)"));
+    const QString f = widgets::ChooseFileToOpen(this, tr("Open a video"), {}, tr("Videos (*.avi *.mp4 *.mkv *.mov);;All files (*)"));
     if (!f.isEmpty()) OpenInput(f);
   });
   a.open_camera = a.file->addAction(QString(), this, [this] {
@@ -225,7 +225,7 @@ void MainWindow::BuildMenus() {
   a.recent = a.file->addMenu(QString());
   a.file->addSeparator();
   a.open_camera_file = a.file->addAction(QString(), this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Open a camera file"), {}, tr("Camera files (*.yaml *.yml);;All files (*)"));
+    const QString f = widgets::ChooseFileToOpen(this, tr("Open a camera file"), {}, tr("Camera files (*.yaml *.yml);;All files (*)"));
     if (f.isEmpty()) return;
     auto cam = vision::ReadCameraFile(f.toStdString());
     if (!cam) {
@@ -241,7 +241,7 @@ void MainWindow::BuildMenus() {
   a.file->addSeparator();
   a.open_config = a.file->addAction(QString(), this, [this] {
     if (!ConfirmDiscardConfig()) return;
-    const QString f = QFileDialog::getOpenFileName(this, tr("Open a pipeline config"), QFileInfo(config_->path()).path(),
+    const QString f = widgets::ChooseFileToOpen(this, tr("Open a pipeline config"), QFileInfo(config_->path()).path(),
                                                    tr("Pipeline configs (*.yaml *.yml);;All files (*)"));
     if (f.isEmpty()) return;
     if (const QString why = config_->Open(f); !why.isEmpty()) {
@@ -258,6 +258,13 @@ void MainWindow::BuildMenus() {
   a.save_config_as->setShortcut(QKeySequence::SaveAs);
   a.file->addSeparator();
   a.quit = a.file->addAction(QString(), this, &QWidget::close);
+  // Names the tests find the actions by (not shown).
+  a.open_folder->setObjectName(QStringLiteral("open_folder"));
+  a.open_video->setObjectName(QStringLiteral("open_video"));
+  a.open_camera_file->setObjectName(QStringLiteral("open_camera_file"));
+  a.open_config->setObjectName(QStringLiteral("open_config"));
+  a.save_config->setObjectName(QStringLiteral("save_config"));
+  a.save_config_as->setObjectName(QStringLiteral("save_config_as"));
   a.quit->setShortcut(QKeySequence::Quit);
 
   a.edit = menuBar()->addMenu(QString());
@@ -479,7 +486,7 @@ void MainWindow::OnFrame() {
 bool MainWindow::SaveConfig(bool ask_name) {
   QString path = config_->path();
   if (ask_name || path.isEmpty()) {
-    path = QFileDialog::getSaveFileName(this, tr("Save the pipeline config"), path.isEmpty() ? QStringLiteral("pipeline.yaml") : path,
+    path = widgets::ChooseFileToSave(this, tr("Save the pipeline config"), path.isEmpty() ? QStringLiteral("pipeline.yaml") : path,
                                         tr("Pipeline configs (*.yaml *.yml)"));
     if (path.isEmpty()) return false;
   }

@@ -29,6 +29,7 @@ enum class ErrorCode {
   kNoImages,          // folder
   kCannotDecodeImage, // path
   kCannotOpenVideo,   // path
+  kVideoHasNoFrames,  // path (it opens, but no frame decodes)
   kNoCameraDevice,    // device
   kCannotOpenCamera,  // device, reason
   kUnknownInput,      // input

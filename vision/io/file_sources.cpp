@@ -133,6 +133,11 @@ Result<std::unique_ptr<VideoFileSource>> VideoFileSource::Open(const std::filesy
   std::unique_ptr<VideoFileSource> s(new VideoFileSource(file, options));
   if (!s->capture_.open(file.string(), cv::CAP_ANY) || !s->capture_.isOpened())
     return CodedError(ErrorCode::kCannotOpenVideo, file.string() + ": cannot open as a video (unknown format or codec)", {file.string()});
+  // A container can open while no frame decodes (a truncated file, or another file type that a
+  // demuxer accepts): such a file is refused here, not taken for an empty video.
+  if (!s->capture_.read(s->first_) || s->first_.empty())
+    return CodedError(ErrorCode::kVideoHasNoFrames, file.string() + ": no frame of this video decodes (truncated, or not a video)",
+                      {file.string()});
   const double count = s->capture_.get(cv::CAP_PROP_FRAME_COUNT);
   if (count >= 1 && count < 1e9) s->frame_count_ = static_cast<int64_t>(count);
   return s;
@@ -146,13 +151,17 @@ std::optional<int64_t> VideoFileSource::FrameCount() const {
 bool VideoFileSource::Seek(int64_t index) {
   if (frame_count_ <= 0 || index < 0 || index >= frame_count_) return false;
   if (!capture_.set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(index))) return false;
+  first_.release();
   index_ = index;
   return true;
 }
 
 ReadResult VideoFileSource::Read(Frame& frame) {
   cv::Mat image;
-  if (!capture_.read(image) || image.empty()) {
+  if (!first_.empty()) {
+    image = first_;
+    first_.release();
+  } else if (!capture_.read(image) || image.empty()) {
     if (options_.loop && index_ > 0) {
       capture_.set(cv::CAP_PROP_POS_FRAMES, 0);
       if (capture_.read(image) && !image.empty()) index_ = 0;

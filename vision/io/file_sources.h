@@ -55,6 +55,7 @@ class VideoFileSource final : public FrameSource {
   std::filesystem::path file_;
   FileSourceOptions options_;
   cv::VideoCapture capture_;
+  cv::Mat first_;  // the first frame, decoded by Open to prove the file is a video; Read returns it first
   int64_t index_ = 0;
   int64_t frame_count_ = 0;  // from the container; 0: unknown
 };

@@ -21,6 +21,7 @@ const char* const kTemplates[] = {
     QT_TRANSLATE_NOOP("ErrorText", "%1: no images (png, jpg, bmp, ppm, tif) in this folder"),
     QT_TRANSLATE_NOOP("ErrorText", "%1: cannot decode the image"),
     QT_TRANSLATE_NOOP("ErrorText", "%1: cannot open as a video (unknown format or codec)"),
+    QT_TRANSLATE_NOOP("ErrorText", "%1: no frame of this video decodes (truncated, or not a video)"),
     QT_TRANSLATE_NOOP("ErrorText", "%1: no such camera device (is it plugged in?)"),
     QT_TRANSLATE_NOOP("ErrorText", "%1: cannot open the camera (%2)"),
     QT_TRANSLATE_NOOP("ErrorText", "no input given"),

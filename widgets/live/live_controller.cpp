@@ -63,10 +63,15 @@ QString LiveController::Open(const QString& input, bool playing) {
   vision::OpenInputOptions options;  // loop is the worker's (SetLoop), not the source's
   auto opened = vision::OpenFrameSource(input.toStdString(), options);
   if (!opened) return ErrorText(opened);
+  OpenSource(std::move(opened).value(), input, playing);
+  return {};
+}
+
+void LiveController::OpenSource(vision::OpenedInput opened, const QString& input, bool playing) {
   Close();
-  description_ = QString::fromStdString(opened->source->Describe());
+  description_ = QString::fromStdString(opened.source->Describe());
   input_ = input;
-  worker_ = std::make_unique<LiveWorker>(std::move(opened).value(), camera_, config_, kStandInHfovDeg * M_PI / 180.0);
+  worker_ = std::make_unique<LiveWorker>(std::move(opened), camera_, config_, kStandInHfovDeg * M_PI / 180.0);
   worker_->SetLoop(loop_);
   worker_->SetSpeed(speed_);
   status_ = worker_->status();
@@ -85,7 +90,6 @@ QString LiveController::Open(const QString& input, bool playing) {
   worker_->Start(std::move(cb), playing);
   emit InputChanged();
   emit StatusChanged();
-  return {};
 }
 
 QString LiveController::DemoFolder() {

@@ -32,6 +32,8 @@ class LiveController : public QObject {
   // Opens an input (OpenFrameSource's forms). On failure the previous input keeps running and the
   // returned text (translated) says why; on success it is empty.
   QString Open(const QString& input, bool playing = true);
+  // Opens a source that is already open (a test's fault-injecting source, say); `input` names it.
+  void OpenSource(vision::OpenedInput opened, const QString& input, bool playing = true);
   // The built-in demo recording in the user's cache folder: opened at once when it exists, else
   // rendered on a background thread first (DemoProgress reports; cancelled when this goes away).
   void OpenDemo(bool playing = true);

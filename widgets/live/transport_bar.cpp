@@ -3,12 +3,12 @@
 #include <QDateTime>
 #include <QDir>
 #include <QEvent>
-#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QSignalBlocker>
 #include <QStyle>
 
 #include "widgets/live/live_controller.h"
+#include "widgets/core/file_dialogs.h"
 
 namespace sv::widgets {
 namespace {
@@ -148,7 +148,7 @@ void TransportBar::ToggleRecording(const QString& folder) {
   QString dir = folder;
   if (dir.isEmpty()) {
     const QString suggested = QDir::home().filePath(QStringLiteral("recording-%1").arg(QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss")));
-    dir = QFileDialog::getSaveFileName(this, tr("Record into a new folder"), suggested);
+    dir = widgets::ChooseFileToSave(this, tr("Record into a new folder"), suggested, {});
   }
   if (dir.isEmpty()) {
     QSignalBlocker block(record_);

@@ -1,6 +1,5 @@
 #include "widgets/panels/intrinsics/intrinsics_panel.h"
 
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -14,6 +13,7 @@
 
 #include "widgets/live/display_controller.h"
 #include "widgets/live/live_controller.h"
+#include "widgets/core/file_dialogs.h"
 
 namespace sv::widgets {
 namespace {
@@ -56,6 +56,7 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
   source_ = new QLabel(this);
   source_->setWordWrap(true);
   open_ = new QPushButton(this);
+  open_->setObjectName(QStringLiteral("open_board_images"));  // found by the tests
   detect_live_ = new QCheckBox(this);
   detect_live_->setChecked(true);
   live_status_ = new QLabel(this);
@@ -146,6 +147,7 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
   difference_ = new QLabel(this);
   difference_->setWordWrap(true);
   save_ = new QPushButton(this);
+  save_->setObjectName(QStringLiteral("save_camera_file"));  // found by the tests
   export_ros_ = new QPushButton(this);
   undistort_ = new QCheckBox(this);
   heat_map_ = new QCheckBox(this);
@@ -245,7 +247,7 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
   connect(c_key_, &QShortcut::activated, this, capture);
   connect(capture_, &QPushButton::clicked, this, capture);
   connect(open_, &QPushButton::clicked, this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a folder of board images"));
+    const QString dir = widgets::ChooseDirectory(this, tr("Open a folder of board images"));
     if (dir.isEmpty()) return;
     if (const QString why = OpenFolder(dir); !why.isEmpty()) Say(why, true);
   });
@@ -276,11 +278,11 @@ IntrinsicsPanel::IntrinsicsPanel(const Workbench& bench, QWidget* parent) : Pane
   });
   connect(cancel_, &QPushButton::clicked, controller_, &IntrinsicsController::Cancel);
   connect(save_, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Save the camera file"), QStringLiteral("camera.yaml"), tr("Camera files (*.yaml *.yml)"));
+    const QString f = widgets::ChooseFileToSave(this, tr("Save the camera file"), QStringLiteral("camera.yaml"), tr("Camera files (*.yaml *.yml)"));
     if (!f.isEmpty()) SaveCamera(f);
   });
   connect(export_ros_, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export ROS camera_info"), QStringLiteral("camera_info.yaml"), tr("ROS camera_info (*.yaml)"));
+    const QString f = widgets::ChooseFileToSave(this, tr("Export ROS camera_info"), QStringLiteral("camera_info.yaml"), tr("ROS camera_info (*.yaml)"));
     if (!f.isEmpty()) ExportRos(f);
   });
   connect(heat_map_, &QCheckBox::toggled, this, &IntrinsicsPanel::UpdateImageOverlays);

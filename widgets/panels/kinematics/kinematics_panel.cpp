@@ -1,6 +1,5 @@
 #include "widgets/panels/kinematics/kinematics_panel.h"
 
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -12,6 +11,7 @@
 #include "vision/geometry/pose_presets.h"
 #include "widgets/live/display_controller.h"
 #include "widgets/live/live_controller.h"
+#include "widgets/core/file_dialogs.h"
 
 namespace sv::widgets {
 namespace {
@@ -45,6 +45,7 @@ KinematicsPanel::KinematicsPanel(const Workbench& bench, QWidget* parent)
   hint_->setWordWrap(true);
   cancel_click_ = new QPushButton(this);
   message_ = new QLabel(this);
+  message_->setObjectName(QStringLiteral("kinematics_message"));  // found by the tests
   message_->setWordWrap(true);
 
   // Robot, field, pose, diagram, magnifier.
@@ -52,10 +53,13 @@ KinematicsPanel::KinematicsPanel(const Workbench& bench, QWidget* parent)
   robot_label_ = new QLabel(this);
   robot_file_ = new QLabel(this);
   open_robot_ = new QPushButton(this);
+  open_robot_->setObjectName(QStringLiteral("open_robot_config"));  // found by the tests
   save_offsets_ = new QPushButton(this);
+  save_offsets_->setObjectName(QStringLiteral("save_offsets"));  // found by the tests
   field_label_ = new QLabel(this);
   field_file_ = new QLabel(this);
   open_field_ = new QPushButton(this);
+  open_field_->setObjectName(QStringLiteral("open_field_file"));  // found by the tests
   for (size_t i = 0; i < 3; ++i) {
     pose_labels_[i] = new QLabel(this);
     pose_[i] = new QDoubleSpinBox(this);
@@ -132,7 +136,9 @@ KinematicsPanel::KinematicsPanel(const Workbench& bench, QWidget* parent)
   jump_ = new QPushButton(this);
   clear_ = new QPushButton(this);
   import_ = new QPushButton(this);
+  import_->setObjectName(QStringLiteral("import_correspondences"));  // found by the tests
   export_ = new QPushButton(this);
+  export_->setObjectName(QStringLiteral("export_correspondences"));  // found by the tests
   auto* table_layout = new QVBoxLayout(table_box_);
   table_layout->addWidget(table_);
   auto* table_buttons = new QHBoxLayout;
@@ -309,20 +315,20 @@ KinematicsPanel::KinematicsPanel(const Workbench& bench, QWidget* parent)
   });
   connect(follow_, &QCheckBox::toggled, controller_, &KinematicsController::SetFollowFramePose);
   connect(open_robot_, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Open a robot config"), QString::fromStdString(controller_->robot_path().string()),
+    const QString f = widgets::ChooseFileToOpen(this, tr("Open a robot config"), QString::fromStdString(controller_->robot_path().string()),
                                                    tr("Robot configs (*.yaml *.yml);;All files (*)"));
     if (f.isEmpty()) return;
     if (const QString why = controller_->OpenRobotConfig(f.toStdString()); !why.isEmpty()) ShowMessage(why, true);
   });
   connect(save_offsets_, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Save the offsets into a robot config"),
+    const QString f = widgets::ChooseFileToSave(this, tr("Save the offsets into a robot config"),
                                                    QString::fromStdString(controller_->robot_path().string()), tr("Robot configs (*.yaml *.yml)"));
     if (f.isEmpty()) return;
     if (const QString why = controller_->SaveOffsets(f.toStdString()); !why.isEmpty()) ShowMessage(why, true);
     else ShowMessage(tr("Offsets saved to %1").arg(f));
   });
   connect(open_field_, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Open a field file"), QString(), tr("Field files (*.yaml *.yml);;All files (*)"));
+    const QString f = widgets::ChooseFileToOpen(this, tr("Open a field file"), QString(), tr("Field files (*.yaml *.yml);;All files (*)"));
     if (f.isEmpty()) return;
     if (const QString why = controller_->OpenFieldFile(f.toStdString()); !why.isEmpty()) ShowMessage(why, true);
   });
@@ -342,14 +348,14 @@ KinematicsPanel::KinematicsPanel(const Workbench& bench, QWidget* parent)
   });
   connect(clear_, &QPushButton::clicked, controller_, &KinematicsController::Clear);
   connect(import_, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Import correspondences"), QString::fromStdString(controller_->samples_path().string()),
+    const QString f = widgets::ChooseFileToOpen(this, tr("Import correspondences"), QString::fromStdString(controller_->samples_path().string()),
                                                    tr("Correspondence files (*.json);;All files (*)"));
     if (f.isEmpty()) return;
     if (const QString why = controller_->Import(f.toStdString()); !why.isEmpty()) ShowMessage(why, true);
     else ShowMessage(tr("%n correspondences imported from %1", nullptr, static_cast<int>(controller_->correspondences().size())).arg(f));
   });
   connect(export_, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export correspondences"),
+    const QString f = widgets::ChooseFileToSave(this, tr("Export correspondences"),
                                                    controller_->samples_path().empty() ? QStringLiteral("samples.json")
                                                                                        : QString::fromStdString(controller_->samples_path().string()),
                                                    tr("Correspondence files (*.json)"));
@@ -618,7 +624,7 @@ bool KinematicsPanel::ConfirmClose() {
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Discard) return true;
   if (samples) {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export correspondences"), QStringLiteral("samples.json"), tr("Correspondence files (*.json)"));
+    const QString f = widgets::ChooseFileToSave(this, tr("Export correspondences"), QStringLiteral("samples.json"), tr("Correspondence files (*.json)"));
     if (f.isEmpty()) return false;
     if (const QString why = controller_->Export(f.toStdString()); !why.isEmpty()) {
       QMessageBox::warning(this, tr("Kinematics"), why);
@@ -626,7 +632,7 @@ bool KinematicsPanel::ConfirmClose() {
     }
   }
   if (offsets) {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Save the offsets into a robot config"),
+    const QString f = widgets::ChooseFileToSave(this, tr("Save the offsets into a robot config"),
                                                    QString::fromStdString(controller_->robot_path().string()), tr("Robot configs (*.yaml *.yml)"));
     if (f.isEmpty()) return false;
     if (const QString why = controller_->SaveOffsets(f.toStdString()); !why.isEmpty()) {

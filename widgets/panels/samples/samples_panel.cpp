@@ -1,7 +1,6 @@
 #include "widgets/panels/samples/samples_panel.h"
 
 #include <QDir>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -14,6 +13,7 @@
 #include "widgets/core/image_conversion.h"
 #include "widgets/live/display_controller.h"
 #include "widgets/live/live_controller.h"
+#include "widgets/core/file_dialogs.h"
 
 namespace sv::widgets {
 namespace {
@@ -49,6 +49,7 @@ SamplesPanel::SamplesPanel(const Workbench& bench, QWidget* parent) : Panel(pare
   folder_ = new QLabel(this);
   folder_->setWordWrap(true);
   open_ = new QPushButton(this);
+  open_->setObjectName(QStringLiteral("open_sample_set"));  // found by the tests
   hint_ = new QLabel(this);
   hint_->setWordWrap(true);
   counts_ = new QLabel(this);
@@ -138,7 +139,7 @@ SamplesPanel::SamplesPanel(const Workbench& bench, QWidget* parent) : Panel(pare
   connect(negatives_, &QPushButton::clicked, this, &SamplesPanel::AllOtherCandidatesAreNegatives);
   connect(open_, &QPushButton::clicked, this, [this] {
     const QString start = collector_->has_set() ? collector_->folder() : QDir::homePath();
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open or create a sample set (an empty folder makes a new one)"), start);
+    const QString dir = widgets::ChooseDirectory(this, tr("Open or create a sample set (an empty folder makes a new one)"), start);
     if (!dir.isEmpty()) {
       const QString why = OpenSet(dir);
       if (!why.isEmpty()) emit Message(why, true);
@@ -165,7 +166,7 @@ SamplesPanel::SamplesPanel(const Workbench& bench, QWidget* parent) : Panel(pare
   connect(save_model_, &QPushButton::clicked, this, [this] {
     const auto& t = collector_->last_training();
     if (!t || !t->model) return;
-    const QString f = QFileDialog::getSaveFileName(this, tr("Save the ball model"), QStringLiteral("ball_cascade.yaml"), tr("Ball models (*.yaml)"));
+    const QString f = widgets::ChooseFileToSave(this, tr("Save the ball model"), QStringLiteral("ball_cascade.yaml"), tr("Ball models (*.yaml)"));
     if (f.isEmpty()) return;
     if (vision::Status s = vision::WriteBallModel(f.toStdString(), *t->model); !s) emit Message(QString::fromStdString(s.error()), true);
     else emit Message(tr("Ball model saved to %1").arg(f), false);
