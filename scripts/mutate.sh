@@ -13,7 +13,8 @@
 # or when the unmutated tests do not pass.
 # Environment: SV_BUILD_DIR (default build; configured here when absent), SV_MUTATE_TIMEOUT (per
 # test, s; default 900), SV_JOBS (build and ctest parallelism; default all cores), SV_MUTATE_REPORT
-# (also write the result table, Markdown, to this file).
+# (also write the result table, Markdown, to this file). Every failing test of every mutation is
+# listed in $SV_BUILD_DIR/mutate-failures.txt.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 list="$root/scripts/mutations.txt"
@@ -128,6 +129,8 @@ echo "== baseline passes ($(( $(date +%s) - start )) s)"
 
 # ---- One mutation at a time ----
 rows=() missed=() caught=0
+details="$build/mutate-failures.txt"
+: >"$details"
 for i in "${selected[@]}"; do
   t0=$(date +%s)
   cp "$root/${files[i]}" "$backup/file"
@@ -142,6 +145,7 @@ for i in "${selected[@]}"; do
   fi
   failures=$(failing_tests "${tests[i]}")
   restore
+  echo "${ids[i]}:" $failures >>"$details"
   dt=$(( $(date +%s) - t0 ))
   if [ -n "$failures" ]; then
     caught=$((caught + 1))

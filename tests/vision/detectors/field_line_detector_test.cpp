@@ -1,5 +1,8 @@
 #include "vision/detectors/field_line_detector.h"
 
+#include <array>
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -150,6 +153,177 @@ TEST(FieldLineDetectorTest, ImageSpaceProbabilityIsTheProductOfTheCheckShares) {
   }
   const double m = 2.0 * o.check_points;
   EXPECT_NEAR(r.lines[0].probability, std::min(1.0, vg / w / m) * std::min(1.0, ve / w / m), 1e-9);
+}
+
+// The checks of one segment along a white band (the value channel and Canny's edges as
+// DetectFieldLines makes them with saturation_weight 0), and what each vote sees.
+struct BandChecks {
+  SyntheticField field{220, 110, 1.0, 1.0};
+  FieldLineOptions options;
+  cv::Mat value, edges;
+  const Eigen::Vector2d a{120, 300}, b{520, 300};
+  BandChecks() {
+    field.Paint({100, 300}, {540, 300}, 6, 30, 220);
+    const FrameContext& ctx = field.Context();
+    options.saturation_weight = 0;
+    cv::GaussianBlur(ctx.planes[2], value, cv::Size(options.blur_px, options.blur_px), 0);
+    cv::Canny(value, edges, options.canny_low, options.canny_high, 3, true);
+  }
+  bool Check(LineCandidate& c) const { return CheckLineSegment(*field.ctx, value, edges, options, a, b, c); }
+};
+
+// All three votes succeed at every one of the ten points on a clean painted line.
+TEST(FieldLineChecksTest, APaintedLineWinsEveryVote) {
+  BandChecks band;
+  LineCandidate c;
+  EXPECT_TRUE(band.Check(c));
+  EXPECT_EQ(c.v_w, 10);
+  EXPECT_EQ(c.v_g, 20);
+  EXPECT_EQ(c.v_e, 20);
+}
+
+// Nothing brighter than the normals' ends and nothing in the white class: V_W = 0 rejects a
+// segment whose green and edge votes pass. (With a flat channel the brightest pixel is each
+// normal's first, so both edges count on its + side only: V_E = 10, at the threshold.)
+TEST(FieldLineChecksTest, TheWhiteVoteAloneRejects) {
+  BandChecks band;
+  band.value.setTo(110);
+  band.field.ctx->white_mask.setTo(0);
+  LineCandidate c;
+  EXPECT_FALSE(band.Check(c));
+  EXPECT_EQ(c.v_w, 0);
+  EXPECT_EQ(c.v_g, 20);
+  EXPECT_EQ(c.v_e, 10);
+  ASSERT_GE(c.v_e, band.options.min_v_e);
+  band.options.min_v_w = 0;
+  EXPECT_TRUE(band.Check(c));
+}
+
+// No green at the normals' ends: V_G = 0 rejects.
+TEST(FieldLineChecksTest, TheGreenVoteAloneRejects) {
+  BandChecks band;
+  band.field.ctx->green_mask.setTo(0);
+  LineCandidate c;
+  EXPECT_FALSE(band.Check(c));
+  EXPECT_EQ(c.v_g, 0);
+  EXPECT_GE(c.v_w, band.options.min_v_w);
+  EXPECT_GE(c.v_e, band.options.min_v_e);
+  band.options.min_v_g = 0;
+  EXPECT_TRUE(band.Check(c));
+}
+
+// No edge under the normals: V_E = 0 rejects. An edge on one side of the brightest pixel only
+// counts once per point (a pair is two): with the band's lower edge gone, V_E is 10.
+TEST(FieldLineChecksTest, TheEdgeVoteAloneRejectsAndAPairCountsTwo) {
+  BandChecks band;
+  cv::Mat all_edges = band.edges.clone();
+  band.edges.setTo(0);
+  LineCandidate c;
+  EXPECT_FALSE(band.Check(c));
+  EXPECT_EQ(c.v_e, 0);
+  EXPECT_EQ(c.v_w, 10);
+  EXPECT_EQ(c.v_g, 20);
+  band.options.min_v_e = 0;
+  EXPECT_TRUE(band.Check(c));
+  // Only the edges above the band's centre row (its upper border).
+  band.edges = all_edges.clone();
+  band.edges.rowRange(300, band.edges.rows).setTo(0);
+  band.Check(c);
+  EXPECT_EQ(c.v_e, 10);
+}
+
+// A posed frame: the default robot's camera pitched 0.5 rad down over flat grass (the whole
+// image is the field), with white lines painted where ground segments project.
+struct PosedField {
+  Camera camera{DefaultWideAngleCamera()};
+  Frame frame;
+  Projection projection;
+  cv::Mat hsv = cv::Mat(480, 640, CV_8UC3, cv::Scalar(60, 220, 110));
+  std::unique_ptr<FrameContext> ctx;
+
+  PosedField() : projection(camera, EgoFromCamera(RobotDescription{}, PitchedHead())) {
+    frame.has_pose = true;
+    frame.ego_from_camera = projection.ego_from_camera();
+  }
+  static KinematicState PitchedHead() {
+    KinematicState s;
+    s.head_pitch_rad = 0.5;
+    return s;
+  }
+  // The image of the ground polyline through `points_m` (each edge sampled every cm).
+  std::vector<cv::Point> ImageOf(const std::vector<Eigen::Vector2d>& points_m) const {
+    std::vector<cv::Point> out;
+    for (size_t i = 0; i + 1 < points_m.size(); ++i) {
+      const int n = static_cast<int>(std::ceil((points_m[i + 1] - points_m[i]).norm() / 0.01));
+      for (int k = 0; k <= n; ++k) {
+        const Eigen::Vector2d g = points_m[i] + (points_m[i + 1] - points_m[i]) * (static_cast<double>(k) / n);
+        const auto p = projection.EgoToPixel({g.x(), g.y(), 0.0});
+        if (p) out.emplace_back(cvRound(p->x()), cvRound(p->y()));
+      }
+    }
+    return out;
+  }
+  void PaintLine(const Eigen::Vector2d& a_m, const Eigen::Vector2d& b_m, int width_px) {
+    cv::polylines(hsv, ImageOf({a_m, b_m}), false, cv::Scalar(60, 30, 220), width_px);
+  }
+  const FrameContext& Context() {
+    cv::cvtColor(hsv, frame.bgr, cv::COLOR_HSV2BGR);
+    ctx = std::make_unique<FrameContext>(frame, projection);
+    cv::cvtColor(frame.bgr, ctx->hsv, cv::COLOR_BGR2HSV);
+    cv::split(ctx->hsv, ctx->planes);
+    InRange(ctx->planes, HsvRange{30, 90, 150, 255, 25, 255}, ctx->green_mask);
+    InRange(ctx->planes, HsvRange{0, 179, 0, 70, 150, 255}, ctx->white_mask);
+    ctx->field_mask = cv::Mat(hsv.size(), CV_8U, cv::Scalar(255));
+    ctx->grass_median_s = 220;
+    ctx->grass_median_v = 110;
+    return *ctx;
+  }
+};
+
+// Eq. (1) by hand from a line's own length and (rounded) counts: V_G/20 * V_E/20 * (L-1)/3 for
+// 1 < L < 3, V_G/20 for L >= 3.
+double EquationOne(const LineDetection& l) {
+  const double g = l.v_g / 20.0, e = l.v_e / 20.0, length = l.length_m();
+  return length >= 3.0 ? g : g * e * (length - 1.0) / 3.0;
+}
+
+// Three posed lines: 2 m at x = 1.2 m (eq. 1's short case), 4 m at x = 2 m with the grass beyond
+// its left half taken out of the green class (V_G well below V_E), 4 m at x = 3 m (full counts).
+TEST(FieldLineDetectorTest, PosedLinesGetEquationOneOfTheirLengthAndCounts) {
+  PosedField f;
+  f.PaintLine({1.2, -1.0}, {1.2, 1.0}, 5);
+  f.PaintLine({2.0, -2.0}, {2.0, 2.0}, 5);
+  f.PaintLine({3.0, -2.0}, {3.0, 2.0}, 5);
+  f.Context();
+  std::vector<std::vector<cv::Point>> not_green = {f.ImageOf({{2.03, 0.0}, {2.4, 0.0}, {2.4, 2.2}, {2.03, 2.2}, {2.03, 0.0}})};
+  cv::fillPoly(f.ctx->green_mask, not_green, cv::Scalar(0));
+  FieldLineOptions o;
+  o.min_v_g = 0;  // keep the segments whose far ends lost their green
+  const FieldLineResult r = DetectFieldLines(*f.ctx, o);
+  ASSERT_FALSE(r.image_space);
+  const LineDetection* at[3] = {nullptr, nullptr, nullptr};
+  for (const LineDetection& l : r.Reported(o)) {
+    const double x = 0.5 * (l.a_m.x() + l.b_m.x());
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(x - std::array{1.2, 2.0, 3.0}[static_cast<size_t>(k)]) < 0.1) {
+        EXPECT_EQ(at[k], nullptr) << "two lines at x = " << x;
+        at[k] = &l;
+      }
+  }
+  for (const LineDetection* l : at) ASSERT_NE(l, nullptr);
+  EXPECT_GT(at[0]->length_m(), 1.5);
+  EXPECT_LT(at[0]->length_m(), 2.5);
+  EXPECT_GE(at[1]->length_m(), 3.0);
+  EXPECT_GE(at[2]->length_m(), 3.0);
+  // The counts that make the case tell V_G from V_E (x = 2 m) and one line from another.
+  ASSERT_LE(at[1]->v_g + 3, at[1]->v_e);
+  ASSERT_GE(at[2]->v_g, at[1]->v_g + 2);
+  // A line's counts are the means over its segments, rounded: half a count (0.025) of slack in V_G
+  // and in V_E, so at most 0.025 for L >= 3 and 0.05 (L-1)/3 below.
+  for (const LineDetection* l : at) {
+    const double slack = l->length_m() >= 3.0 ? 0.025 : 0.05 * (l->length_m() - 1.0) / 3.0;
+    EXPECT_NEAR(l->probability, EquationOne(*l), slack + 1e-9) << l->a_m.transpose();
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "vision/geometry/kinematics.h"
 
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,62 @@ TEST(KinematicsTest, DescriptionCheckNamesTheField) {
   r.torso_height_m = -1;
   EXPECT_FALSE(r.Check(&why));
   EXPECT_NE(why.find("torso_height_m"), std::string::npos);
+}
+
+// A robot whose every link has a forward (x) part, so that each translation's place in the chain
+// (before or after the joint rotation next to it) moves the camera. The poses below are worked
+// out by hand, not through the chain under test.
+RobotDescription LeverRobot() {
+  RobotDescription r;
+  r.torso_height_m = 0.45;
+  r.neck_in_torso_m = {0.02, 0.0, 0.27};
+  r.head_pitch_in_neck_m = {0.01, 0.0, 0.04};
+  r.camera_in_head_m = {0.05, 0.0, 0.05};
+  r.camera_mount_pitch_rad = 0.0;
+  return r;
+}
+
+void ExpectPose(const Eigen::Isometry3d& ego_from_camera, const Eigen::Vector3d& position, const Eigen::Vector3d& optical_axis,
+                const Eigen::Vector3d& image_right) {
+  EXPECT_LT((ego_from_camera.translation() - position).norm(), 1e-12) << ego_from_camera.translation().transpose();
+  EXPECT_LT((ego_from_camera.linear().col(2) - optical_axis).norm(), 1e-12) << ego_from_camera.linear().col(2).transpose();
+  EXPECT_LT((ego_from_camera.linear().col(0) - image_right).norm(), 1e-12) << ego_from_camera.linear().col(0).transpose();
+}
+
+TEST(KinematicsByHandTest, AtRestTheLinksAddUp) {
+  // Torso origin (0, 0, 0.45) + neck (0.02, 0, 0.27) + pitch joint (0.01, 0, 0.04) + camera
+  // (0.05, 0, 0.05) = (0.08, 0, 0.81); looking along ego x, image right along ego -y.
+  ExpectPose(EgoFromCamera(LeverRobot(), KinematicState{}), {0.08, 0.0, 0.81}, {1, 0, 0}, {0, -1, 0});
+}
+
+TEST(KinematicsByHandTest, HeadTurnedLeftAndPitchedStraightDown) {
+  KinematicState s;
+  s.head_yaw_rad = M_PI / 2;    // Rz(90 deg): x -> y, y -> -x
+  s.head_pitch_rad = M_PI / 2;  // Ry(90 deg): x -> -z, z -> x
+  // Neck joint: (0, 0, 0.45) + (0.02, 0, 0.27) = (0.02, 0, 0.72), not turned (the yaw is about it).
+  // Pitch joint: + Rz (0.01, 0, 0.04) = (0, 0.01, 0.04): (0.02, 0.01, 0.76).
+  // Camera: + Rz Ry (0.05, 0, 0.05) = Rz (0.05, 0, -0.05) = (0, 0.05, -0.05): (0.02, 0.06, 0.71).
+  // Optical axis (head x): Rz Ry x = Rz (0, 0, -1) = straight down. Image right (head -y):
+  // Rz Ry (0, -1, 0) = Rz (0, -1, 0) = (1, 0, 0).
+  ExpectPose(EgoFromCamera(LeverRobot(), s), {0.02, 0.06, 0.71}, {0, 0, -1}, {1, 0, 0});
+}
+
+TEST(KinematicsByHandTest, TheCameraMountPitchTiltsTheAxisDownAboutTheCamera) {
+  RobotDescription r = LeverRobot();
+  r.camera_mount_pitch_rad = 0.3;
+  // The mount turns the camera about its own centre: it stays at (0.08, 0, 0.81); its axis Ry(0.3) x
+  // = (cos 0.3, 0, -sin 0.3) points down, image right stays ego -y.
+  ExpectPose(EgoFromCamera(r, KinematicState{}), {0.08, 0.0, 0.81}, {std::cos(0.3), 0.0, -std::sin(0.3)}, {0, -1, 0});
+}
+
+TEST(KinematicsByHandTest, TheTorsoTurnsTheWholeHeadAboutTheTorsoOrigin) {
+  // The head's links sum to (0.08, 0, 0.36) in the torso frame.
+  KinematicState s;
+  s.torso_pitch_rad = M_PI / 2;  // lying forward, Ry(90 deg): (0.08, 0, 0.36) -> (0.36, 0, -0.08)
+  ExpectPose(EgoFromCamera(LeverRobot(), s), {0.36, 0.0, 0.37}, {0, 0, -1}, {0, -1, 0});
+  s = KinematicState{};
+  s.torso_roll_rad = M_PI / 2;  // on its right side, Rx(90 deg): y -> z, z -> -y: (0.08, -0.36, 0)
+  ExpectPose(EgoFromCamera(LeverRobot(), s), {0.08, -0.36, 0.45}, {1, 0, 0}, {0, 0, -1});
 }
 
 }  // namespace

@@ -1,15 +1,20 @@
 // The stage table (pipeline_stages.h): the paper's order, every slot a row reads written above it,
 // and the trace (pipeline_trace.h) handing out the context's images and each row's time without
 // changing what is detected.
+#include <cmath>
 #include <set>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "tests/support/raycast_scene.h"
 #include "tests/support/test_paths.h"
+#include "vision/camera/camera.h"
+#include "vision/detectors/circle_detection.h"
 #include "vision/io/recording.h"
 #include "vision/percepts/detections.h"
+#include "vision/percepts/frame_context.h"
 #include "vision/pipeline/pipeline.h"
 #include "vision/pipeline/pipeline_stages.h"
 #include "vision/synth/synth_recording.h"
@@ -93,6 +98,53 @@ TEST(PipelineStagesTest, TraceHandsOutTheImagesAndTimesWithoutChangingDetections
   EXPECT_FALSE(image_space.lines.empty());
   for (const LineDetection& l : image_space.lines) EXPECT_EQ(l.a_m, Eigen::Vector2d::Zero());
   EXPECT_FALSE(image_space.centre_circle.has_value());
+}
+
+// Eight short lines tangent to a circle of 0.75 m around (2, 0.5) m (every 45 deg, 0.3 m long),
+// the first slid 0.05 m along itself so that the centre estimates spread; check counts per line.
+FieldLineResult TangentLines(const std::vector<int>& v_g, const std::vector<int>& v_e) {
+  FieldLineResult lines;
+  const Eigen::Vector2d centre(2.0, 0.5);
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * M_PI / 4;
+    const Eigen::Vector2d touch = centre + 0.75 * Eigen::Vector2d(std::cos(a), std::sin(a));
+    const Eigen::Vector2d along(-std::sin(a), std::cos(a));
+    const Eigen::Vector2d mid = touch + (k == 0 ? 0.05 : 0.0) * along;
+    LineDetection& l = lines.lines.emplace_back();
+    l.a_m = mid - 0.15 * along;
+    l.b_m = mid + 0.15 * along;
+    l.v_g = v_g[static_cast<size_t>(k)];
+    l.v_e = v_e[static_cast<size_t>(k)];
+  }
+  return lines;
+}
+
+// Eq. (2) at the centre-circle stage: P(C) = (sum V_Gi / (n V_GM)) (sum V_Ei / (n V_EM))
+// MaxPtDistance(P) / 0.75 over the lines that gave a centre estimate (all eight here).
+TEST(CentreCircleStageTest, TheProbabilityIsEquationTwoOfTheLinesChecks) {
+  const Frame frame;
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
+  const FrameContext ctx(frame, proj);
+  PipelineConfig config;
+  config.centre_circle.check_image = false;
+  config.centre_circle.unmerged_segments = false;
+  ASSERT_EQ(config.field_lines.check_points, 10);  // V_GM = V_EM = 20
+  const FieldLineResult lines = TangentLines({20, 18, 16, 14, 20, 18, 16, 14}, {12, 10, 12, 10, 12, 10, 12, 10});
+  std::vector<Segment2> segments;
+  for (const LineDetection& l : lines.lines) segments.push_back({l.a_m, l.b_m});
+  const auto fit = DetectCircle(segments, config.centre_circle.fit);
+  ASSERT_TRUE(fit.has_value());
+  ASSERT_EQ(fit->segments.size(), 8u);
+  ASSERT_GT(fit->spread_m, 0.01);
+  const auto circle = DetectCentreCircle(ctx, lines, config);
+  ASSERT_TRUE(circle.has_value());
+  EXPECT_LT((circle->center_m - fit->center).norm(), 1e-12);
+  // sum V_G = 136 of 8 * 20: 0.85; sum V_E = 88 of 160: 0.55; 0.85 * 0.55 = 0.4675.
+  EXPECT_NEAR(circle->probability, 0.4675 * fit->spread_m / 0.75, 1e-12);
+  // With full counts the first two factors are 1: the spread's share of the radius alone.
+  const auto full = DetectCentreCircle(ctx, TangentLines(std::vector<int>(8, 20), std::vector<int>(8, 20)), config);
+  ASSERT_TRUE(full.has_value());
+  EXPECT_NEAR(full->probability, fit->spread_m / 0.75, 1e-12);
 }
 
 }  // namespace

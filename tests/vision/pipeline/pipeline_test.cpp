@@ -68,6 +68,12 @@ TEST_F(RenderedRecordingTest, MeetsThePaperSuccessRatesWithOneParameterSet) {
   // The paper's false positives per frame for lines (17 in 187 frames); the field boundary has none.
   EXPECT_LE(static_cast<double>(s[Feature::kFieldLines].false_positives), 0.09 * 80) << s[Feature::kFieldLines].false_positives;
   EXPECT_EQ(s[Feature::kFieldBoundary].false_positives, 0);
+  // False positives of the robots, goal posts and centre circle, bounded at what this recording
+  // gives (seed 21: 4, 1 and 0 in 80 frames; the paper's rates would be 0, 1.7 and 4): a rejection
+  // rule that lets more through fails here.
+  EXPECT_LE(s[Feature::kRobots].false_positives, 4);
+  EXPECT_LE(s[Feature::kGoalPosts].false_positives, 1);
+  EXPECT_EQ(s[Feature::kCentreCircle].false_positives, 0);
   // Every frame's stage times are recorded.
   for (const Detections& d : run->detections) {
     EXPECT_GT(d.times.total_ms, 0.0);
