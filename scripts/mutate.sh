@@ -74,7 +74,7 @@ EOF
 # ---- Checks before anything is touched ----
 bad=0
 for i in "${selected[@]}"; do
-  for field in file targets tests whats froms tos; do
+  for field in files targets tests whats froms tos; do
     eval "v=\${$field[i]}"
     [ -n "$v" ] || { echo "mutations.txt: [${ids[i]}] has no ${field%s}" >&2; bad=1; }
   done
