@@ -76,8 +76,9 @@ TEST(FeetToRobotsTest, TheProbabilityIsTheBlackAreaOverFourTimesTheMinimum) {
   // Robot A: two feet 0.14 m apart on the ground (one robot), 60 + 80 px: 140 / 400 = 0.35.
   // Robot B: one foot of 100 px, far from A on the ground and in the image: 100 / 400 = 0.25.
   // Robot C: one foot of 900 px: 900 / 400, saturated at 1.
-  const std::vector<Foot> feet = {MakeFoot({100, 300, 10, 8}, {1.0, 0.07}, 60), MakeFoot({115, 300, 10, 8}, {1.0, -0.07}, 80),
-                                  MakeFoot({300, 250, 10, 8}, {2.0, -1.0}, 100), MakeFoot({500, 350, 30, 30}, {0.8, -1.5}, 900)};
+  const std::vector<Foot> feet = {
+      MakeFoot({100, 300, 10, 8}, {1.0, 0.07}, 60), MakeFoot({115, 300, 10, 8}, {1.0, -0.07}, 80),
+      MakeFoot({300, 250, 10, 8}, {2.0, -1.0}, 100), MakeFoot({500, 350, 30, 30}, {0.8, -1.5}, 900)};
   const std::vector<ObstacleDetection> robots = FeetToRobots(feet, true, o, rejected);
   ASSERT_EQ(robots.size(), 3u);
   EXPECT_DOUBLE_EQ(robots[0].probability, 0.35);
