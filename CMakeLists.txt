@@ -14,7 +14,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SV_BUILD_GUI "Build the Qt6 GUI (soccer-vision) and widgets/" ON)
 option(SV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SV_BUILD_BENCHMARKS "Build the Google Benchmark targets in bench/" ON)
-option(SV_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# Sanitizers for the project's own code (scripts/sanitize.sh): OFF, "address,undefined" (ON means
+# the same) or "thread".
+set(SV_SANITIZE OFF CACHE STRING "OFF, address,undefined (ON) or thread")
 
 find_program(SV_CCACHE ccache)
 if(SV_CCACHE)

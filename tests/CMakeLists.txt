@@ -21,11 +21,20 @@ set(SV_SUITE_LIBS sv_vision opencv_imgcodecs opencv_calib3d opencv_videoio)
 sv_add_test_suite(sv_vision_tests ${CMAKE_CURRENT_SOURCE_DIR}/vision/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
                   ${CMAKE_CURRENT_SOURCE_DIR}/architecture/*_test.cpp)
 
+if(SV_SANITIZE STREQUAL "thread")
+  # The ThreadSanitizer tree (scripts/sanitize.sh) builds only the frame sources' tests of sv_vision.
+  sv_add_test_suite(sv_vision_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/vision/io/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+endif()
+
 file(GLOB_RECURSE SV_CALIBRATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/calibration/*_test.cpp)
 if(SV_CALIBRATION_TEST_SOURCES)
   set(SV_SUITE_LIBS sv_calibration opencv_imgcodecs opencv_calib3d)
   sv_add_test_suite(sv_calibration_tests ${CMAKE_CURRENT_SOURCE_DIR}/calibration/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 endif()
+
+# Writes the inputs scripts/sanitize.sh gives the CLI that no CLI command makes (board views, clicks).
+add_executable(sv_cli_fixtures sanitizers/cli_fixtures.cpp)
+target_link_libraries(sv_cli_fixtures PRIVATE sv_calibration sv_warnings opencv_imgcodecs)
 
 set(SV_SUITE_LIBS sv_cli_commands opencv_imgcodecs)
 sv_add_test_suite(sv_app_tests ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
