@@ -6,8 +6,8 @@ target_compile_options(sv_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(sv_warnings INTERFACE -Wno-restrict)
 endif()
-# UBSan does not recover: any report aborts the process, so the test fails. SV_SANITIZER_BUILD lets
-# timing-bound tests scale their bounds (tests/support/sanitizer_scale.h); nothing else may read it.
+# UBSan does not recover: any report aborts the process, so the test fails. SV_SANITIZER_BUILD is
+# defined in sanitizer trees for a test that must know (none reads it yet).
 if(SV_SANITIZE STREQUAL "ON")
   set(SV_SANITIZE "address,undefined")
 endif()
