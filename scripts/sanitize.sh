@@ -129,9 +129,6 @@ if [ $run_tsan = 1 ]; then
     cmake --build "$tsan" -j "$jobs" --target sv_vision_io_tests sv_widgets_tests >"$logs/tsan-build.log" 2>&1; then
     note "tsan: built in $((SECONDS - t0)) s"
     export TSAN_OPTIONS="suppressions=$supp/tsan.supp:second_deadlock_stack=1:log_path=$logs/tsan"
-    # OpenCV's thread pool (TBB) is not instrumented, so TSan cannot see its fork and join and
-    # reports every cv::parallel_for_ body; with one thread OpenCV runs them in the calling thread.
-    export OPENCV_FOR_THREADS_NUM=1
     t0=$SECONDS
     # Only the two suites this tree builds; the others are listed as _NOT_BUILT and skipped.
     (cd "$tsan" && ctest -j "$jobs" --output-on-failure -E 'NOT_BUILT|TranslationsTest' >"$logs/tsan-ctest.log" 2>&1) ||
@@ -139,7 +136,7 @@ if [ $run_tsan = 1 ]; then
     note "tsan: tests ran in $((SECONDS - t0)) s, $(grep -Eo '[0-9]+ tests failed out of [0-9]+' "$logs/tsan-ctest.log" || echo 'all passed')"
     n=$(reports tsan)
     [ "$n" -gt 0 ] && { note "FAIL tsan: $n sanitizer report(s): build-sanitize-logs/tsan.*"; failed=1; }
-    unset TSAN_OPTIONS OPENCV_FOR_THREADS_NUM
+    unset TSAN_OPTIONS
   else
     note "FAIL tsan: configure or build failed (build-sanitize-logs/tsan-build.log)"
     failed=1
