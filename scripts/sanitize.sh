@@ -57,7 +57,7 @@ run_cli_commands() {
   cli_failed=0
   rm -rf "$w"
   mkdir -p "$w"
-  cli synth synth --out "$w/rec" --frames 6 --seed 5 --lighting all
+  cli synth synth --out "$w/rec" --frames 12 --seed 3
   cli detect detect --out "$w/det.jsonl" --quiet "$w/rec"
   cli evaluate evaluate --detections "$w/det.jsonl" --json "$w/rec"
   cli overlay overlay --out "$w/overlay" --truth --count 2 "$w/rec"
@@ -87,7 +87,7 @@ run_cli_commands() {
   cli detect-trained-ball detect --out "$w/det2.jsonl" --ball-model "$w/ball.yaml" --quiet "$w/rec"
   if [ -d "$real" ]; then
     cli score-real-bitbots score-real --dataset bitbots --config "$root/resources/configs/bitbots_yoeo.yaml" \
-      --json "$real/bitbots-yoeo"
+      --json "$real/bitbots-yoeo/data/custom"
     cli score-real-msl score-real --dataset msl --config "$root/resources/configs/robocup_ml_msl.yaml" \
       --json "$real/robocup-ml-msl"
   else
