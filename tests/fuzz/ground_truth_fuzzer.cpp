@@ -1,0 +1,26 @@
+// A rendered recording's ground truth (ground_truth.jsonl) through ReadGroundTruth on a scratch
+// folder. Every frame that parses must write back (ToJson) to a line that reads back the same.
+#include "tests/fuzz/fuzz_support.h"
+#include "vision/synth/ground_truth.h"
+
+using namespace sv;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::filesystem::path folder = fuzz::ScratchFolder();
+  const std::filesystem::path file = folder / "ground_truth.jsonl";
+  fuzz::WriteScratchFile(file, fuzz::AsText(data, size));
+  const auto parsed = vision::ReadGroundTruth(folder.string());
+  if (!parsed) {
+    fuzz::CheckOneLineError(parsed.error(), file.string());
+    return 0;
+  }
+  for (const vision::FrameTruth& truth : parsed.value()) {
+    const std::string written = vision::ToJson(truth).Dump();
+    const auto json = vision::Json::Parse(written);
+    fuzz::FuzzCheck(json.ok(), "a frame written from a parsed one is not JSON: " + json.error());
+    const auto again = vision::FrameTruthFromJson(json.value());
+    fuzz::FuzzCheck(again.ok(), "a frame written from a parsed one does not read back: " + again.error());
+    fuzz::FuzzCheck(vision::ToJson(again.value()).Dump() == written, "a frame written, read back and written again differs:\n" + written);
+  }
+  return 0;
+}
