@@ -20,6 +20,7 @@
 #include "vision/core/atomic_file.h"
 #include "vision/core/error.h"
 #include "vision/core/json.h"
+#include "vision/core/whole_number.h"
 
 namespace sv::calibration {
 namespace {
@@ -63,32 +64,42 @@ Result<SampleEntry> EntryFromJson(const Json& o, const std::string& where) {
   };
   SampleEntry e;
   double id = 0, frame = 0, parent = 0;
-  if (!number("id", id) || id < 0 || id != std::floor(id)) return Error{where + ".id: expected a non-negative integer"};
+  if (!number("id", id) || !vision::IsWholeNumberIn(id, 0, vision::kMaxInt)) return Error{where + ".id: expected a non-negative integer"};
   e.id = static_cast<int>(id);
   const Json* label = o.Find("label");
   if (label && label->is_string() && label->as_string() == "positive") e.label = SampleLabel::kPositive;
   else if (label && label->is_string() && label->as_string() == "negative") e.label = SampleLabel::kNegative;
   else return Error{where + ".label: expected \"positive\" or \"negative\""};
   if (const Json* s = o.Find("source"); s && s->is_string()) e.origin.source = s->as_string();
-  if (number("frame", frame)) e.origin.frame = static_cast<int64_t>(frame);
+  if (number("frame", frame)) {
+    if (!vision::IsWholeNumberIn(frame, -1, vision::kMaxExactInteger)) return Error{where + ".frame: expected an integer, -1 or more"};
+    e.origin.frame = static_cast<int64_t>(frame);
+  }
   const Json* box = o.Find("box");
   if (!box || !box->is_array() || box->as_array().size() != 4) return Error{where + ".box: expected [x, y, width, height]"};
   int b[4];
   for (size_t k = 0; k < 4; ++k) {
     const Json& v = box->as_array()[k];
-    if (!v.is_number()) return Error{where + ".box: expected [x, y, width, height]"};
+    if (!v.is_number() || !(std::abs(v.as_number()) <= vision::kMaxInt)) return Error{where + ".box: expected [x, y, width, height]"};
     b[k] = static_cast<int>(std::lround(v.as_number()));
   }
   e.box = cv::Rect(b[0], b[1], b[2], b[3]);
   const Json* aug = o.Find("augmented");
   if (!aug || !aug->is_bool()) return Error{where + ".augmented: expected true or false"};
   e.augmented = aug->as_bool();
-  if (number("parent", parent)) e.parent = static_cast<int>(parent);
+  if (number("parent", parent)) {
+    if (!vision::IsWholeNumberIn(parent, -1, vision::kMaxInt)) return Error{where + ".parent: expected a sample's id or -1"};
+    e.parent = static_cast<int>(parent);
+  }
   if (e.augmented && e.parent < 0) return Error{where + ".parent: an augmented sample needs the id of its original"};
   if (const Json* t = o.Find("transform"); t && t->is_string()) e.transform = t->as_string();
   const Json* file = o.Find("file");
   if (!file || !file->is_string() || file->as_string().empty()) return Error{where + ".file: expected the crop's file name"};
   e.file = file->as_string();
+  // Inside the set's folder: Delete removes the crop a sample names.
+  const fs::path crop(e.file);
+  if (crop.is_absolute() || std::find(crop.begin(), crop.end(), "..") != crop.end())
+    return Error{where + ".file: must be a path inside the sample set's folder, got \"" + e.file + "\""};
   return e;
 }
 
@@ -98,7 +109,12 @@ Status WriteQuickly(const fs::path& path, const std::vector<uchar>& bytes) {
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out) return Error{path.string() + ": cannot write"};
+    out.close();  // the buffer's last bytes are written here: a full disk shows only now
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      return Error{path.string() + ": cannot write"};
+    }
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
@@ -170,7 +186,11 @@ Result<SampleSet> SampleSet::Open(const fs::path& folder) {
   std::sort(set.entries_.begin(), set.entries_.end(), [](const SampleEntry& a, const SampleEntry& b) { return a.id < b.id; });
   const Json* next = j.Find("next_id");
   set.next_id_ = set.entries_.empty() ? 0 : set.entries_.back().id + 1;
-  if (next && next->is_number()) set.next_id_ = std::max(set.next_id_, static_cast<int>(next->as_number()));
+  if (next && next->is_number()) {
+    if (!vision::IsWholeNumberIn(next->as_number(), 0, vision::kMaxInt))
+      return Error{index.string() + ": next_id: expected a non-negative integer"};
+    set.next_id_ = std::max(set.next_id_, static_cast<int>(next->as_number()));
+  }
   return set;
 }
 

@@ -64,6 +64,12 @@ Status WriteFileAtomically(const std::filesystem::path& path, std::string_view c
     ::unlink(tmpl.c_str());
     return WriteError(path, "cannot replace: " + why);
   }
+  // The rename itself lasts through a power loss only once the folder is flushed too. Best effort:
+  // the file is already in place, and a folder that cannot be opened for reading still took it.
+  if (const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir_fd >= 0) {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
+  }
   return Ok();
 }
 

@@ -7,6 +7,7 @@
 
 #include "vision/core/atomic_file.h"
 #include "vision/core/resources.h"
+#include "vision/core/whole_number.h"
 
 namespace sv::vision {
 namespace {
@@ -26,7 +27,10 @@ struct NodeReader {
   }
   int Int(const cv::FileNode& parent, const char* key, const std::string& where) {
     const double v = Number(parent, key, where);
-    if (why.empty() && v != std::floor(v)) why = where + key + ": expected an integer";
+    if (!IsWholeNumberIn(v, -kMaxInt, kMaxInt)) {
+      if (why.empty()) why = where + key + ": expected an integer";
+      return 0;
+    }
     return static_cast<int>(v);
   }
   std::vector<float> Floats(const cv::FileNode& parent, const char* key, const std::string& where) {
@@ -99,7 +103,7 @@ Result<BallModel> FromStorage(const cv::FileStorage& fs, const std::string& name
     if (!r.why.empty()) break;
     if (flat.empty() || flat.size() % 4 != 0) return Error{name + ": " + where + "stumps: expected 4 numbers per stump (feature, threshold, left, right)"};
     for (size_t i = 0; i < flat.size(); i += 4) {
-      if (flat[i] != std::floor(flat[i]) || flat[i] < 0) return Error{name + ": " + where + "stumps: a feature index is not a non-negative integer"};
+      if (!IsWholeNumberIn(flat[i], 0, kMaxInt)) return Error{name + ": " + where + "stumps: a feature index is not a non-negative integer"};
       stage.stumps.push_back({static_cast<int>(flat[i]), flat[i + 1], flat[i + 2], flat[i + 3]});
     }
     m.cascade.stages.push_back(std::move(stage));

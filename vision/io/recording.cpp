@@ -7,6 +7,7 @@
 #include "vision/camera/camera_file.h"
 #include "vision/core/atomic_file.h"
 #include "vision/core/json_reader.h"
+#include "vision/core/whole_number.h"
 
 namespace sv::vision {
 namespace {
@@ -84,6 +85,7 @@ Result<RecordedFrame> RecordedFrameFromJson(const Json& j) {
   RecordedFrame f;
   auto index = NumberAt(j, "index", "");
   if (!index) return index.failure();
+  if (!IsWholeNumberIn(index.value(), 0, kMaxExactInteger)) return Error{"index: expected an integer in [0, 2^53]"};
   f.index = static_cast<int64_t>(index.value());
   const Json* file = j.Find("file");
   if (!file || !file->is_string() || file->as_string().empty()) return Error{"file: expected the frame's file name"};
@@ -158,9 +160,16 @@ Result<Recording> ReadRecording(const std::filesystem::path& folder) {
     robot = r.value();
   }
   Recording rec{folder, {}, camera->camera, robot, {}, false};
-  if (const Json* n = header->Find("frames"); n && n->is_number()) rec.header.frames = static_cast<int>(n->as_number());
+  const std::string header_name = (folder / "recording.json").string();
+  if (const Json* n = header->Find("frames"); n && n->is_number()) {
+    if (!IsWholeNumberIn(n->as_number(), 0, kMaxInt)) return Error{header_name + ": frames: expected an integer in [0, 2147483647]"};
+    rec.header.frames = static_cast<int>(n->as_number());
+  }
   if (const Json* s = header->Find("source"); s && s->is_string()) rec.header.source = s->as_string();
-  if (const Json* s = header->Find("seed"); s && s->is_number()) rec.header.seed = static_cast<uint64_t>(s->as_number());
+  if (const Json* s = header->Find("seed"); s && s->is_number()) {
+    if (!IsWholeNumberIn(s->as_number(), 0, kMaxExactInteger - 1)) return Error{header_name + ": seed: expected an integer in [0, 2^53 - 1]"};
+    rec.header.seed = static_cast<uint64_t>(s->as_number());
+  }
   if (const Json* l = header->Find("lightings"); l && l->is_array())
     for (const Json& x : l->as_array())
       if (x.is_string()) rec.header.lightings.push_back(x.as_string());

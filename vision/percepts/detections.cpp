@@ -1,8 +1,22 @@
 #include "vision/percepts/detections.h"
 
+#include "vision/core/whole_number.h"
+
 namespace sv::vision {
 
 namespace {
+
+// A whole number in [min, max], or 0 after recording "<where><key>: expected an integer in [min,
+// max]" (a number beyond an integer type's range must not be converted: undefined behaviour).
+int64_t Integer(JsonReader& r, const Json& obj, const std::string& key, const std::string& where, int64_t min, int64_t max) {
+  const double v = r.Number(obj, key, where);
+  if (r.failed()) return 0;
+  if (!IsWholeNumberIn(v, static_cast<double>(min), static_cast<double>(max))) {
+    r.Fail(where + key + ": expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    return 0;
+  }
+  return static_cast<int64_t>(v);
+}
 
 Json Polygon(const std::vector<Eigen::Vector2d>& pts) {
   Json a = Json::MakeArray();
@@ -129,7 +143,7 @@ Result<Detections> DetectionsFromJson(const Json& j) {
   if (!j.is_object()) return Error{"expected a JSON object per frame"};
   JsonReader r;
   Detections d;
-  d.frame_index = static_cast<int64_t>(r.Number(j, "frame", ""));
+  d.frame_index = Integer(r, j, "frame", "", -kMaxExactInteger, kMaxExactInteger);
   if (const Json* s = j.Find("stamp_s"); s && s->is_number()) d.stamp_s = s->as_number();
   if (const Json* n = j.Find("name"); n && n->is_string()) d.frame_name = n->as_string();
   if (const Json* p = j.Find("pose_known"); p && p->is_bool()) d.pose_known = p->as_bool();
@@ -167,7 +181,7 @@ Result<Detections> DetectionsFromJson(const Json& j) {
       c.arc_fraction = r.Number(o, "arc_fraction", w);
       if (o.Find("fill")) c.fill = r.Number(o, "fill", w);
       c.colour_distance = r.Number(o, "colour_distance", w);
-      c.stages_passed = static_cast<int>(r.Number(o, "stages_passed", w));
+      c.stages_passed = static_cast<int>(Integer(r, o, "stages_passed", w, -kMaxInt, kMaxInt));
       c.probability = r.Number(o, "probability", w);
       const Json* v = o.Find("verdict");
       bool ok = v && v->is_string();
@@ -181,9 +195,9 @@ Result<Detections> DetectionsFromJson(const Json& j) {
     l.b_px = r.Vec(o, "b_px", w);
     l.a_m = r.Vec(o, "a_m", w);
     l.b_m = r.Vec(o, "b_m", w);
-    if (o.Find("v_w")) l.v_w = static_cast<int>(r.Number(o, "v_w", w));
-    if (o.Find("v_g")) l.v_g = static_cast<int>(r.Number(o, "v_g", w));
-    if (o.Find("v_e")) l.v_e = static_cast<int>(r.Number(o, "v_e", w));
+    if (o.Find("v_w")) l.v_w = static_cast<int>(Integer(r, o, "v_w", w, -kMaxInt, kMaxInt));
+    if (o.Find("v_g")) l.v_g = static_cast<int>(Integer(r, o, "v_g", w, -kMaxInt, kMaxInt));
+    if (o.Find("v_e")) l.v_e = static_cast<int>(Integer(r, o, "v_e", w, -kMaxInt, kMaxInt));
     l.probability = r.Number(o, "probability", w);
     d.lines.push_back(l);
   });
@@ -197,7 +211,7 @@ Result<Detections> DetectionsFromJson(const Json& j) {
         cd.center_px = r.Vec(*c, "center_px", "centre_circle.");
         cd.center_in_image = true;
       }
-      if (c->Find("points")) cd.points = static_cast<int>(r.Number(*c, "points", "centre_circle."));
+      if (c->Find("points")) cd.points = static_cast<int>(Integer(r, *c, "points", "centre_circle.", -kMaxInt, kMaxInt));
       cd.probability = r.Number(*c, "probability", "centre_circle.");
       d.centre_circle = cd;
     }

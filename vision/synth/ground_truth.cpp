@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "vision/core/json_reader.h"
+#include "vision/core/whole_number.h"
 #include "vision/percepts/detections.h"
 
 namespace sv::vision {
@@ -99,7 +100,11 @@ Result<FrameTruth> FrameTruthFromJson(const Json& j) {
   if (!j.is_object()) return Error{"expected a JSON object"};
   JsonReader r;
   FrameTruth t;
-  t.index = static_cast<int64_t>(r.Number(j, "index", ""));
+  t.index = 0;
+  if (const double index = r.Number(j, "index", ""); !r.failed()) {
+    if (IsWholeNumberIn(index, -kMaxExactInteger, kMaxExactInteger)) t.index = static_cast<int64_t>(index);
+    else r.Fail("index: expected an integer in [-2^53, 2^53]");
+  }
   t.lighting = r.String(j, "lighting", "");
   if (const Json* fb = j.Find("field_boundary"); fb && fb->is_object()) {
     t.field_boundary.area_fraction = r.Number(*fb, "area_fraction", "field_boundary.");

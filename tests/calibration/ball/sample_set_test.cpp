@@ -4,8 +4,14 @@
 // the index as it was and no temporary file behind.
 #include "calibration/ball/sample_set.h"
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -174,6 +180,77 @@ TEST(SampleSetTest, OpeningSaysWhatIsWrong) {
   EXPECT_NE(why.find(e.file), std::string::npos) << why;
   test::WriteText(dir / "set" / SampleSet::kIndexFile, "{\"format\": \"something else\"}");
   EXPECT_NE(SampleSet::Open(dir / "set").error().find("index.json"), std::string::npos);
+}
+
+// An index with one sample whose fields are `fields` (JSON members, e.g. "\"id\": 0").
+std::string IndexWith(const std::string& fields) {
+  return R"({"format": "soccer-vision-ball-samples", "version": 1, "samples": [{)" + fields + "}]}";
+}
+const char* kGoodFields = R"("label": "negative", "box": [0, 0, 8, 8], "augmented": false)";
+
+// Found while writing tests/fuzz/sample_set_fuzzer (reading the parser): an index could name a
+// crop outside the set's folder (which Delete then removed), and numbers beyond int's range were
+// converted unchecked (undefined behaviour).
+TEST(SampleSetTest, AnIndexNamingACropOutsideTheSetIsRefused) {
+  test::ScratchDir dir;
+  fs::create_directories(dir / "set" / "crops");
+  test::WriteText(dir / "outside.png", "not to be deleted");
+  for (const std::string& file : {std::string("../outside.png"), std::string("crops/../../outside.png"), (dir / "outside.png").string()}) {
+    test::WriteText(dir / "set" / SampleSet::kIndexFile, IndexWith(std::string(kGoodFields) + R"(, "id": 0, "file": ")" + file + """);
+    const auto set = SampleSet::Open(dir / "set");
+    ASSERT_FALSE(set.ok()) << file;
+    EXPECT_NE(set.error().find("samples[0].file: must be a path inside the sample set's folder"), std::string::npos) << set.error();
+  }
+  EXPECT_TRUE(fs::exists(dir / "outside.png"));
+}
+
+TEST(SampleSetTest, NumbersBeyondTheirRangeAreErrorsNamingTheField) {
+  test::ScratchDir dir;
+  fs::create_directories(dir / "set" / "crops");
+  test::WriteText(dir / "set" / "crops" / "000000.png", "");
+  const std::string crop = R"(, "file": "crops/000000.png")";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {IndexWith(std::string(kGoodFields) + R"(, "id": 1e300)" + crop), "samples[0].id: expected a non-negative integer"},
+      {IndexWith(std::string(kGoodFields) + R"(, "id": 0, "frame": 1e300)" + crop), "samples[0].frame: expected an integer"},
+      {IndexWith(std::string(kGoodFields) + R"(, "id": 0, "parent": -1e300)" + crop), "samples[0].parent: expected"},
+      {IndexWith(R"("label": "negative", "box": [0, 0, 1e300, 8], "augmented": false, "id": 0)" + crop), "samples[0].box"},
+      {R"({"format": "soccer-vision-ball-samples", "version": 1, "next_id": 1e300, "samples": []})", "next_id: expected"},
+  };
+  for (const auto& [index, says] : cases) {
+    test::WriteText(dir / "set" / SampleSet::kIndexFile, index);
+    const auto set = SampleSet::Open(dir / "set");
+    ASSERT_FALSE(set.ok()) << index;
+    EXPECT_NE(set.error().find(says), std::string::npos) << set.error();
+  }
+}
+
+// Found while writing the kill -9 test: a harvested crop (AddMany) was written with an ofstream
+// whose last bytes, flushed only when it closed, were never checked, so on a full disk a
+// truncated crop went into the set. Here a file size limit stands in for the full disk.
+TEST(SampleSetTest, AHarvestOntoAFullDiskFailsAndLeavesNoBrokenCrop) {
+  test::ScratchDir dir;
+  ASSERT_TRUE(SampleSet::Create(dir / "set").ok());
+  cv::Mat noise(16, 16, CV_8UC3);
+  cv::randu(noise, cv::Scalar::all(0), cv::Scalar::all(255));
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // A crop's PNG is about 800 bytes (held in the stream's buffer until it closes); the index
+    // with one sample is under 400.
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{400, 400};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    auto set = SampleSet::Open(dir / "set");
+    const bool added = set.ok() && set.value().AddMany({{SampleLabel::kNegative, noise, {0, 0, 8, 8}, {}}}).ok();
+    ::_exit(added ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << "the harvest onto a full disk should fail";
+  const auto set = SampleSet::Open(dir / "set");
+  ASSERT_TRUE(set.ok()) << set.error();
+  for (const SampleEntry& e : set.value().entries()) EXPECT_TRUE(set.value().LoadCrop(e).ok()) << e.file << " does not decode";
 }
 
 }  // namespace

@@ -91,6 +91,28 @@ TEST(BallModelTest, AWrongOrBrokenFileIsOneErrorNamingIt) {
   EXPECT_NE(missing.error().find("none.yaml"), std::string::npos);
 }
 
+// Found while writing tests/fuzz/ball_model_fuzzer (reading the parser): an integer or a feature
+// index beyond int's range was converted (undefined behaviour) before it was checked.
+TEST(BallModelTest, IntegersBeyondTheirRangeAreErrorsNamingTheKey) {
+  const std::string good = FormatBallModel(Example());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? t : t.replace(at, from.size(), to);
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {replace("window_px: 32", "window_px: 1e300"), "hog.window_px: expected an integer"},
+      {replace("version: 1", "version: -1e300"), "version: expected an integer"},
+      {replace("stumps: [ 3,", "stumps: [ 4e30,"), "stumps: a feature index"},
+  };
+  for (const auto& [text, says] : cases) {
+    auto m = ParseBallModel(text, "m.yaml");
+    ASSERT_FALSE(m.ok()) << says;
+    EXPECT_NE(m.error().find(says), std::string::npos) << m.error();
+  }
+}
+
 TEST(BallModelTest, TheShippedModelReads) {
   auto m = ReadBallModel(test::SourceDir() / "resources" / "models" / "ball_cascade.yaml");
   ASSERT_TRUE(m.ok()) << m.error();

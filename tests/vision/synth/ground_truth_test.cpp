@@ -77,5 +77,17 @@ TEST(GroundTruthTest, BadFieldsAreNamed) {
   EXPECT_NE(back.error().find("balls[0].radius_px"), std::string::npos) << back.error();
 }
 
+// Found while writing tests/fuzz/ground_truth_fuzzer (reading the parser): an index beyond
+// int64's range was converted (undefined behaviour); a fraction was truncated.
+TEST(GroundTruthTest, AnIndexThatIsNoIntegerIsAnError) {
+  for (const char* index : {"1e300", "-1e300", "2.5"}) {
+    std::string line = vision::ToJson(Sample()).Dump();
+    line.replace(line.find("\"index\":7"), 9, std::string("\"index\":") + index);
+    auto back = vision::FrameTruthFromJson(vision::Json::Parse(line).value());
+    ASSERT_FALSE(back.ok()) << index;
+    EXPECT_NE(back.error().find("index: expected an integer"), std::string::npos) << back.error();
+  }
+}
+
 }  // namespace
 }  // namespace sv
