@@ -196,7 +196,7 @@ TEST(SampleSetTest, AnIndexNamingACropOutsideTheSetIsRefused) {
   fs::create_directories(dir / "set" / "crops");
   test::WriteText(dir / "outside.png", "not to be deleted");
   for (const std::string& file : {std::string("../outside.png"), std::string("crops/../../outside.png"), (dir / "outside.png").string()}) {
-    test::WriteText(dir / "set" / SampleSet::kIndexFile, IndexWith(std::string(kGoodFields) + R"(, "id": 0, "file": ")" + file + """);
+    test::WriteText(dir / "set" / SampleSet::kIndexFile, IndexWith(std::string(kGoodFields) + R"(, "id": 0, "file": ")" + file + "\""));
     const auto set = SampleSet::Open(dir / "set");
     ASSERT_FALSE(set.ok()) << file;
     EXPECT_NE(set.error().find("samples[0].file: must be a path inside the sample set's folder"), std::string::npos) << set.error();
