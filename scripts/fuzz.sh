@@ -6,19 +6,22 @@
 # and the coverage; exits 1 on any crash, leak, timeout or sanitizer report, printing the path of
 # the input that caused it (kept in build-fuzz/fuzz/<harness>/artifacts/).
 #
-# Usage: scripts/fuzz.sh [--seconds N] [HARNESS ...]   (default: 20 s each, every harness)
+# Usage: scripts/fuzz.sh [--seconds N] [--no-build] [HARNESS ...]   (default: 20 s each, every
+# harness; --no-build runs what build-fuzz/ holds)
 # Environment: SV_FUZZ_BUILD_DIR (default build-fuzz), SV_JOBS (default: all cores).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SV_FUZZ_BUILD_DIR:-$root/build-fuzz}
 jobs=${SV_JOBS:-$(nproc)}
 seconds=20
+build_first=1
 harnesses=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds=${2:?--seconds needs a number}; shift 2 ;;
     --seconds=*) seconds=${1#--seconds=}; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --no-build) build_first=0; shift ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
     *) harnesses+=("$1"); shift ;;
   esac
@@ -29,11 +32,11 @@ if [ ${#harnesses[@]} -eq 0 ]; then
 fi
 
 start=$(date +%s)
-if [ ! -f "$build/build.ninja" ]; then
+if [ "$build_first" = 1 ] && [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_COMPILER=clang++ \
     -DSV_BUILD_FUZZERS=ON -DSV_BUILD_GUI=OFF -DSV_BUILD_TESTS=OFF -DSV_BUILD_BENCHMARKS=OFF >/dev/null
 fi
-cmake --build "$build" --target "${harnesses[@]}" -j "$jobs"
+if [ "$build_first" = 1 ]; then cmake --build "$build" --target "${harnesses[@]}" -j "$jobs"; fi
 built=$(date +%s)
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
@@ -49,8 +52,8 @@ for h in "${harnesses[@]}"; do
   "$build/tests/fuzz/$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$out/artifacts/" "$out/corpus" "$seeds" >"$out/log" 2>&1 || rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/log" | tail -1)
-  cov=$(grep -o 'cov: [0-9]*' "$out/log" | tail -1 | cut -d' ' -f2)
-  ft=$(grep -o 'ft: [0-9]*' "$out/log" | tail -1 | cut -d' ' -f2)
+  cov=$( (grep -o 'cov: [0-9]*' "$out/log" || true) | tail -1 | cut -d' ' -f2)
+  ft=$( (grep -o 'ft: [0-9]*' "$out/log" || true) | tail -1 | cut -d' ' -f2)
   result=ok
   if [ "$rc" -ne 0 ] || grep -qE '^==[0-9]+==ERROR|runtime error:|fuzz check failed' "$out/log"; then
     result="FAILED (exit $rc; log $out/log)"
@@ -58,7 +61,7 @@ for h in "${harnesses[@]}"; do
   fi
   printf '%-28s %12s %8s %8s  %s\n' "$h" "${execs:-?}" "${cov:-?}" "${ft:-?}" "$result"
   if [ "$result" != ok ]; then
-    grep -E 'ERROR:|runtime error:|fuzz check failed|SUMMARY' "$out/log" | head -5 | sed 's/^/    /'
+    (grep -E 'ERROR:|runtime error:|fuzz check failed|SUMMARY' "$out/log" || true) | head -5 | sed 's/^/    /'
     for a in $(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$out/log"); do echo "    input: $a"; done
   fi
 done

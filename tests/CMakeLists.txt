@@ -54,13 +54,9 @@ if(SV_BUILD_GUI)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_translations.sh $<TARGET_FILE:Qt6::lupdate>)
 endif()
 
-# Saves that survive kill -9 (docs/robustness.md): sv_save_loop saves in a loop; the test kills it.
+# Saves that survive kill -9 (docs/robustness.md): forked children save in a loop; the test kills them.
 add_library(sv_save_versions STATIC ${CMAKE_CURRENT_SOURCE_DIR}/robustness/save_versions.cpp)
 target_include_directories(sv_save_versions PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sv_save_versions PUBLIC sv_calibration PRIVATE sv_warnings opencv_imgcodecs)
-add_executable(sv_save_loop ${CMAKE_CURRENT_SOURCE_DIR}/robustness/save_loop_main.cpp)
-target_link_libraries(sv_save_loop PRIVATE sv_save_versions sv_warnings)
 set(SV_SUITE_LIBS sv_save_versions)
 sv_add_test_suite(sv_robustness_tests ${CMAKE_CURRENT_SOURCE_DIR}/robustness/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
-target_compile_definitions(sv_robustness_tests PRIVATE SV_SAVE_LOOP_PATH="$<TARGET_FILE:sv_save_loop>")
-add_dependencies(sv_robustness_tests sv_save_loop)

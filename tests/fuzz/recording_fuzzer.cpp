@@ -3,6 +3,7 @@
 // metadata (no NUL: all header, no metadata file). Every frame that reads must write back
 // (ToJson) to a line that reads back the same.
 #include "tests/fuzz/fuzz_support.h"
+#include "vision/camera/camera.h"
 #include "vision/camera/camera_file.h"
 #include "vision/io/recording.h"
 
@@ -14,9 +15,7 @@ const std::filesystem::path& RecordingFolder() {
   static const std::filesystem::path folder = [] {
     const std::filesystem::path f = fuzz::ScratchFolder() / "recording";
     std::filesystem::create_directories(f);
-    const auto camera = vision::CameraModel::Create(vision::CameraParameters{});
-    fuzz::FuzzCheck(camera.ok(), "the default camera: " + camera.error());
-    fuzz::WriteScratchFile(f / "camera.yaml", vision::FormatOpenCvCameraFile(camera.value()));
+    fuzz::WriteScratchFile(f / "camera.yaml", vision::FormatOpenCvCameraFile(vision::DefaultWideAngleCamera()));
     return f;
   }();
   return folder;

@@ -1,25 +1,24 @@
-// Saves that survive kill -9 (docs/robustness.md): a helper process (sv_save_loop) saves a camera
-// file, a pipeline config, a robot config or a ball sample set over and over with the project's
-// save functions; the test kills it with SIGKILL at a random moment, many times, and after every
+// Saves that survive kill -9 (docs/robustness.md): a child process saves a camera file, a pipeline
+// config, a robot config or a ball sample set over and over with the project's save functions
+// (save_versions.h); the test kills it with SIGKILL at a random moment, many times, and after every
 // kill finds the old version or the new one, whole and accepted by the project's loader.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <opencv2/core/utility.hpp>
 
 #include "tests/robustness/save_versions.h"
 #include "tests/support/test_paths.h"
-
-extern char** environ;
 
 namespace sv::robustness {
 namespace {
@@ -28,26 +27,29 @@ namespace fs = std::filesystem;
 
 constexpr int kKillsPerKind = 120;
 
-// A running sv_save_loop, killed (SIGKILL) and reaped when it goes out of scope.
+// A child process running RunSaveLoop, killed (SIGKILL) and reaped when it goes out of scope.
+// Forked without exec: a fresh process would take most of the test's time just to start.
 class Saver {
  public:
   Saver(SavedKind kind, const fs::path& path) {
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) return;
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-    const std::string exe = SV_SAVE_LOOP_PATH, name = KindName(kind), where = path.string();
-    char* argv[] = {const_cast<char*>(exe.c_str()), const_cast<char*>(name.c_str()), const_cast<char*>(where.c_str()), nullptr};
-    if (posix_spawn(&pid_, exe.c_str(), &actions, nullptr, argv, environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::close(fds[0]);
+      const vision::Status s = RunSaveLoop(kind, path, fds[1]);
+      std::fprintf(stderr, "save loop %s: %s\n", KindName(kind), s.error().c_str());
+      ::_exit(2);
+    }
     ::close(fds[1]);
-    ready_ = pid_ > 0 && WaitForReady(fds[0]);
+    pollfd p{fds[0], POLLIN, 0};
+    char byte = 0;
+    ready_ = pid_ > 0 && ::poll(&p, 1, 20000) == 1 && ::read(fds[0], &byte, 1) == 1;
     ::close(fds[0]);
   }
   ~Saver() { Kill(); }
   bool ready() const { return ready_; }
-  // Kills it; true when SIGKILL is what ended it (it was still saving, not failed or finished).
+  // Kills it; true when SIGKILL is what ended it (it was still saving, not failed).
   bool Kill() {
     if (pid_ <= 0) return false;
     ::kill(pid_, SIGKILL);
@@ -58,17 +60,6 @@ class Saver {
   }
 
  private:
-  static bool WaitForReady(int fd) {
-    std::string got;
-    pollfd p{fd, POLLIN, 0};
-    while (got.find("ready\n") == std::string::npos && ::poll(&p, 1, 20000) == 1) {
-      char buf[64];
-      const ssize_t n = ::read(fd, buf, sizeof buf);
-      if (n <= 0) return false;
-      got.append(buf, static_cast<size_t>(n));
-    }
-    return got.find("ready\n") != std::string::npos;
-  }
   pid_t pid_ = -1;
   bool ready_ = false;
 };
@@ -83,15 +74,16 @@ struct KillOutcome {
 template <typename Check>
 KillOutcome KillRepeatedly(SavedKind kind, const fs::path& path, std::chrono::microseconds max_delay, Check check) {
   KillOutcome out;
+  cv::setNumThreads(0);  // no OpenCV worker threads: a forked child has only the thread that forked
   std::mt19937 rng(20261221u + static_cast<unsigned>(kind));
   std::uniform_int_distribution<long> delay_us(0, max_delay.count());
   for (int i = 0; i < kKillsPerKind; ++i) {
     const long delay = delay_us(rng);
     Saver saver(kind, path);
-    EXPECT_TRUE(saver.ready()) << "sv_save_loop " << KindName(kind) << " did not start (kill " << i << ")";
+    EXPECT_TRUE(saver.ready()) << "the save loop " << KindName(kind) << " did not start (kill " << i << ")";
     if (!saver.ready()) return out;
     std::this_thread::sleep_for(std::chrono::microseconds(delay));
-    EXPECT_TRUE(saver.Kill()) << "sv_save_loop " << KindName(kind) << " stopped before it was killed (see its stderr)";
+    EXPECT_TRUE(saver.Kill()) << "the save loop " << KindName(kind) << " stopped before it was killed (see its stderr)";
     const vision::Result<int> found = check();
     EXPECT_TRUE(found.ok()) << KindName(kind) << ", kill " << i << " after " << delay << " us: " << found.error();
     if (!found.ok()) return out;
@@ -113,7 +105,7 @@ TEST_P(SaveKillTest, EveryKillLeavesTheOldOrTheNewFileWhole) {
   test::ScratchDir dir;
   const fs::path path = dir / (std::string(KindName(kind)) + ".yaml");
   ASSERT_TRUE(SaveFileVersion(kind, path, 0).ok());
-  KillOutcome o = KillRepeatedly(kind, path, std::chrono::milliseconds(20), [&] { return CheckFileVersion(kind, path); });
+  KillOutcome o = KillRepeatedly(kind, path, std::chrono::milliseconds(60), [&] { return CheckFileVersion(kind, path); });
   o.temporaries = CountTemporaryFiles(dir.path());
   std::printf("%s: %d kills, versions found %s\n", KindName(kind), kKillsPerKind, Describe(o).c_str());
   // The kills must land across saves (both versions seen) and inside them (a save's temporary
@@ -131,7 +123,7 @@ TEST(SaveKillTest, EveryKillLeavesTheOldOrTheNewSampleSet) {
   test::ScratchDir dir;
   const fs::path set = dir / "set";
   ASSERT_TRUE(CreateBaseSampleSet(set).ok());
-  KillOutcome o = KillRepeatedly(SavedKind::kSampleSet, set, std::chrono::milliseconds(60), [&] { return CheckSampleSet(set); });
+  KillOutcome o = KillRepeatedly(SavedKind::kSampleSet, set, std::chrono::milliseconds(150), [&] { return CheckSampleSet(set); });
   o.temporaries = CountTemporaryFiles(set) + CountTemporaryFiles(set / "crops");
   std::printf("sample_set: %d kills, states found (samples added) %s\n", kKillsPerKind, Describe(o).c_str());
   EXPECT_GT(o.states[0], 0);

@@ -1,6 +1,9 @@
 #include "tests/robustness/save_versions.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include <opencv2/imgcodecs.hpp>
@@ -93,13 +96,20 @@ const char* KindName(SavedKind kind) {
   return "?";
 }
 
-bool KindFromName(const std::string& name, SavedKind* kind) {
-  for (SavedKind k : {SavedKind::kCameraFile, SavedKind::kPipelineConfig, SavedKind::kRobotConfig, SavedKind::kSampleSet})
-    if (name == KindName(k)) {
-      *kind = k;
-      return true;
-    }
-  return false;
+vision::Status RunSaveLoop(SavedKind kind, const fs::path& path, int ready_fd) {
+  std::optional<SampleSet> set;
+  if (kind == SavedKind::kSampleSet) {
+    auto opened = SampleSet::Open(path);
+    if (!opened) return opened.failure();
+    set = std::move(opened).value();
+  }
+  const char ready = 'r';
+  if (::write(ready_fd, &ready, 1) != 1) return Error{"cannot say ready"};
+  ::close(ready_fd);
+  for (long step = 0;; ++step) {
+    const vision::Status s = set ? RunSampleSetStep(*set, step) : SaveFileVersion(kind, path, static_cast<int>(step % 2));
+    if (!s) return s;
+  }
 }
 
 vision::Status SaveFileVersion(SavedKind kind, const fs::path& path, int version) {

@@ -1,8 +1,8 @@
 #pragma once
-// What the kill -9 test saves and checks (docs/robustness.md, "Saves that survive kill -9"): two
-// versions of each file kind, saved with the project's own save functions, and the check that a
-// file on disk is one of them, whole. Shared by the saving helper (save_loop_main.cpp) and the
-// test that kills it (save_kill_test.cpp).
+// What the kill -9 test (save_kill_test.cpp; docs/robustness.md, "Saves that survive kill -9")
+// saves and checks: two versions of each file kind, saved with the project's own save functions,
+// the loop a child process runs until it is killed, and the check that what is on disk is one of
+// the versions, whole.
 #include <filesystem>
 #include <string>
 
@@ -13,9 +13,8 @@ namespace sv::robustness {
 
 enum class SavedKind { kCameraFile, kPipelineConfig, kRobotConfig, kSampleSet };
 
-// "camera", "pipeline_config", "robot_config", "sample_set" (the helper's first argument).
+// "camera", "pipeline_config", "robot_config", "sample_set".
 const char* KindName(SavedKind kind);
-bool KindFromName(const std::string& name, SavedKind* kind);
 
 // Saves version 0 or 1 of a file kind to `path` (camera, configs) with WriteCameraFile,
 // WritePipelineConfig, WriteRobotConfig.
@@ -36,6 +35,12 @@ vision::Status RunSampleSetStep(calibration::SampleSet& set, long step);
 // Opens the set with SampleSet::Open, decodes every crop it lists (a negative's pixels must be the
 // grey its origin names), and says which state it is: 0 the base, 3 or 10 the samples added.
 vision::Result<int> CheckSampleSet(const std::filesystem::path& folder);
+
+// Saves `kind` at `path` (a file; for the sample set, the set's folder, made by
+// CreateBaseSampleSet) over and over in alternating versions, until the process is killed; writes
+// one byte to `ready_fd` (then closes it) just before the first save. Returns only on a failed
+// save or set, with the error.
+vision::Status RunSaveLoop(SavedKind kind, const std::filesystem::path& path, int ready_fd);
 
 // Files in `folder` (not below it) whose name starts with '.' and holds ".tmp": temporary files of
 // interrupted saves.

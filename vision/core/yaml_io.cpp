@@ -25,6 +25,16 @@ std::string DescribeParseError(const cv::Exception& e, int line_offset) {
 
 bool IsNumber(const cv::FileNode& n) { return n.isInt() || n.isReal(); }
 
+// Whether an !!opencv-matrix's rows and cols agree with its data before OpenCV reads it: OpenCV
+// allocates rows x cols first, so a short file could ask for gigabytes.
+bool MatrixSizeMatchesData(const cv::FileNode& n) {
+  if (!n.isMap()) return true;  // not a matrix mapping: OpenCV's own error
+  const cv::FileNode r = n["rows"], c = n["cols"], d = n["data"];
+  if (!r.isInt() || !c.isInt() || !d.isSeq()) return false;
+  const int64_t rows = static_cast<int>(r), cols = static_cast<int>(c);
+  return rows >= 0 && cols >= 0 && rows * cols == static_cast<int64_t>(d.size());
+}
+
 }  // namespace
 
 Result<YamlDocument> YamlDocument::Open(const std::filesystem::path& path) {
@@ -50,6 +60,9 @@ Result<YamlDocument> YamlDocument::Parse(const std::string& text, const std::str
       return CodedError(ErrorCode::kNotParsable, name + ": expected a mapping of keys at the top", {name, "expected a mapping of keys at the top"});
   } catch (const cv::Exception& e) {
     const std::string why = DescribeParseError(e, has_directive ? 0 : 1);
+    return CodedError(ErrorCode::kNotParsable, name + ": " + why, {name, why});
+  } catch (const std::exception& e) {  // OpenCV's parser lets some inputs end in std::length_error
+    const std::string why = std::string("not valid YAML (") + e.what() + ")";
     return CodedError(ErrorCode::kNotParsable, name + ": " + why, {name, why});
   }
   return doc;
@@ -136,6 +149,7 @@ void YamlReader::Get(const std::string& key, std::vector<double>& value, std::ve
     }
   } else {
     cv::Mat m;
+    if (!MatrixSizeMatchesData(n)) return Fail(key, "rows x cols differs from the number of data values");
     try {
       n >> m;
     } catch (const cv::Exception&) {
@@ -174,6 +188,7 @@ void YamlReader::GetMatrix(const std::string& key, Eigen::MatrixXd& value, int r
     }
   } else {
     cv::Mat m;
+    if (!MatrixSizeMatchesData(n)) return Fail(key, "rows x cols differs from the number of data values");
     try {
       n >> m;
     } catch (const cv::Exception&) {

@@ -170,6 +170,8 @@ Result<BallModel> ParseBallModel(const std::string& text, const std::string& nam
     std::string what = e.err.empty() ? e.what() : e.err;
     if (const size_t nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
     return Error{name + ": not valid YAML (" + what + ")"};
+  } catch (const std::exception& e) {  // OpenCV's parser lets some inputs end in std::length_error
+    return Error{name + ": not valid YAML (" + e.what() + ")"};
   }
 }
 

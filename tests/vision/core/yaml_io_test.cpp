@@ -53,5 +53,23 @@ TEST(YamlIoTest, ParseErrorsGiveTheLine) {
   EXPECT_EQ(doc.error().rfind("t.yaml: not valid YAML", 0), 0u) << doc.error();
 }
 
+// Found by tests/fuzz/camera_file_fuzzer (its seed edge_huge_matrix.yaml): OpenCV allocates an
+// !!opencv-matrix's rows x cols before reading its data, so 200 bytes asked for 80 GB.
+TEST(YamlIoTest, AMatrixWhoseSizeDisagreesWithItsDataIsRefusedBeforeOpenCvReadsIt) {
+  const std::string huge = "m: !!opencv-matrix\n   rows: 100000\n   cols: 100000\n   dt: d\n   data: [ 1, 2, 3 ]\n";
+  auto doc = YamlDocument::Parse(huge, "t.yaml");
+  ASSERT_TRUE(doc.ok()) << doc.error();
+  YamlReader r(doc->root(), "t.yaml");
+  Eigen::MatrixXd m;
+  r.GetMatrix("m", m, 3, 3);
+  const Status s = r.Finish();
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().find("t.yaml: m: rows x cols differs from the number of data values"), std::string::npos) << s.error();
+  YamlReader v(doc->root(), "t.yaml");
+  std::vector<double> values;
+  v.Get("m", values);
+  EXPECT_FALSE(v.Finish().ok());
+}
+
 }  // namespace
 }  // namespace sv::vision

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_paths.h"
+#include "vision/core/atomic_file.h"
 
 namespace sv::vision {
 namespace {
@@ -111,6 +112,19 @@ TEST(BallModelTest, IntegersBeyondTheirRangeAreErrorsNamingTheKey) {
     ASSERT_FALSE(m.ok()) << says;
     EXPECT_NE(m.error().find(says), std::string::npos) << m.error();
   }
+}
+
+// Found by tests/fuzz/ball_model_fuzzer (the input is kept in its corpus): OpenCV's FileStorage
+// threw std::length_error, not cv::Exception, on this file, and the uncaught exception ended the
+// program.
+TEST(BallModelTest, AFileOpenCvThrowsOnIsAnErrorNotACrash) {
+  auto text = ReadWholeFile(test::SourceDir() / "tests/fuzz/corpus/ball_model_fuzzer/crash_opencv_length_error.yaml");
+  ASSERT_TRUE(text.ok()) << text.error();
+  Result<BallModel> m = Error{"not run"};
+  EXPECT_NO_THROW(m = ParseBallModel(text.value(), "m.yaml"));
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().rfind("m.yaml: not valid YAML", 0), 0u) << m.error();
+  EXPECT_EQ(m.error().find('\n'), std::string::npos) << m.error();
 }
 
 TEST(BallModelTest, TheShippedModelReads) {
