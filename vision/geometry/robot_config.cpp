@@ -1,5 +1,6 @@
 #include "vision/geometry/robot_config.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "vision/core/atomic_file.h"
@@ -34,6 +35,10 @@ Result<RobotConfig> ParseRobotConfig(const std::string& text, const std::string&
   RobotConfig c;
   RobotDescription& d = c.description;
   r.Get("robot_name", d.name);
+  // Written back between double quotes as it is (FormatRobotConfig): a quote or backslash in it
+  // would make the saved file unreadable.
+  if (std::any_of(d.name.begin(), d.name.end(), [](unsigned char ch) { return ch == '"' || ch == '\\' || ch < 0x20; }))
+    r.Fail("robot_name", "must not contain quotes, backslashes or control characters");
   r.Get("torso_height_m", d.torso_height_m, 1e-3, 2.0);
   GetVector3(r, "neck_in_torso_m", d.neck_in_torso_m);
   GetVector3(r, "head_pitch_in_neck_m", d.head_pitch_in_neck_m);

@@ -43,4 +43,21 @@ TEST(RobotConfigTest, BadKeysAreNamed) {
 }
 
 }  // namespace
+// Found by tests/fuzz/robot_config_fuzzer (its seed partial_quoted_name.yaml): a name with a quote
+// was accepted, and the file saved from it could not be read back.
+TEST(RobotConfigTest, ANameThatCannotBeWrittenBackIsRefused) {
+  for (const char* text : {"robot_name: \"nao \\\"v6\\\"\"\n", "robot_name: \"back\\\\slash\"\n", "robot_name: 'it\"s'\n"}) {
+    auto c = ParseRobotConfig(text, "r.yaml");
+    if (c.ok()) {
+      auto back = ParseRobotConfig(FormatRobotConfig(c.value()), "written.yaml");
+      EXPECT_TRUE(back.ok()) << text << " was accepted, but what is written from it does not read back: " << back.error();
+    } else {
+      EXPECT_NE(c.error().find("r.yaml: robot_name"), std::string::npos) << c.error();
+    }
+  }
+  auto plain = ParseRobotConfig("robot_name: \"nao v6\"\n", "r.yaml");
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  EXPECT_EQ(plain->description.name, "nao v6");
+}
+
 }  // namespace sv::vision
