@@ -1,0 +1,3 @@
+ AML:1.0
+-r-
+-oÂbotŠ_gus HumO#
