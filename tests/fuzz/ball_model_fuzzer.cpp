@@ -16,6 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string written = vision::FormatBallModel(parsed.value());
   const auto again = vision::ParseBallModel(written, "written");
   fuzz::FuzzCheck(again.ok(), "the ball model written from a parsed one does not read back: " + again.error());
-  fuzz::FuzzCheck(vision::FormatBallModel(again.value()) == written, "the ball model written, read back and written again differs");
+  fuzz::FuzzCheck(vision::FormatBallModel(again.value()) == written,
+                  "the ball model written, read back and written again differs");
   return 0;
 }

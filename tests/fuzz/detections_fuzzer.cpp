@@ -20,7 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     fuzz::FuzzCheck(json.ok(), "a frame written from a parsed one is not JSON: " + json.error());
     const auto again = vision::DetectionsFromJson(json.value());
     fuzz::FuzzCheck(again.ok(), "a frame written from a parsed one does not read back: " + again.error());
-    fuzz::FuzzCheck(vision::ToJson(again.value()).Dump() == written, "a frame written, read back and written again differs:\n" + written);
+    fuzz::FuzzCheck(vision::ToJson(again.value()).Dump() == written,
+                    "a frame written, read back and written again differs:\n" + written);
   }
   return 0;
 }

@@ -14,6 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string written = vision::FormatFieldFile(parsed.value());
   const auto again = vision::ParseFieldFile(written, "written");
   fuzz::FuzzCheck(again.ok(), "the field file written from a parsed one does not read back: " + again.error());
-  fuzz::FuzzCheck(vision::FormatFieldFile(again.value()) == written, "the field file written, read back and written again differs");
+  fuzz::FuzzCheck(vision::FormatFieldFile(again.value()) == written,
+                  "the field file written, read back and written again differs");
   return 0;
 }

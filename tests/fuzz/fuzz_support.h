@@ -30,7 +30,9 @@ inline void CheckOneLineError(const std::string& message, const std::string& nam
   FuzzCheck(message.rfind(name, 0) == 0, "the error does not name the input '" + name + "': " + message);
 }
 
-inline std::string AsText(const uint8_t* data, size_t size) { return std::string(reinterpret_cast<const char*>(data), size); }
+inline std::string AsText(const uint8_t* data, size_t size) {
+  return std::string(reinterpret_cast<const char*>(data), size);
+}
 
 // A scratch folder private to this process (for parsers that read files or folders), made on
 // first use under $TMPDIR and removed when the process exits normally.

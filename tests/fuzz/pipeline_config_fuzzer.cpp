@@ -14,6 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string written = vision::FormatPipelineConfig(parsed.value());
   const auto again = vision::ParsePipelineConfig(written, "written");
   fuzz::FuzzCheck(again.ok(), "the config written from a parsed one does not read back: " + again.error());
-  fuzz::FuzzCheck(vision::FormatPipelineConfig(again.value()) == written, "the config written, read back and written again differs");
+  fuzz::FuzzCheck(vision::FormatPipelineConfig(again.value()) == written,
+                  "the config written, read back and written again differs");
   return 0;
 }

@@ -28,8 +28,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto [header, metadata] = fuzz::SplitAtNul(std::string_view(reinterpret_cast<const char*>(data), size));
   fuzz::WriteScratchFile(folder / "recording.json", header);
   std::error_code ec;
-  if (header.size() == size) std::filesystem::remove(folder / "metadata.jsonl", ec);
-  else fuzz::WriteScratchFile(folder / "metadata.jsonl", metadata);
+  if (header.size() == size)
+    std::filesystem::remove(folder / "metadata.jsonl", ec);
+  else
+    fuzz::WriteScratchFile(folder / "metadata.jsonl", metadata);
   const auto parsed = vision::ReadRecording(folder);
   if (!parsed) {
     fuzz::CheckOneLineError(parsed.error(), folder.string());
@@ -41,7 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     fuzz::FuzzCheck(json.ok(), "a frame written from a parsed one is not JSON: " + json.error());
     const auto again = vision::RecordedFrameFromJson(json.value());
     fuzz::FuzzCheck(again.ok(), "a frame written from a parsed one does not read back: " + again.error());
-    fuzz::FuzzCheck(vision::ToJson(again.value()).Dump() == written, "a frame written, read back and written again differs:\n" + written);
+    fuzz::FuzzCheck(vision::ToJson(again.value()).Dump() == written,
+                    "a frame written, read back and written again differs:\n" + written);
   }
   return 0;
 }

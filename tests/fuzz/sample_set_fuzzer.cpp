@@ -11,7 +11,8 @@ const std::filesystem::path& SetFolder() {
   static const std::filesystem::path folder = [] {
     const std::filesystem::path f = fuzz::ScratchFolder() / "set";
     std::filesystem::create_directories(f / "crops");
-    for (const char* name : {"000000.png", "000001.png", "000002.png", "000003.png"}) fuzz::WriteScratchFile(f / "crops" / name, "");
+    for (const char* name : {"000000.png", "000001.png", "000002.png", "000003.png"})
+      fuzz::WriteScratchFile(f / "crops" / name, "");
     return f;
   }();
   return folder;
@@ -31,7 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const calibration::SampleEntry& e : set->entries()) {
     const std::filesystem::path crop = std::filesystem::weakly_canonical(set->CropPath(e));
     const auto rel = crop.lexically_relative(inside);
-    fuzz::FuzzCheck(!rel.empty() && *rel.begin() != "..", "sample " + std::to_string(e.id) + "'s crop is outside the set: " + e.file);
+    fuzz::FuzzCheck(!rel.empty() && *rel.begin() != "..",
+                    "sample " + std::to_string(e.id) + "'s crop is outside the set: " + e.file);
   }
   return 0;
 }

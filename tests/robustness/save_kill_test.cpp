@@ -3,6 +3,7 @@
 // (save_versions.h); the test kills it with SIGKILL at a random moment, many times, and after every
 // kill finds the old version or the new one, whole and accepted by the project's loader.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -11,11 +12,9 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <opencv2/core/utility.hpp>
 #include <random>
 #include <thread>
-
-#include <gtest/gtest.h>
-#include <opencv2/core/utility.hpp>
 
 #include "tests/robustness/save_versions.h"
 #include "tests/support/test_paths.h"
@@ -94,7 +93,8 @@ KillOutcome KillRepeatedly(SavedKind kind, const fs::path& path, std::chrono::mi
 
 std::string Describe(const KillOutcome& o) {
   std::string s;
-  for (const auto& [state, n] : o.states) s += (s.empty() ? "" : ", ") + std::to_string(n) + " x " + std::to_string(state);
+  for (const auto& [state, n] : o.states)
+    s += (s.empty() ? "" : ", ") + std::to_string(n) + " x " + std::to_string(state);
   return s + "; temporary files left: " + std::to_string(o.temporaries);
 }
 
@@ -105,7 +105,8 @@ TEST_P(SaveKillTest, EveryKillLeavesTheOldOrTheNewFileWhole) {
   test::ScratchDir dir;
   const fs::path path = dir / (std::string(KindName(kind)) + ".yaml");
   ASSERT_TRUE(SaveFileVersion(kind, path, 0).ok());
-  KillOutcome o = KillRepeatedly(kind, path, std::chrono::milliseconds(60), [&] { return CheckFileVersion(kind, path); });
+  KillOutcome o =
+      KillRepeatedly(kind, path, std::chrono::milliseconds(60), [&] { return CheckFileVersion(kind, path); });
   o.temporaries = CountTemporaryFiles(dir.path());
   std::printf("%s: %d kills, versions found %s\n", KindName(kind), kKillsPerKind, Describe(o).c_str());
   // The kills must land across saves (both versions seen) and inside them (a save's temporary
@@ -117,13 +118,14 @@ TEST_P(SaveKillTest, EveryKillLeavesTheOldOrTheNewFileWhole) {
 
 INSTANTIATE_TEST_SUITE_P(Files, SaveKillTest,
                          ::testing::Values(SavedKind::kCameraFile, SavedKind::kPipelineConfig, SavedKind::kRobotConfig),
-                         [](const auto& info) { return std::string(KindName(info.param)); });
+                         [](const auto& param_info) { return std::string(KindName(param_info.param)); });
 
 TEST(SaveKillTest, EveryKillLeavesTheOldOrTheNewSampleSet) {
   test::ScratchDir dir;
   const fs::path set = dir / "set";
   ASSERT_TRUE(CreateBaseSampleSet(set).ok());
-  KillOutcome o = KillRepeatedly(SavedKind::kSampleSet, set, std::chrono::milliseconds(150), [&] { return CheckSampleSet(set); });
+  KillOutcome o =
+      KillRepeatedly(SavedKind::kSampleSet, set, std::chrono::milliseconds(150), [&] { return CheckSampleSet(set); });
   o.temporaries = CountTemporaryFiles(set) + CountTemporaryFiles(set / "crops");
   std::printf("sample_set: %d kills, states found (samples added) %s\n", kKillsPerKind, Describe(o).c_str());
   EXPECT_GT(o.states[0], 0);

@@ -3,11 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <optional>
-#include <set>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
+#include <set>
 
 #include "calibration/ball/sample_set.h"
 #include "vision/camera/camera.h"
@@ -63,9 +62,12 @@ std::string ExpectedText(SavedKind kind, int version) {
       const vision::CameraModel camera = CameraVersion(version, &record);
       return vision::FormatOpenCvCameraFile(camera, record);
     }
-    case SavedKind::kPipelineConfig: return vision::FormatPipelineConfig(PipelineVersion(version));
-    case SavedKind::kRobotConfig: return vision::FormatRobotConfig(RobotVersion(version));
-    case SavedKind::kSampleSet: break;
+    case SavedKind::kPipelineConfig:
+      return vision::FormatPipelineConfig(PipelineVersion(version));
+    case SavedKind::kRobotConfig:
+      return vision::FormatRobotConfig(RobotVersion(version));
+    case SavedKind::kSampleSet:
+      break;
   }
   SV_REQUIRE(false, "ExpectedText: not a file kind");
   return {};
@@ -88,10 +90,14 @@ cv::Mat PositiveFrame() {
 
 const char* KindName(SavedKind kind) {
   switch (kind) {
-    case SavedKind::kCameraFile: return "camera";
-    case SavedKind::kPipelineConfig: return "pipeline_config";
-    case SavedKind::kRobotConfig: return "robot_config";
-    case SavedKind::kSampleSet: return "sample_set";
+    case SavedKind::kCameraFile:
+      return "camera";
+    case SavedKind::kPipelineConfig:
+      return "pipeline_config";
+    case SavedKind::kRobotConfig:
+      return "robot_config";
+    case SavedKind::kSampleSet:
+      return "sample_set";
   }
   return "?";
 }
@@ -107,7 +113,8 @@ vision::Status RunSaveLoop(SavedKind kind, const fs::path& path, int ready_fd) {
   if (::write(ready_fd, &ready, 1) != 1) return Error{"cannot say ready"};
   ::close(ready_fd);
   for (long step = 0;; ++step) {
-    const vision::Status s = set ? RunSampleSetStep(*set, step) : SaveFileVersion(kind, path, static_cast<int>(step % 2));
+    const vision::Status s =
+        set ? RunSampleSetStep(*set, step) : SaveFileVersion(kind, path, static_cast<int>(step % 2));
     if (!s) return s;
   }
 }
@@ -119,9 +126,12 @@ vision::Status SaveFileVersion(SavedKind kind, const fs::path& path, int version
       const vision::CameraModel camera = CameraVersion(version, &record);
       return vision::WriteCameraFile(path, camera, record);
     }
-    case SavedKind::kPipelineConfig: return vision::WritePipelineConfig(path, PipelineVersion(version));
-    case SavedKind::kRobotConfig: return vision::WriteRobotConfig(path, RobotVersion(version));
-    case SavedKind::kSampleSet: break;
+    case SavedKind::kPipelineConfig:
+      return vision::WritePipelineConfig(path, PipelineVersion(version));
+    case SavedKind::kRobotConfig:
+      return vision::WriteRobotConfig(path, RobotVersion(version));
+    case SavedKind::kSampleSet:
+      break;
   }
   SV_REQUIRE(false, "SaveFileVersion: not a file kind");
   return vision::Ok();
@@ -130,10 +140,17 @@ vision::Status SaveFileVersion(SavedKind kind, const fs::path& path, int version
 vision::Result<int> CheckFileVersion(SavedKind kind, const fs::path& path) {
   vision::Status loaded = vision::Ok();
   switch (kind) {
-    case SavedKind::kCameraFile: if (auto r = vision::ReadCameraFile(path); !r) loaded = r.failure(); break;
-    case SavedKind::kPipelineConfig: if (auto r = vision::ReadPipelineConfig(path); !r) loaded = r.failure(); break;
-    case SavedKind::kRobotConfig: if (auto r = vision::ReadRobotConfig(path); !r) loaded = r.failure(); break;
-    case SavedKind::kSampleSet: SV_REQUIRE(false, "CheckFileVersion: not a file kind");
+    case SavedKind::kCameraFile:
+      if (auto r = vision::ReadCameraFile(path); !r) loaded = r.failure();
+      break;
+    case SavedKind::kPipelineConfig:
+      if (auto r = vision::ReadPipelineConfig(path); !r) loaded = r.failure();
+      break;
+    case SavedKind::kRobotConfig:
+      if (auto r = vision::ReadRobotConfig(path); !r) loaded = r.failure();
+      break;
+    case SavedKind::kSampleSet:
+      SV_REQUIRE(false, "CheckFileVersion: not a file kind");
   }
   if (!loaded) return Error{"the loader refuses it: " + loaded.error()};
   auto text = vision::ReadWholeFile(path);
@@ -147,7 +164,8 @@ vision::Status CreateBaseSampleSet(const fs::path& folder) {
   auto set = SampleSet::Create(folder);
   if (!set) return set.failure();
   std::vector<calibration::NewSample> base;
-  for (int level : {60, 90}) base.push_back({SampleLabel::kNegative, GreyCrop(level), {0, 0, 16, 16}, {kBaseSource, level}});
+  for (int level : {60, 90})
+    base.push_back({SampleLabel::kNegative, GreyCrop(level), {0, 0, 16, 16}, {kBaseSource, level}});
   auto added = set.value().AddMany(base);
   if (!added) return added.failure();
   return vision::Ok();
@@ -199,7 +217,8 @@ vision::Result<int> CheckSampleSet(const fs::path& folder) {
     }
   }
   for (const SampleEntry& e : set->entries())
-    if (e.augmented && !original_ids.count(e.parent)) return Error{"augmented sample " + std::to_string(e.id) + " without its original"};
+    if (e.augmented && !original_ids.count(e.parent))
+      return Error{"augmented sample " + std::to_string(e.id) + " without its original"};
   const std::string counts = std::to_string(base) + " base, " + std::to_string(negatives) + " loop negatives, " +
                              std::to_string(originals) + " positives, " + std::to_string(augmented) + " augmented";
   if (base != 2) return Error{"the base samples are not all there: " + counts};
