@@ -17,6 +17,7 @@ option(SV_BUILD_BENCHMARKS "Build the Google Benchmark targets in bench/" ON)
 # Sanitizers for the project's own code (scripts/sanitize.sh): OFF, "address,undefined" (ON means
 # the same) or "thread".
 set(SV_SANITIZE OFF CACHE STRING "OFF, address,undefined (ON) or thread")
+option(SV_BUILD_FUZZERS "Build the libFuzzer harnesses in tests/fuzz/ (clang; see scripts/fuzz.sh)" OFF)
 
 find_program(SV_CCACHE ccache)
 if(SV_CCACHE)
@@ -24,6 +25,7 @@ if(SV_CCACHE)
 endif()
 
 include(cmake/warnings.cmake)
+include(cmake/fuzzing.cmake)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d objdetect ml aruco)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -47,4 +49,7 @@ if(SV_BUILD_TESTS)
 endif()
 if(SV_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SV_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_paths.h"
+#include "vision/core/atomic_file.h"
 
 namespace sv::vision {
 namespace {
@@ -89,6 +90,41 @@ TEST(BallModelTest, AWrongOrBrokenFileIsOneErrorNamingIt) {
   auto missing = ReadBallModel(dir / "none.yaml");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().find("none.yaml"), std::string::npos);
+}
+
+// Found while writing tests/fuzz/ball_model_fuzzer (reading the parser): an integer or a feature
+// index beyond int's range was converted (undefined behaviour) before it was checked.
+TEST(BallModelTest, IntegersBeyondTheirRangeAreErrorsNamingTheKey) {
+  const std::string good = FormatBallModel(Example());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? t : t.replace(at, from.size(), to);
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {replace("window_px: 32", "window_px: 1e300"), "hog.window_px: expected an integer"},
+      {replace("version: 1", "version: -1e300"), "version: expected an integer"},
+      {replace("stumps: [ 3,", "stumps: [ 4e30,"), "stumps: a feature index"},
+  };
+  for (const auto& [text, says] : cases) {
+    auto m = ParseBallModel(text, "m.yaml");
+    ASSERT_FALSE(m.ok()) << says;
+    EXPECT_NE(m.error().find(says), std::string::npos) << m.error();
+  }
+}
+
+// Found by tests/fuzz/ball_model_fuzzer (the input is kept in its corpus): OpenCV's FileStorage
+// threw std::length_error, not cv::Exception, on this file, and the uncaught exception ended the
+// program.
+TEST(BallModelTest, AFileOpenCvThrowsOnIsAnErrorNotACrash) {
+  auto text = ReadWholeFile(test::SourceDir() / "tests/fuzz/corpus/ball_model_fuzzer/crash_opencv_length_error.yaml");
+  ASSERT_TRUE(text.ok()) << text.error();
+  Result<BallModel> m = Error{"not run"};
+  EXPECT_NO_THROW(m = ParseBallModel(text.value(), "m.yaml"));
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().rfind("m.yaml: not valid YAML", 0), 0u) << m.error();
+  EXPECT_EQ(m.error().find('\n'), std::string::npos) << m.error();
 }
 
 TEST(BallModelTest, TheShippedModelReads) {
