@@ -1,6 +1,7 @@
 #include "vision/core/yaml_io.h"
 
 #include <cstdio>
+#include <string_view>
 #include <regex>
 #include <sstream>
 
@@ -37,6 +38,27 @@ bool MatrixSizeMatchesData(const cv::FileNode& n) {
 
 }  // namespace
 
+std::string YamlParserTrap(const std::string& text) {
+  size_t first_indent = std::string::npos;
+  int line_number = 0;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    ++line_number;
+    const std::string_view line(text.data() + start, end - start);
+    start = end + 1;
+    const size_t indent = line.find_first_not_of(" \t");
+    if (indent == std::string_view::npos || line[indent] == '#' || line[indent] == '\r') continue;  // blank or comment
+    if (first_indent == std::string::npos) {
+      if (line[0] == '%' || line.substr(0, 3) == "---") continue;  // directives
+      first_indent = indent;
+    } else if (indent < first_indent) {
+      return "line " + std::to_string(line_number) + " is indented less than the first key";
+    }
+  }
+  return {};
+}
+
 Result<YamlDocument> YamlDocument::Open(const std::filesystem::path& path) {
   auto text = ReadWholeFile(path);
   if (!text) return text.failure();
@@ -49,6 +71,8 @@ Result<YamlDocument> YamlDocument::Parse(const std::string& text, const std::str
   const std::string source = has_directive ? text : "%YAML:1.0\n" + text;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     return CodedError(ErrorCode::kEmptyFile, name + ": empty file", {name});
+  if (const std::string trap = YamlParserTrap(text); !trap.empty())
+    return CodedError(ErrorCode::kNotParsable, name + ": " + trap, {name, trap});
   YamlDocument doc;
   doc.name_ = name;
   try {

@@ -18,6 +18,11 @@
 
 namespace sv::vision {
 
+// Text OpenCV 4.6's YAML parser would never finish reading, or "" when there is none: a line that
+// is indented less than the document's first key (" a: 1\n-b\n-c" makes it loop). Such text is not
+// valid block YAML anyway; the parsers refuse it before OpenCV sees it.
+std::string YamlParserTrap(const std::string& text);
+
 // An open YAML document. Plain YAML without the "%YAML:1.0" directive (ROS camera_info, hand-written
 // configs) is accepted too.
 class YamlDocument {

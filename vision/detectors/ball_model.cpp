@@ -8,6 +8,7 @@
 #include "vision/core/atomic_file.h"
 #include "vision/core/resources.h"
 #include "vision/core/whole_number.h"
+#include "vision/core/yaml_io.h"
 
 namespace sv::vision {
 namespace {
@@ -160,6 +161,7 @@ bool BallModel::Check(std::string* why) const {
 
 Result<BallModel> ParseBallModel(const std::string& text, const std::string& name) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) return Error{name + ": empty file (not a ball model)"};
+  if (const std::string trap = YamlParserTrap(text); !trap.empty()) return Error{name + ": not valid YAML (" + trap + ")"};
   try {
     std::string body = text;
     if (body.rfind("%YAML", 0) != 0) body = "%YAML:1.0\n---\n" + body;

@@ -73,3 +73,26 @@ TEST(YamlIoTest, AMatrixWhoseSizeDisagreesWithItsDataIsRefusedBeforeOpenCvReadsI
 
 }  // namespace
 }  // namespace sv::vision
+
+namespace sv::vision {
+namespace {
+
+// OpenCV 4.6's YAML parser loops for ever when a line is indented less than the first key (found by
+// robot_config_fuzzer: tests/fuzz/corpus/robot_config_fuzzer/opencv_yaml_hang.yaml). Such text is
+// refused before OpenCV reads it; if the guard were gone, this test would never end.
+TEST(YamlIoTest, TextThatWouldHangOpenCvsParserIsRefusedNamingTheLine) {
+  for (const std::string text : {std::string(" AML:1.0\n-r-\n-o\xc2" "bot\x8a_gus HumO#"), std::string(" a: 1\n-r\n-o"),
+                                 std::string("%YAML:1.0\n  a: 1\n\n # note\n b: 2\n")}) {
+    auto doc = YamlDocument::Parse(text, "trap.yaml");
+    ASSERT_FALSE(doc.ok());
+    EXPECT_NE(doc.error().find("trap.yaml: line "), std::string::npos) << doc.error();
+    EXPECT_NE(doc.error().find("indented less than the first key"), std::string::npos) << doc.error();
+  }
+  // Indented continuation lines, comments and directives are fine.
+  EXPECT_EQ(YamlParserTrap("%YAML:1.0\n---\n# c\na: [1,\n   2]\nb:\n  c: 3\n"), "");
+  EXPECT_EQ(YamlParserTrap("  a: 1\n  b: 2\n"), "");
+  EXPECT_TRUE(YamlDocument::Parse("%YAML:1.0\n---\na: [1,\n   2]\nb:\n  c: 3\n", "fine.yaml").ok());
+}
+
+}  // namespace
+}  // namespace sv::vision
