@@ -8,6 +8,7 @@
 
 #include "calibration/chessboard_detector.h"
 #include "vision/core/error.h"
+#include "vision/io/image_file.h"
 
 namespace sv::calibration {
 namespace {
@@ -146,17 +147,15 @@ ViewDetection DetectBoardFile(const std::filesystem::path& path, const BoardPatt
     d.why = std::filesystem::exists(path, ec) ? "not a regular file" : "no such file";
     return d;
   }
-  cv::Mat image;
-  try {
-    image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-    image.release();
-  }
-  if (image.empty()) {
+  auto read = vision::ReadImageFile(path, cv::IMREAD_GRAYSCALE);
+  if (!read) {
     d.status = ViewStatus::kUnreadable;
-    d.why = "cannot be decoded as an image";
+    // The reason without the path, which the view's name already gives.
+    const std::string prefix = path.string() + ": ";
+    d.why = read.error().rfind(prefix, 0) == 0 ? read.error().substr(prefix.size()) : read.error();
     return d;
   }
+  cv::Mat image = std::move(read).value();
   if (grey_out) *grey_out = image;
   return DetectBoard(image, path.string(), pattern, options, expected_size, lens);
 }

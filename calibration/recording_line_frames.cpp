@@ -5,6 +5,7 @@
 #include "vision/camera/camera.h"
 #include "vision/detectors/field_line_detector.h"
 #include "vision/pipeline/pipeline.h"
+#include "vision/io/image_file.h"
 
 namespace sv::calibration {
 
@@ -27,11 +28,12 @@ vision::Result<RecordingLineFrames> LineFramesFromRecording(const vision::Record
     }
     const std::filesystem::path path = rec.folder / rf.file;
     vision::Frame frame;
-    frame.bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
-    if (frame.bgr.empty()) {
-      out.problems.push_back(path.string() + ": cannot read the image; skipped");
+    auto image = vision::ReadImageFile(path, cv::IMREAD_COLOR);
+    if (!image) {
+      out.problems.push_back(image.error() + "; skipped");
       continue;
     }
+    frame.bgr = std::move(image).value();
     if (frame.bgr.size() != rec.camera.image_size()) {
       out.problems.push_back(path.string() + ": not the camera's image size; skipped");
       continue;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 
 #include "vision/camera/camera.h"
 #include "vision/camera/camera_file.h"
@@ -38,13 +39,15 @@ vision::PipelineConfig LoadPipelineConfigOrDefault(const CliArgs& args, const st
 
 std::vector<CliArgs::Option> FrameInputOptions() {
   return {{"--camera", "FILE", "image folders and videos: camera file (OpenCV or ROS YAML) for images of its size"},
-          {"--hfov-deg", "DEG", "image folders and videos: field of view of the pinhole stand-in for other sizes (default 70)"}};
+          {"--hfov-deg", "DEG", "image folders and videos: field of view of the pinhole stand-in for other sizes (default 70)"},
+          {"--skip-bad-frames", "", "go on past a frame that cannot be read (a warning each) instead of stopping with exit 2"}};
 }
 
 FrameInput OpenFrameInput(const CliArgs& args, const std::string& command, const std::string& input) {
   FrameInput in;
   in.input = input;
   in.stand_in_hfov_rad = args.Number("--hfov-deg", 70.0, 1.0, 179.0) * M_PI / 180.0;
+  in.skip_bad_frames = args.Flag("--skip-bad-frames");
   if (vision::IsCameraInput(input))
     throw UsageError(command + ": " + input + ": expected a recording, an image folder or a video, not a camera");
   auto opened = vision::OpenFrameSource(input);
@@ -58,6 +61,16 @@ FrameInput OpenFrameInput(const CliArgs& args, const std::string& command, const
     in.camera = file->camera;
   }
   return in;
+}
+
+bool AcceptFrame(const FrameInput& in, const vision::ReadResult& r, const std::string& command, std::ostream& err) {
+  if (r.status == vision::ReadStatus::kFrame) return true;
+  if (r.status == vision::ReadStatus::kBadFrame) {
+    if (!in.skip_bad_frames) throw UsageError(command + ": " + r.message + " (--skip-bad-frames to go on without it)");
+    err << "soccer-vision-cli: " << command << ": warning: skipped " << r.message << "\n";
+    return false;
+  }
+  throw UsageError(command + ": " + in.input + ": " + r.message);
 }
 
 const vision::Pipeline& PipelineForFrame(const FrameInput& in, vision::PipelinesBySize& pipelines, const vision::Frame& frame,

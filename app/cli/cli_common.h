@@ -36,14 +36,20 @@ struct FrameInput {
   // The recording's camera; else --camera FILE's (for images of its size); else none.
   std::optional<vision::CameraModel> camera;
   double stand_in_hfov_rad = 0.0;              // --hfov-deg: the pinhole stand-in for other sizes
+  bool skip_bad_frames = false;                // --skip-bad-frames: go on past a frame that cannot be read
 };
 
-// The options FrameInput reads (--camera, --hfov-deg), to append to a command's own.
+// The options FrameInput reads (--camera, --hfov-deg, --skip-bad-frames), to append to a command's own.
 std::vector<CliArgs::Option> FrameInputOptions();
 
 // Opens `input` for `command`. A missing input, a folder without images, a file that is no
 // video, a camera device or a bad --camera file is a UsageError naming the input and the problem.
 FrameInput OpenFrameInput(const CliArgs& args, const std::string& command, const std::string& input);
+
+// Whether the frame `r` read is one to process: true for a frame; false for a frame that cannot
+// be read when --skip-bad-frames is given (a warning line on `err`). A frame that cannot be read
+// otherwise, or a source that failed, is a UsageError naming `command` and the frame.
+bool AcceptFrame(const FrameInput& in, const vision::ReadResult& r, const std::string& command, std::ostream& err);
 
 // The pipeline for `frame` of `in`: one per image size (PipelinesBySize, built on first use). A
 // recording's frames must be the size of its camera.yaml (else a UsageError naming the frame).

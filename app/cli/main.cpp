@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
   // the promise of one line on stderr per bad input; the CLI says what went wrong itself.
   // OPENCV_LOG_LEVEL, when set, still decides.
   if (!std::getenv("OPENCV_LOG_LEVEL")) cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  // The same for FFmpeg's own lines ("[mjpeg @ 0x...] overread 8" for a video cut short), read by
+  // OpenCV when it first opens a video: -8 is AV_LOG_QUIET.
+  ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", /*overwrite=*/0);
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help") {
     PrintHelp(std::cout);
     return argc < 2 ? 2 : 0;

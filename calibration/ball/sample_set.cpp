@@ -20,6 +20,7 @@
 #include "vision/core/atomic_file.h"
 #include "vision/core/error.h"
 #include "vision/core/json.h"
+#include "vision/io/image_file.h"
 
 namespace sv::calibration {
 namespace {
@@ -98,7 +99,14 @@ Status WriteQuickly(const fs::path& path, const std::vector<uchar>& bytes) {
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out) return Error{path.string() + ": cannot write"};
+    out.flush();
+    if (!out) {
+      const std::string why = std::strerror(errno);
+      out.close();
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      return Error{path.string() + ": cannot write: " + why};
+    }
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
@@ -201,9 +209,9 @@ const SampleEntry* SampleSet::Find(int id) const {
 }
 
 Result<cv::Mat> SampleSet::LoadCrop(const SampleEntry& entry) const {
-  const cv::Mat m = cv::imread(CropPath(entry).string(), cv::IMREAD_COLOR);
-  if (m.empty()) return Error{CropPath(entry).string() + ": cannot read the crop of sample " + std::to_string(entry.id)};
-  return m;
+  auto m = vision::ReadImageFile(CropPath(entry), cv::IMREAD_COLOR);
+  if (!m) return Error{m.error() + " (the crop of sample " + std::to_string(entry.id) + ")"};
+  return std::move(m).value();
 }
 
 int SampleSet::Count(SampleLabel label, bool include_augmented) const {
@@ -285,16 +293,31 @@ Result<SampleEntry> SampleSet::AddNegative(const cv::Mat& frame, const cv::Rect&
 
 Result<std::vector<SampleEntry>> SampleSet::AddMany(const std::vector<NewSample>& samples) {
   std::vector<SampleEntry> added;
+  const int first_id = next_id_;
+  // On a failure (a full disk) the set is left as it was: the crops written so far go again.
+  auto undo = [&](const Status& failed) -> Error {
+    std::error_code ec;
+    for (int id = first_id; id < next_id_; ++id) {
+      SampleEntry e;
+      e.id = id;
+      e.file = CropName(id);
+      fs::remove(CropPath(e), ec);
+    }
+    entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [&](const SampleEntry& e) { return e.id >= first_id; }),
+                   entries_.end());
+    next_id_ = first_id;
+    return Error{failed.error()};
+  };
   for (const NewSample& n : samples) {
     SV_REQUIRE(!n.crop.empty(), "AddMany: a sample without a crop");
     SampleEntry e = NewEntry(n.label, n.box, n.origin);
-    if (Status s = WriteCrop(e, n.crop, /*durable=*/false); !s) return Error{s.error()};
+    if (Status s = WriteCrop(e, n.crop, /*durable=*/false); !s) return undo(s);
     added.push_back(e);
   }
   if (added.empty()) return added;
-  if (Status s = FlushFolder(folder_); !s) return Error{s.error()};
+  if (Status s = FlushFolder(folder_); !s) return undo(s);
   Insert(added);
-  if (Status s = SaveIndex(); !s) return Error{s.error()};
+  if (Status s = SaveIndex(); !s) return undo(s);
   return added;
 }
 

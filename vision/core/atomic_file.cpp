@@ -30,7 +30,8 @@ Status WriteFileAtomically(const std::filesystem::path& path, std::string_view c
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
-    return WriteError(path, "folder " + dir.string() + " does not exist");
+    return WriteError(path, std::filesystem::exists(dir, ec) ? dir.string() + " is not a folder"
+                                                             : "folder " + dir.string() + " does not exist");
   std::string tmpl = (dir / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) return WriteError(path, std::string("cannot create a file: ") + std::strerror(errno));

@@ -137,7 +137,10 @@ class Parser {
       if (digits() == 0) return FailB("bad number");
     }
     const std::string text(s_.substr(start, pos_ - start));
-    out = Json(std::strtod(text.c_str(), nullptr));
+    const double value = std::strtod(text.c_str(), nullptr);
+    // JSON has no infinity: a literal past double's range (1e999) would otherwise become one.
+    if (!std::isfinite(value)) return FailB("number " + text + " is out of range");
+    out = Json(value);
     return true;
   }
 

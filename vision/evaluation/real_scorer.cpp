@@ -8,6 +8,7 @@
 #include "vision/core/error.h"
 #include "vision/evaluation/matching.h"
 #include "vision/pipeline/pipelines_by_size.h"
+#include "vision/io/image_file.h"
 
 namespace sv::vision {
 
@@ -168,8 +169,9 @@ Result<RealDatasetScore> ScoreRealDataset(const std::filesystem::path& folder, R
   out.dataset = dataset;
   int64_t done = 0;
   for (const RealFrameFiles& f : *files) {
-    const cv::Mat bgr = cv::imread(f.image.string(), cv::IMREAD_COLOR);
-    if (bgr.empty()) return Error{f.image.string() + ": cannot decode as an image"};
+    auto read = ReadImageFile(f.image, cv::IMREAD_COLOR);
+    if (!read) return read.failure();
+    const cv::Mat& bgr = read.value();
     auto boxes = ReadYoloLabels(f.labels, bgr.size());
     if (!boxes) return boxes.failure();
     cv::Mat segmentation;

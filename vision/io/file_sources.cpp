@@ -1,4 +1,5 @@
 #include "vision/io/file_sources.h"
+#include "vision/io/image_file.h"
 
 #include <algorithm>
 #include <cctype>
@@ -99,9 +100,9 @@ ReadResult ImageFolderSource::Read(Frame& frame) {
   const std::filesystem::path& file = files_[next_];
   const int64_t index = static_cast<int64_t>(next_);
   ++next_;
-  cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
-  if (image.empty()) return {ReadStatus::kBadFrame, file.string() + ": cannot decode image", {}};
-  frame.bgr = ToBgr(image);
+  auto image = ReadImageFile(file, cv::IMREAD_COLOR);
+  if (!image) return {ReadStatus::kBadFrame, image.error(), {}};
+  frame.bgr = ToBgr(image.value());
   frame.index = index;
   frame.stamp_s = static_cast<double>(count_++) / options_.fps;
   frame.name = file.filename().string();
@@ -156,6 +157,16 @@ ReadResult VideoFileSource::Read(Frame& frame) {
     if (options_.loop && index_ > 0) {
       capture_.set(cv::CAP_PROP_POS_FRAMES, 0);
       if (capture_.read(image) && !image.empty()) index_ = 0;
+    }
+    // A video that ends at least two frames and a tenth before the count its container gives
+    // was cut short (an interrupted copy or recording); that is said once, then the end. (A
+    // container's estimate of its count can be a frame off.)
+    if (image.empty() && !cut_short_said_ && frame_count_ - index_ >= 2 && index_ * 10 < frame_count_ * 9) {
+      cut_short_said_ = true;
+      return {ReadStatus::kBadFrame,
+              file_.string() + ": ends after " + std::to_string(index_) + " of the " + std::to_string(frame_count_) +
+                  " frames its container gives (cut short?)",
+              {}};
     }
     if (image.empty()) return {ReadStatus::kEnd, "", {}};
   }

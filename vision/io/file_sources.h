@@ -57,6 +57,7 @@ class VideoFileSource final : public FrameSource {
   cv::VideoCapture capture_;
   int64_t index_ = 0;
   int64_t frame_count_ = 0;  // from the container; 0: unknown
+  bool cut_short_said_ = false;  // a video ending well before frame_count_ is said once (kBadFrame)
 };
 
 // Natural order: digit runs compare as numbers.

@@ -7,6 +7,7 @@
 #include "vision/camera/camera_file.h"
 #include "vision/core/atomic_file.h"
 #include "vision/core/json_reader.h"
+#include "vision/io/image_file.h"
 
 namespace sv::vision {
 namespace {
@@ -250,9 +251,9 @@ ReadResult RecordingSource::Read(Frame& frame) {
   const size_t i = next_++;
   const RecordedFrame& meta = recording_.frames[i];
   const auto path = recording_.FramePath(i);
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
-  if (image.empty()) return {ReadStatus::kBadFrame, path.string() + ": cannot decode image", {}};
-  frame.bgr = image;
+  auto image = ReadImageFile(path, cv::IMREAD_COLOR);
+  if (!image) return {ReadStatus::kBadFrame, image.error(), {}};
+  frame.bgr = std::move(image).value();
   frame.index = meta.index;
   frame.stamp_s = meta.stamp_s;
   frame.name = meta.file;

@@ -57,7 +57,7 @@ vision::Json ToJson(const Stat& s) {
 
 }  // namespace
 
-int RunBench(const Argv& argv, std::ostream& out, std::ostream&) {
+int RunBench(const Argv& argv, std::ostream& out, std::ostream& err) {
   std::vector<CliArgs::Option> options = {
       {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
       {"--ball-model", "FILE", "ball model (train-ball); default: resources/models/ball_cascade.yaml"},
@@ -87,8 +87,7 @@ int RunBench(const Argv& argv, std::ostream& out, std::ostream&) {
     }
     const vision::ReadResult r = in.source->Read(f);
     if (r.status == vision::ReadStatus::kEnd) break;
-    if (r.status == vision::ReadStatus::kBadFrame) continue;
-    if (r.status != vision::ReadStatus::kFrame) throw UsageError("bench: " + in.input + ": " + r.message);
+    if (!AcceptFrame(in, r, "bench", err)) continue;
     (void)PipelineForFrame(in, pipelines, f, "bench");  // checks the size, builds the pipeline outside the timing
     frames.push_back(f);
     frames.back().bgr = f.bgr.clone();

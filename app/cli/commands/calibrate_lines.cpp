@@ -21,6 +21,7 @@ int RunCalibrateLines(const Argv& argv, std::ostream& out, std::ostream& err) {
                 {"--first", "N", "first frame index (default 0)"},
                 {"--count", "N", "number of frames (default: all)"},
                 {"--out", "FILE", "write the offsets into this robot config (other keys kept; created if absent)"},
+                {"--skip-bad-frames", "", "go on past frames that cannot be read or have another size (a warning each)"},
                 {"--json", "", "print one JSON object"}},
                "DIR");
   if (!args.ParseOrHelp(argv, out)) return 0;
@@ -43,7 +44,14 @@ int RunCalibrateLines(const Argv& argv, std::ostream& out, std::ostream& err) {
   // The frames with a known field pose and kinematics, and their checked line segments.
   auto collected = calibration::LineFramesFromRecording(rec, start.description, config, first, count);
   if (!collected) throw UsageError("calibrate-lines: " + collected.error());
-  for (const std::string& problem : collected->problems) err << "calibrate-lines: " << problem << "\n";
+  // A frame that cannot be read or has another size is bad input unless --skip-bad-frames.
+  for (std::string problem : collected->problems) {
+    if (!args.Flag("--skip-bad-frames")) {
+      if (const size_t at = problem.rfind("; skipped"); at != std::string::npos) problem.erase(at);
+      throw UsageError("calibrate-lines: " + problem + " (--skip-bad-frames to go on without it)");
+    }
+    err << "soccer-vision-cli: calibrate-lines: warning: " << problem << "\n";
+  }
   const std::vector<calibration::LineFrame>& frames = collected->frames;
 
   calibration::LineCalibrationOptions options;

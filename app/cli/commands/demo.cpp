@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "app/cli/staged_folder.h"
 #include "vision/evaluation/evaluation_report.h"
 #include "vision/evaluation/evaluator.h"
 #include "vision/pipeline/recording_runner.h"
@@ -30,8 +32,14 @@ int RunDemo(const Argv& argv, std::ostream& out, std::ostream& err) {
   namespace fs = std::filesystem;
   const bool keep = args.Value("--keep").has_value();
   fs::path dir;
+  std::optional<StagedFolder> staged;  // --keep DIR appears whole or not at all
   if (keep) {
-    dir = *args.Value("--keep");
+    const fs::path target = *args.Value("--keep");
+    std::error_code ec;
+    if (fs::exists(target / "recording.json", ec))
+      throw UsageError("demo: --keep: " + target.string() + ": already holds a recording (not overwriting it; choose another folder)");
+    staged.emplace(target, "demo");
+    dir = staged->path();
   } else {
     std::string tmpl = (fs::temp_directory_path() / "soccer-vision-demo-XXXXXX").string();
     if (!::mkdtemp(tmpl.data())) throw UsageError("demo: cannot create a temporary folder in " + fs::temp_directory_path().string());
@@ -51,20 +59,30 @@ int RunDemo(const Argv& argv, std::ostream& out, std::ostream& err) {
   synth.out = dir;
   synth.frames = frames;
   synth.seed = static_cast<uint64_t>(seed);
-  auto rendered = vision::WriteSynthRecording(synth, [&err](int64_t done, int64_t total) {
+  bool progress_shown = false;
+  auto rendered = vision::WriteSynthRecording(synth, [&](int64_t done, int64_t total) {
     if (done == total || done % 10 == 0) err << "\rdemo: rendering " << done << "/" << total << std::flush;
+    progress_shown = true;
     return true;
   });
-  err << "\n";
-  if (!rendered) throw UsageError("demo: " + rendered.error());
+  // Explains a failure in terms of the folder the user named, on the progress line's place (so
+  // that stderr holds one line).
+  auto fail = [&](const std::string& why) {
+    if (progress_shown) err << "\r\x1b[K" << std::flush;
+    return UsageError("demo: " + (staged ? staged->InTermsOfTarget(why) : why));
+  };
+  if (!rendered) throw fail(rendered.error());
+  if (progress_shown) err << "\n";
+  progress_shown = false;
   const auto t1 = Clock::now();
   auto run = vision::RunPipelineOnRecording(dir, config);
-  if (!run) throw UsageError("demo: " + run.error());
+  if (!run) throw fail(run.error());
   const fs::path detections = dir / "detections.jsonl";
-  if (vision::Status s = vision::WriteDetectionsFile(detections, run->detections); !s) throw UsageError("demo: " + s.error());
+  if (vision::Status s = vision::WriteDetectionsFile(detections, run->detections); !s) throw fail(s.error());
   const auto t2 = Clock::now();
   auto result = vision::Evaluate(dir, detections);
-  if (!result) throw UsageError("demo: " + result.error());
+  if (!result) throw fail(result.error());
+  if (staged) staged->Commit();
 
   if (args.Flag("--json")) {
     out << vision::EvaluationToJson(result.value()).Dump() << "\n";
@@ -77,7 +95,7 @@ int RunDemo(const Argv& argv, std::ostream& out, std::ostream& err) {
       << "rendered in " << std::chrono::duration<double>(t1 - t0).count() << " s; pipeline " << (n > 0 ? pipeline_ms / n : 0.0)
       << " ms per frame (mean); run " << std::chrono::duration<double>(t2 - t1).count() << " s\n\n";
   out << vision::FormatEvaluationTables(result.value());
-  if (keep) out << "\nrecording and detections kept in " << dir.string() << "\n";
+  if (keep) out << "\nrecording and detections kept in " << *args.Value("--keep") << "\n";
   return 0;
 }
 

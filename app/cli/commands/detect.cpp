@@ -32,14 +32,10 @@ int RunDetect(const Argv& argv, std::ostream& out, std::ostream& err) {
   while (true) {
     const vision::ReadResult r = in.source->Read(frame);
     if (r.status == vision::ReadStatus::kEnd) break;
-    if (r.status == vision::ReadStatus::kBadFrame) {
-      err << "soccer-vision-cli: detect: skipped " << r.message << "\n";
-      continue;
-    }
-    if (r.status != vision::ReadStatus::kFrame) throw UsageError("detect: " + in.input + ": " + r.message);
+    if (!AcceptFrame(in, r, "detect", err)) continue;
     detections.push_back(PipelineForFrame(in, pipelines, frame, "detect").Process(frame));
   }
-  if (vision::Status s = vision::WriteDetectionsFile(out_path, detections); !s) throw UsageError(s.error());
+  if (vision::Status s = vision::WriteDetectionsFile(out_path, detections); !s) throw UsageError("detect: --out: " + s.error());
   if (!args.Flag("--quiet")) {
     double total = 0;
     for (const auto& d : detections) total += d.times.total_ms;

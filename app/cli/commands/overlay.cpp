@@ -9,6 +9,7 @@
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "app/cli/staged_folder.h"
 #include "vision/core/atomic_file.h"
 #include "vision/io/recording.h"
 #include "vision/pipeline/overlay.h"
@@ -45,7 +46,7 @@ void DrawTruth(cv::Mat& image, const vision::FrameTruth& t, const vision::Projec
 
 }  // namespace
 
-int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
+int RunOverlay(const Argv& argv, std::ostream& out, std::ostream& err) {
   std::vector<CliArgs::Option> options = {
       {"--out", "DIR", "folder for the annotated PNGs (created); required"},
       {"--config", "FILE", "pipeline config (YAML); default: built-in defaults"},
@@ -68,9 +69,8 @@ int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
     truth = std::move(t).value();
   }
   FrameInput in = OpenFrameInput(args, "overlay", in_path.string());
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw UsageError("overlay: " + out_dir.string() + ": cannot create: " + ec.message());
+  // The PNGs appear in --out all together or, on a failure, not at all.
+  StagedFolder staged(out_dir, "overlay");
 
   vision::PipelinesBySize pipelines(in.camera, config, in.stand_in_hfov_rad);
   vision::Frame frame;
@@ -78,8 +78,7 @@ int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
   while (written < count) {
     const vision::ReadResult r = in.source->Read(frame);
     if (r.status == vision::ReadStatus::kEnd) break;
-    if (r.status == vision::ReadStatus::kFailed) throw UsageError("overlay: " + in.input + ": " + r.message);
-    if (r.status != vision::ReadStatus::kFrame || frame.index < first) continue;
+    if (!AcceptFrame(in, r, "overlay", err) || frame.index < first) continue;
     const vision::Pipeline& pipeline = PipelineForFrame(in, pipelines, frame, "overlay");
     const vision::Detections d = pipeline.Process(frame);
     cv::Mat image = frame.bgr.clone();
@@ -92,10 +91,12 @@ int RunOverlay(const Argv& argv, std::ostream& out, std::ostream&) {
     std::vector<uchar> png;
     cv::imencode(".png", image, png);
     const std::string stem = frame.has_pose ? vision::FrameStem(frame.index) : std::filesystem::path(frame.name).stem().string();
-    const auto path = out_dir / (stem + ".png");
-    if (vision::Status s = vision::WriteFileAtomically(path, std::string(png.begin(), png.end())); !s) throw UsageError(s.error());
+    const auto path = staged.path() / (stem + ".png");
+    if (vision::Status s = vision::WriteFileAtomically(path, std::string(png.begin(), png.end())); !s)
+      throw UsageError("overlay: --out: " + staged.InTermsOfTarget(s.error()));
     ++written;
   }
+  staged.Commit();
   out << "overlay: " << written << " frames -> " << out_dir.string() << "\n";
   return 0;
 }

@@ -2,6 +2,7 @@
 // sample set"): harvest them from a rendered recording, add the augmented versions, show one
 // sample's ten, list a set.
 #include <algorithm>
+#include <optional>
 #include <ostream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -9,6 +10,7 @@
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "app/cli/staged_folder.h"
 #include "calibration/ball/ball_augmentation.h"
 #include "calibration/ball/ball_harvest.h"
 #include "calibration/ball/sample_set.h"
@@ -60,14 +62,27 @@ int Harvest(const Argv& argv, std::ostream& out, std::ostream& err) {
     if (!read) throw UsageError("samples harvest: " + read.error());
     config = read.value();
   }
-  auto set = SampleSet::OpenOrCreate(folder);
-  if (!set) throw UsageError("samples harvest: --out: " + set.error());
+  // A new set is made in a folder beside and moved into place when the harvest is done, so a
+  // failed harvest leaves none; an existing one takes the samples all at once at the end, and a
+  // failure there leaves it as it was (SampleSet::AddMany).
+  std::error_code ec;
+  std::optional<StagedFolder> staged;
+  if (!std::filesystem::exists(folder, ec)) staged.emplace(folder, "samples harvest");
+  auto set = SampleSet::OpenOrCreate(staged ? staged->path() : std::filesystem::path(folder));
+  if (!set) throw UsageError("samples harvest: --out: " + (staged ? staged->InTermsOfTarget(set.error()) : set.error()));
   const bool quiet = args.Flag("--quiet");
+  bool progress_shown = false;
   auto summary = calibration::HarvestBallSamples(args.positionals()[0], set.value(), config, o, [&](int done, int total) {
-    if (!quiet && (done % 20 == 0 || done == total)) err << "\rsamples harvest: frame " << done << " of " << total << std::flush;
+    if (quiet || (done % 20 != 0 && done != total)) return;
+    err << "\rsamples harvest: frame " << done << " of " << total << std::flush;
+    progress_shown = true;
   });
-  if (!quiet) err << "\n";
-  if (!summary) throw UsageError("samples harvest: " + summary.error());
+  if (!summary) {
+    if (progress_shown) err << "\r\x1b[K" << std::flush;  // the error line takes the progress line's place
+    throw UsageError("samples harvest: " + (staged ? staged->InTermsOfTarget(summary.error()) : summary.error()));
+  }
+  if (progress_shown) err << "\n";
+  if (staged) staged->Commit();
   out << "harvested " << summary->positives << " positives and " << summary->negatives << " negatives from " << summary->frames
       << " frames of " << args.positionals()[0] << " into " << folder << " (now " << set->Count(SampleLabel::kPositive, false)
       << " positives, " << set->Count(SampleLabel::kPositive) - set->Count(SampleLabel::kPositive, false) << " augmented, "

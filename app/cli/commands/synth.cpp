@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "app/cli/staged_folder.h"
 #include "vision/geometry/robot_config.h"
 #include "vision/synth/synth_recording.h"
 
@@ -69,9 +70,17 @@ int RunSynth(const Argv& argv, std::ostream& out, std::ostream&) {
   }
   std::string why;
   if (!o.Check(&why)) throw UsageError("synth: " + why);
+  const std::filesystem::path target = o.out;
+  std::error_code ec;
+  if (std::filesystem::exists(target / "recording.json", ec))
+    throw UsageError("synth: --out: " + target.string() + ": already holds a recording (not overwriting it; choose another folder)");
+  // Rendered into a folder beside and moved into place when whole: a failure leaves no half recording.
+  StagedFolder staged(target, "synth");
+  o.out = staged.path();
   auto summary = vision::WriteSynthRecording(o);
-  if (!summary) throw UsageError("synth: --out: " + summary.error());
-  out << "wrote " << summary->frames_written << " frames to " << o.out.string() << " (lighting:";
+  if (!summary) throw UsageError("synth: --out: " + staged.InTermsOfTarget(summary.error()));
+  staged.Commit();
+  out << "wrote " << summary->frames_written << " frames to " << target.string() << " (lighting:";
   for (const vision::Lighting l : summary->lightings) out << " " << vision::ToString(l);
   out << ", seed " << o.seed << (o.motion_blur ? ", motion blur" : "");
   if (o.variety != vision::Variety::kNone) out << ", variety " << vision::ToString(o.variety);

@@ -68,9 +68,17 @@ int RunTrainBall(const Argv& argv, std::ostream& out, std::ostream& err) {
     err << "\rtrain-ball [" << std::string(static_cast<size_t>(filled), '#') << std::string(static_cast<size_t>(width - filled), ' ') << "] "
         << static_cast<int>(std::lround(100 * f)) << " % " << message << "\x1b[K" << std::flush;
   });
-  if (bar) err << "\n";
-  if (result.status != calibration::BallTrainingResult::Status::kTrained) throw UsageError("train-ball: " + result.message);
-  if (vision::Status s = vision::WriteBallModel(model_path, *result.model); !s) throw UsageError("train-ball: --out: " + s.error());
+  // On a failure the error line takes the progress bar's place, so stderr holds one line.
+  const char* end_of_bar = shown >= 0 ? "\r\x1b[K" : "";
+  if (result.status != calibration::BallTrainingResult::Status::kTrained) {
+    err << end_of_bar << std::flush;
+    throw UsageError("train-ball: " + result.message);
+  }
+  if (vision::Status s = vision::WriteBallModel(model_path, *result.model); !s) {
+    err << end_of_bar << std::flush;
+    throw UsageError("train-ball: --out: " + s.error());
+  }
+  if (shown >= 0) err << "\n";
   const int positives = set->Count(calibration::SampleLabel::kPositive), negatives = set->Count(calibration::SampleLabel::kNegative);
   if (args.Flag("--json")) {
     vision::Json j = vision::Json::MakeObject();
