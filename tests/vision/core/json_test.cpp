@@ -38,5 +38,17 @@ TEST(JsonTest, NonFiniteNumbersBecomeNull) {
   EXPECT_EQ(j.Dump(), "[null]");
 }
 
+TEST(JsonTest, ANumberPastTheRangeOfADoubleIsAnError) {
+  // JSON has no infinity; 1e999 must not parse into one.
+  for (const char* text : {"[1e999]", "{\"x\": -1e999}"}) {
+    auto j = Json::Parse(text);
+    ASSERT_FALSE(j.ok()) << text;
+    EXPECT_NE(j.error().find("out of range"), std::string::npos) << j.error();
+  }
+  auto small = Json::Parse("[1e-999, 1e308]");  // underflow is a zero, not an error
+  ASSERT_TRUE(small.ok()) << small.error();
+  EXPECT_EQ(small->as_array()[0].as_number(), 0.0);
+}
+
 }  // namespace
 }  // namespace sv::vision

@@ -1,6 +1,9 @@
 #include "vision/io/file_sources.h"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -132,6 +135,36 @@ TEST(FileSourcesTest, VideoFileRoundTrip) {
   auto bad = VideoFileSource::Open(dir / "fake.avi");
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().find("fake.avi"), std::string::npos);
+}
+
+// A video that ends well before the frame count its container gives (a copy cut short) says so
+// once, as a frame that cannot be read, then ends; a whole one just ends.
+TEST(FileSourcesTest, AVideoCutShortSaysSoOnceThenEnds) {
+  test::ScratchDir dir;
+  const std::string path = (dir / "clip.avi").string();
+  {
+    // Noise, so that the frames and not the header make up most of the file.
+    cv::Mat noise(240, 320, CV_8UC3);
+    cv::randu(noise, cv::Scalar::all(0), cv::Scalar::all(255));
+    cv::VideoWriter w(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25.0, noise.size());
+    if (!w.isOpened()) GTEST_SKIP() << "this OpenCV build cannot write MJPG AVI";
+    for (int i = 0; i < 20; ++i) w.write(noise);
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  test::WriteText(dir / "cut.avi", bytes.substr(0, bytes.size() * 4 / 10));
+  auto src = VideoFileSource::Open(dir / "cut.avi");
+  ASSERT_TRUE(src.ok()) << src.error();
+  Frame f;
+  int frames = 0;
+  ReadResult r;
+  while ((r = (*src)->Read(f)).status == ReadStatus::kFrame) ++frames;
+  EXPECT_LT(frames, 10);
+  ASSERT_EQ(r.status, ReadStatus::kBadFrame);
+  EXPECT_NE(r.message.find("cut.avi: ends after " + std::to_string(frames) + " of the 20 frames its container gives"),
+            std::string::npos)
+      << r.message;
+  EXPECT_EQ((*src)->Read(f).status, ReadStatus::kEnd);
 }
 
 TEST(V4l2CameraSourceTest, MissingDeviceIsAClearErrorNotACrash) {
