@@ -104,7 +104,11 @@ std::vector<BadInputCase> FileCommandCases() {
        {"evaluate", "{d}/rec", "--detections", "{d}/absent.jsonl"},
        "{d}/absent.jsonl",
        "no such file"},
-      {"evaluate/empty-detections", {"evaluate", "{d}/rec", "--detections", "{d}/empty"}, "{d}/empty", "no detections"},
+      // An empty detections file is no error: every frame counts as one without detections.
+      {"evaluate/empty-truth",
+       {"evaluate", "{d}/rec_empty_truth", "--detections", "{d}/detections.jsonl"},
+       "{d}/rec_empty_truth/ground_truth.jsonl",
+       "no frames"},
       {"evaluate/folder-as-detections",
        {"evaluate", "{d}/rec", "--detections", "{d}/folder"},
        "{d}/folder",

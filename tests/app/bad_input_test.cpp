@@ -83,6 +83,10 @@ void MakeFixture(const fs::path& d) {
   CopyFolder(d / "rec", d / "rec_inf_metadata");
   WriteText(d / "rec_inf_metadata/metadata.jsonl",
             Damaged(Slurp(d / "rec/metadata.jsonl"), "\"stamp_s\":0", "\"stamp_s\":1e999"));
+  CopyFolder(d / "rec", d / "rec_empty_metadata");
+  WriteText(d / "rec_empty_metadata/metadata.jsonl", "");
+  CopyFolder(d / "rec", d / "rec_empty_truth");
+  WriteText(d / "rec_empty_truth/ground_truth.jsonl", "");
   CopyFolder(d / "rec", d / "rec_inf_truth");
   WriteText(d / "rec_inf_truth/ground_truth.jsonl",
             Damaged(Slurp(d / "rec/ground_truth.jsonl"), "\"area_fraction\":", "\"area_fraction\":1e999,\"x\":"));

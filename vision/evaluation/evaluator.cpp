@@ -47,7 +47,6 @@ Result<std::vector<DetectionsLine>> ReadDetectionsJsonl(const std::filesystem::p
     return Ok();
   });
   if (!read) return read.failure();
-  if (out.empty()) return Error{file.string() + ": no detections (the file holds no JSON line)"};
   return out;
 }
 
