@@ -67,6 +67,10 @@
         <source>no input given</source>
         <translation>keine Eingabe angegeben</translation>
     </message>
+    <message>
+        <source>%1: no frame of this video decodes (truncated, or not a video)</source>
+        <translation>%1: kein Bild dieses Videos lässt sich dekodieren (abgeschnitten oder kein Video)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
