@@ -10,6 +10,7 @@ packages=(
   qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
+  clang        # scripts/fuzz.sh: libFuzzer
   opencv-doc   # OpenCV's sample chessboard views (left*.jpg): the intrinsics reference test
 )
 

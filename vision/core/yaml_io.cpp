@@ -49,6 +49,8 @@ std::string YamlParserTrap(const std::string& text) {
     start = end + 1;
     const size_t indent = line.find_first_not_of(" \t");
     if (indent == std::string_view::npos || line[indent] == '#' || line[indent] == '\r') continue;  // blank or comment
+    if (line.substr(0, 3) == "---" && line.find_first_not_of(" \t\r", 3) != std::string_view::npos)
+      return "line " + std::to_string(line_number) + " has text after the document marker ---";
     if (first_indent == std::string::npos) {
       if (line[0] == '%' || line.substr(0, 3) == "---") continue;  // directives
       first_indent = indent;

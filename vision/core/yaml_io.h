@@ -18,9 +18,10 @@
 
 namespace sv::vision {
 
-// Text OpenCV 4.6's YAML parser would never finish reading, or "" when there is none: a line that
-// is indented less than the document's first key (" a: 1\n-b\n-c" makes it loop). Such text is not
-// valid block YAML anyway; the parsers refuse it before OpenCV sees it.
+// What in `text` OpenCV 4.6's YAML parser may never finish reading, or "" when there is none: a line
+// indented less than the document's first key (" a: 1\n-b\n-c" makes it loop), or text after a
+// "---" document marker ("---%YAML:1.0\n-z)-\nr:" does). The project's files have neither; the
+// parsers refuse such text before OpenCV sees it.
 std::string YamlParserTrap(const std::string& text);
 
 // An open YAML document. Plain YAML without the "%YAML:1.0" directive (ROS camera_info, hand-written

@@ -82,15 +82,19 @@ namespace {
 // refused before OpenCV reads it; if the guard were gone, this test would never end.
 TEST(YamlIoTest, TextThatWouldHangOpenCvsParserIsRefusedNamingTheLine) {
   for (const std::string text : {std::string(" AML:1.0\n-r-\n-o\xc2" "bot\x8a_gus HumO#"), std::string(" a: 1\n-r\n-o"),
-                                 std::string("%YAML:1.0\n  a: 1\n\n # note\n b: 2\n")}) {
+                                 std::string("%YAML:1.0\n  a: 1\n\n # note\n b: 2\n"),
+                                 std::string("%Y&ML:[.0\n---%YAML:1.0\n-z)-\nrot_orso_m:")}) {
     auto doc = YamlDocument::Parse(text, "trap.yaml");
     ASSERT_FALSE(doc.ok());
     EXPECT_NE(doc.error().find("trap.yaml: line "), std::string::npos) << doc.error();
-    EXPECT_NE(doc.error().find("indented less than the first key"), std::string::npos) << doc.error();
+    EXPECT_TRUE(doc.error().find("indented less than the first key") != std::string::npos ||
+                doc.error().find("text after the document marker ---") != std::string::npos)
+        << doc.error();
   }
   // Indented continuation lines, comments and directives are fine.
   EXPECT_EQ(YamlParserTrap("%YAML:1.0\n---\n# c\na: [1,\n   2]\nb:\n  c: 3\n"), "");
   EXPECT_EQ(YamlParserTrap("  a: 1\n  b: 2\n"), "");
+  EXPECT_EQ(YamlParserTrap("%YAML:1.0\n--- \na: 1\n"), "");
   EXPECT_TRUE(YamlDocument::Parse("%YAML:1.0\n---\na: [1,\n   2]\nb:\n  c: 3\n", "fine.yaml").ok());
 }
 
