@@ -6,20 +6,25 @@
 # and the coverage; exits 1 on any crash, leak, timeout or sanitizer report, printing the path of
 # the input that caused it (kept in build-fuzz/fuzz/<harness>/artifacts/).
 #
-# Usage: scripts/fuzz.sh [--seconds N] [--no-build] [HARNESS ...]   (default: 20 s each, every
-# harness; --no-build runs what build-fuzz/ holds)
+# Usage: scripts/fuzz.sh [--seconds N] [--seed N] [--no-build] [HARNESS ...]   (default: 20 s each,
+# every harness, a random seed; --seed fixes libFuzzer's random seed, so that a run from the same
+# corpus tries the same inputs in the same order, as far as the time allows: CI's runs repeat
+# what was tried here; --no-build runs what build-fuzz/ holds)
 # Environment: SV_FUZZ_BUILD_DIR (default build-fuzz), SV_JOBS (default: all cores).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SV_FUZZ_BUILD_DIR:-$root/build-fuzz}
 jobs=${SV_JOBS:-$(nproc)}
 seconds=20
+seed=0  # libFuzzer: 0 picks a random seed
 build_first=1
 harnesses=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds=${2:?--seconds needs a number}; shift 2 ;;
     --seconds=*) seconds=${1#--seconds=}; shift ;;
+    --seed) seed=${2:?--seed needs a number}; shift 2 ;;
+    --seed=*) seed=${1#--seed=}; shift ;;
     --no-build) build_first=0; shift ;;
     -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
@@ -27,6 +32,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then echo "fuzz.sh: --seconds: expected a positive integer, got '$seconds'" >&2; exit 2; fi
+if ! [[ "$seed" =~ ^[0-9]+$ ]]; then echo "fuzz.sh: --seed: expected a whole number, got '$seed'" >&2; exit 2; fi
 if [ ${#harnesses[@]} -eq 0 ]; then
   for d in "$root"/tests/fuzz/corpus/*/; do harnesses+=("$(basename "$d")"); done
 fi
@@ -49,7 +55,7 @@ for h in "${harnesses[@]}"; do
   if [ ! -d "$seeds" ]; then echo "fuzz.sh: $h: no seed corpus $seeds" >&2; exit 2; fi
   mkdir -p "$out/corpus" "$out/artifacts"
   rc=0
-  "$build/tests/fuzz/$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$build/tests/fuzz/$h" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$out/artifacts/" "$out/corpus" "$seeds" >"$out/log" 2>&1 || rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/log" | tail -1)
   cov=$( (grep -o 'cov: [0-9]*' "$out/log" || true) | tail -1 | cut -d' ' -f2)

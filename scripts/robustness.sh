@@ -3,12 +3,14 @@
 # any finding:
 #   memory    20000 frames through the pipeline: resident memory flat (bench/long_run_memory.cpp)
 #   gui       the GUI looping a recording under Xvfb for 10 minutes: memory flat (gui_memory.sh);
-#             runs in the background while the fuzzers run
+#             runs in the background while the stages below run
 #   fuzz      every parser's libFuzzer harness for 20 s (fuzz.sh)
-#   sanitize  the whole suite under ASan + UBSan + LSan, the CLI's commands under it, and the
-#             threaded tests under TSan (sanitize.sh)
-# Usage: scripts/robustness.sh [STAGE...] (default: all four, in that order). Needs a built tree
-# (scripts/build.sh). Environment: SV_GUI_SECONDS (600), SV_FUZZ_SECONDS (20), SV_LONG_RUN_FRAMES (20000).
+#   asan      the whole suite under ASan + UBSan + LSan and the CLI's commands under it (sanitize.sh)
+#   tsan      the threaded tests under TSan (sanitize.sh)
+#   sanitize  asan and tsan
+# Usage: scripts/robustness.sh [STAGE...] (default: all, in that order). Needs a built tree
+# (scripts/build.sh). Environment: SV_GUI_SECONDS (600), SV_FUZZ_SECONDS (20), SV_FUZZ_SEED (1; 0 is
+# random), SV_LONG_RUN_FRAMES (20000).
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SV_BUILD_DIR:-$root/build}
@@ -16,7 +18,7 @@ stages=("$@")
 [ ${#stages[@]} = 0 ] && stages=(memory gui fuzz sanitize)
 want() { local s; for s in "${stages[@]}"; do [ "$s" = "$1" ] && return 0; done; return 1; }
 for s in "${stages[@]}"; do
-  case $s in memory | gui | fuzz | sanitize) ;; *) echo "robustness: unknown stage '$s' (memory, gui, fuzz, sanitize)" >&2; exit 2 ;; esac
+  case $s in memory | gui | fuzz | asan | tsan | sanitize) ;; *) echo "robustness: unknown stage '$s' (memory, gui, fuzz, asan, tsan, sanitize)" >&2; exit 2 ;; esac
 done
 "$root/scripts/build.sh" >/dev/null || { echo "robustness: the build failed" >&2; exit 1; }
 failed=()
@@ -38,16 +40,22 @@ if want gui; then
 fi
 if want fuzz; then
   stage "fuzz: ${SV_FUZZ_SECONDS:-20} s per harness"
-  "$root/scripts/fuzz.sh" --seconds "${SV_FUZZ_SECONDS:-20}" || failed+=(fuzz)
+  "$root/scripts/fuzz.sh" --seconds "${SV_FUZZ_SECONDS:-20}" --seed "${SV_FUZZ_SEED:-1}" || failed+=(fuzz)
+fi
+if want sanitize || { want asan && want tsan; }; then
+  stage "sanitize: asan and tsan"
+  "$root/scripts/sanitize.sh" || failed+=(sanitize)
+elif want asan; then
+  stage "asan"
+  "$root/scripts/sanitize.sh" --asan-only || failed+=(asan)
+elif want tsan; then
+  stage "tsan"
+  "$root/scripts/sanitize.sh" --tsan-only || failed+=(tsan)
 fi
 if [ -n "$gui_pid" ]; then
   wait "$gui_pid" || failed+=(gui)
   gui_pid=
   cat "$work/gui.log" >&2
-fi
-if want sanitize; then
-  stage "sanitize"
-  "$root/scripts/sanitize.sh" || failed+=(sanitize)
 fi
 if [ ${#failed[@]} -gt 0 ]; then
   echo "robustness: FAILED: ${failed[*]}" >&2

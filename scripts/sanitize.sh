@@ -101,7 +101,7 @@ if [ $run_asan = 1 ]; then
   t0=$SECONDS
   if configure "$asan" address,undefined &&
     cmake --build "$asan" -j "$jobs" --target sv_vision_tests sv_calibration_tests sv_app_tests \
-      sv_widgets_tests sv_cli_fixtures soccer-vision soccer-vision-cli >"$logs/asan-build.log" 2>&1; then
+      sv_widgets_tests sv_robustness_tests sv_cli_fixtures soccer-vision soccer-vision-cli >"$logs/asan-build.log" 2>&1; then
     note "asan: built in $((SECONDS - t0)) s"
     export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_init_order=1:log_path=$logs/asan"
     export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"

@@ -50,7 +50,7 @@ if(SV_BUILD_GUI)
   set(SV_SUITE_PROPERTIES RUN_SERIAL TRUE)
   sv_add_test_suite(sv_widgets_tests ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/widgets/widgets_test_support.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/cli_runner.cpp
-                    ${CMAKE_CURRENT_SOURCE_DIR}/support/fault_injecting_source.cpp)
+                    ${CMAKE_CURRENT_SOURCE_DIR}/support/fault_injecting_source.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/thread_sanitizer_setup.cpp)
   set_target_properties(sv_widgets_tests PROPERTIES AUTOMOC ON)
   add_dependencies(sv_widgets_tests soccer-vision soccer-vision-cli)
   target_compile_definitions(sv_widgets_tests PRIVATE SV_GUI_PATH="$<TARGET_FILE:soccer-vision>")

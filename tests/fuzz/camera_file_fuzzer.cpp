@@ -7,19 +7,13 @@
 using namespace sv;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const auto parsed = vision::ParseCameraFile(fuzz::AsText(data, size), fuzz::kInputName);
-  if (!parsed) {
-    fuzz::CheckOneLineError(parsed.error(), fuzz::kInputName);
-    return 0;
-  }
-  const std::string written = vision::FormatOpenCvCameraFile(parsed->camera, parsed->record);
-  const auto again = vision::ParseCameraFile(written, "written");
-  fuzz::FuzzCheck(again.ok(), "the camera file written from a parsed one does not read back: " + again.error());
-  fuzz::FuzzCheck(vision::FormatOpenCvCameraFile(again->camera, again->record) == written,
-                  "the camera file written, read back and written again differs:\n" + written);
+  const auto format = [](const vision::CameraFile& f) { return vision::FormatOpenCvCameraFile(f.camera, f.record); };
+  const auto parsed =
+      fuzz::CheckTextRoundTrip(fuzz::AsText(data, size), vision::ParseCameraFile, format, "the camera file");
+  if (!parsed) return 0;
   const auto ros = vision::ParseCameraFile(vision::FormatRosCameraInfo(parsed->camera), "ros");
   fuzz::FuzzCheck(ros.ok(), "the ROS export of a parsed camera does not read back: " + ros.error());
   fuzz::FuzzCheck(vision::FormatOpenCvCameraFile(ros->camera) == vision::FormatOpenCvCameraFile(parsed->camera),
-                  "the ROS export read back is another camera:\n" + written);
+                  "the ROS export read back is another camera:\n" + format(*parsed));
   return 0;
 }

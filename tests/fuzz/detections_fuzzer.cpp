@@ -14,14 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     fuzz::CheckOneLineError(parsed.error(), file.string());
     return 0;
   }
-  for (const vision::DetectionsLine& line : parsed.value()) {
-    const std::string written = vision::ToJson(line.detections).Dump();
-    const auto json = vision::Json::Parse(written);
-    fuzz::FuzzCheck(json.ok(), "a frame written from a parsed one is not JSON: " + json.error());
-    const auto again = vision::DetectionsFromJson(json.value());
-    fuzz::FuzzCheck(again.ok(), "a frame written from a parsed one does not read back: " + again.error());
-    fuzz::FuzzCheck(vision::ToJson(again.value()).Dump() == written,
-                    "a frame written, read back and written again differs:\n" + written);
-  }
+  for (const vision::DetectionsLine& line : parsed.value())
+    fuzz::CheckJsonRoundTrip(
+        line.detections, [](const vision::Detections& d) { return vision::ToJson(d); }, vision::DetectionsFromJson,
+        "a frame");
   return 0;
 }

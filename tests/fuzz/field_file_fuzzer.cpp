@@ -6,15 +6,6 @@
 using namespace sv;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const auto parsed = vision::ParseFieldFile(fuzz::AsText(data, size), fuzz::kInputName);
-  if (!parsed) {
-    fuzz::CheckOneLineError(parsed.error(), fuzz::kInputName);
-    return 0;
-  }
-  const std::string written = vision::FormatFieldFile(parsed.value());
-  const auto again = vision::ParseFieldFile(written, "written");
-  fuzz::FuzzCheck(again.ok(), "the field file written from a parsed one does not read back: " + again.error());
-  fuzz::FuzzCheck(vision::FormatFieldFile(again.value()) == written,
-                  "the field file written, read back and written again differs");
+  fuzz::CheckTextRoundTrip(fuzz::AsText(data, size), vision::ParseFieldFile, vision::FormatFieldFile, "the field file");
   return 0;
 }

@@ -14,14 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     fuzz::CheckOneLineError(parsed.error(), file.string());
     return 0;
   }
-  for (const vision::FrameTruth& truth : parsed.value()) {
-    const std::string written = vision::ToJson(truth).Dump();
-    const auto json = vision::Json::Parse(written);
-    fuzz::FuzzCheck(json.ok(), "a frame written from a parsed one is not JSON: " + json.error());
-    const auto again = vision::FrameTruthFromJson(json.value());
-    fuzz::FuzzCheck(again.ok(), "a frame written from a parsed one does not read back: " + again.error());
-    fuzz::FuzzCheck(vision::ToJson(again.value()).Dump() == written,
-                    "a frame written, read back and written again differs:\n" + written);
-  }
+  for (const vision::FrameTruth& truth : parsed.value())
+    fuzz::CheckJsonRoundTrip(
+        truth, [](const vision::FrameTruth& v) { return vision::ToJson(v); }, vision::FrameTruthFromJson, "a frame");
   return 0;
 }

@@ -6,15 +6,9 @@
 using namespace sv;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const auto parsed = vision::ParsePipelineConfig(fuzz::AsText(data, size), fuzz::kInputName);
-  if (!parsed) {
-    fuzz::CheckOneLineError(parsed.error(), fuzz::kInputName);
-    return 0;
-  }
-  const std::string written = vision::FormatPipelineConfig(parsed.value());
-  const auto again = vision::ParsePipelineConfig(written, "written");
-  fuzz::FuzzCheck(again.ok(), "the config written from a parsed one does not read back: " + again.error());
-  fuzz::FuzzCheck(vision::FormatPipelineConfig(again.value()) == written,
-                  "the config written, read back and written again differs");
+  const auto parse = [](const std::string& text, const std::string& name) {
+    return vision::ParsePipelineConfig(text, name);
+  };
+  fuzz::CheckTextRoundTrip(fuzz::AsText(data, size), parse, vision::FormatPipelineConfig, "the config");
   return 0;
 }

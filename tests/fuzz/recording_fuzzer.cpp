@@ -37,14 +37,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     fuzz::CheckOneLineError(parsed.error(), folder.string());
     return 0;
   }
-  for (const vision::RecordedFrame& frame : parsed->frames) {
-    const std::string written = vision::ToJson(frame).Dump();
-    const auto json = vision::Json::Parse(written);
-    fuzz::FuzzCheck(json.ok(), "a frame written from a parsed one is not JSON: " + json.error());
-    const auto again = vision::RecordedFrameFromJson(json.value());
-    fuzz::FuzzCheck(again.ok(), "a frame written from a parsed one does not read back: " + again.error());
-    fuzz::FuzzCheck(vision::ToJson(again.value()).Dump() == written,
-                    "a frame written, read back and written again differs:\n" + written);
-  }
+  for (const vision::RecordedFrame& frame : parsed->frames)
+    fuzz::CheckJsonRoundTrip(
+        frame, [](const vision::RecordedFrame& v) { return vision::ToJson(v); }, vision::RecordedFrameFromJson,
+        "a frame");
   return 0;
 }

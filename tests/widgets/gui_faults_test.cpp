@@ -102,19 +102,10 @@ class GuiFaultsTest : public ::testing::Test {
   // raised (closed at once), or, when none came up, the window's status line.
   QString Run(const fs::path& path, const std::function<void()>& act) {
     widgets::SetFileChooserForTesting([p = QString::fromStdString(path.string())](const widgets::FileDialogRequest&) { return p; });
-    QString box_text;
-    QTimer closer;
-    closer.setInterval(10);
-    QObject::connect(&closer, &QTimer::timeout, [&] {
-      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
-        box_text = box->text();
-        box->done(QMessageBox::Ok);
-      }
-    });
-    closer.start();
+    test::MessageBoxAnswerer answerer;
     act();
     WaitFor([] { return false; }, 50);  // let queued messages land
-    closer.stop();
+    const QString box_text = answerer.last_text();
     return box_text.isEmpty() ? window_->status_text() : box_text;
   }
 
@@ -340,7 +331,7 @@ TEST_F(SourceFaultsTest, ACameraThatFailsMidStreamIsReportedAndAnotherInputOpens
   ASSERT_TRUE(WaitFor([&] { return live()->status().connection == widgets::LiveStatus::Connection::kFailed; }));
   EXPECT_TRUE(window_->status_text().contains("injected disconnect")) << window_->status_text().toStdString();
   EXPECT_EQ(live()->current()->frame.bgr.cols, 64) << "the last frame stays shown";
-  EXPECT_LT(LongestStallMs(), 50.0);
+  SV_EXPECT_STALL_LT(LongestStallMs(), 50.0);
   ASSERT_TRUE(window_->OpenInput(QString::fromStdString(test::SmallRecording().string()), false, false));
   ASSERT_TRUE(WaitFor([&] { return live()->current() && live()->current()->frame.bgr.cols != 64; }));
 }
@@ -357,7 +348,7 @@ TEST_F(SourceFaultsTest, EmptyFramesAreRefusedWithTheReasonAndTheFramesAfterThem
     if (f && refused && f->refused.empty() && !f->frame.bgr.empty()) shown_after = true;
     return refused && shown_after;
   }));
-  EXPECT_LT(LongestStallMs(), 50.0);
+  SV_EXPECT_STALL_LT(LongestStallMs(), 50.0);
 }
 
 TEST_F(SourceFaultsTest, AChangeOfResolutionMidStreamIsFollowed) {
@@ -371,7 +362,7 @@ TEST_F(SourceFaultsTest, AChangeOfResolutionMidStreamIsFollowed) {
     return f && f->frame.bgr.cols == 96 && f->refused.empty() && f->camera && f->camera->width() == 96 && f->camera->height() == 72;
   }));
   EXPECT_EQ(live()->status().connection, widgets::LiveStatus::Connection::kConnected);
-  EXPECT_LT(LongestStallMs(), 50.0);
+  SV_EXPECT_STALL_LT(LongestStallMs(), 50.0);
 }
 
 TEST_F(SourceFaultsTest, ACameraThatDisappearsAndComesBackIsFollowedAndSaidSo) {
@@ -397,7 +388,7 @@ TEST_F(SourceFaultsTest, ACameraThatDisappearsAndComesBackIsFollowedAndSaidSo) {
   EXPECT_NE(std::find(reconnecting, states_.end(), C::kConnected), states_.end()) << "and then that it was back";
   const int64_t shown = live()->frames_shown();
   EXPECT_TRUE(WaitFor([&] { return live()->frames_shown() > shown + 3; })) << "frames flow again";
-  EXPECT_LT(LongestStallMs(), 50.0);
+  SV_EXPECT_STALL_LT(LongestStallMs(), 50.0);
 }
 
 // A camera whose read hangs for seconds (a driver stuck in a syscall): the GUI does not wait for
@@ -419,7 +410,7 @@ class HangingSource : public vision::FrameSource {
 TEST_F(SourceFaultsTest, AHangingCameraNeitherFreezesTheWindowNorBlocksTheNextInput) {
   OpenCamera(std::make_unique<HangingSource>());
   ASSERT_TRUE(WaitFor([&] { return live()->current() && live()->current()->frame.name == "hang#1"; }));
-  EXPECT_LT(LongestStallMs(), 50.0);
+  SV_EXPECT_STALL_LT(LongestStallMs(), 50.0);
   QElapsedTimer t;
   t.start();
   ASSERT_TRUE(window_->OpenInput(QString::fromStdString(test::SmallRecording().string()), false, false));

@@ -65,7 +65,7 @@ TEST(IntrinsicsOverlays, HeatMapOfTheUncertaintyAndTheResidualArrowsOverTheImage
   ASSERT_TRUE(c->result().has_value()) << panel->message()->text().toStdString();
   QApplication::processEvents();
   probe.Stop();
-  EXPECT_LE(probe.longest_ms(), 50.0) << "the UI thread stalled while the heat map was made";
+  SV_EXPECT_STALL_LE(probe.longest_ms(), 50.0) << "the UI thread stalled while the heat map was made";
 
   // The heat map: from the library's grid, made in the calibration job, shown over the image.
   const auto& r = *c->result();

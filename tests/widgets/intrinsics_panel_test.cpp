@@ -247,13 +247,13 @@ TEST_F(IntrinsicsPanelTest, UiThreadStaysResponsiveDuringDetectionAndA40ViewCali
   probe.Stop();
   ASSERT_EQ(controller()->views().size(), 40u) << panel_->message()->text().toStdString();
   EXPECT_GT(probe.ticks(), 50);
-  EXPECT_LE(probe.longest_ms(), 50.0) << "the UI thread stalled during detection";
+  SV_EXPECT_STALL_LE(probe.longest_ms(), 50.0) << "the UI thread stalled during detection";
   std::cout << "longest UI-thread stall during detection (40 files, then live): " << probe.longest_ms() << " ms\n";
   probe.Start();
   Calibrate();
   probe.Stop();
   EXPECT_EQ(controller()->result()->calibration.view_names.size(), 40u);
-  EXPECT_LE(probe.longest_ms(), 50.0) << "the UI thread stalled during the calibration of 40 views";
+  SV_EXPECT_STALL_LE(probe.longest_ms(), 50.0) << "the UI thread stalled during the calibration of 40 views";
   std::cout << "longest UI-thread stall during the calibration of 40 views: " << probe.longest_ms() << " ms ("
             << controller()->result()->seconds << " s)\n";
 }

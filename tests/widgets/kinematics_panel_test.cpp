@@ -169,7 +169,7 @@ TEST_F(KinematicsPanelTest, ClicksOnThreeFramesSolvedByBothMethodsGiveTheOffsetA
   EXPECT_LT(test::ErrorsOf(squared.offset, truth).translation_m, 0.01);
   EXPECT_LT(test::ErrorsOf(squared.offset, truth).rotation_deg, 0.3);
   probe.Stop();
-  EXPECT_LE(probe.longest_ms(), 50.0);
+  SV_EXPECT_STALL_LE(probe.longest_ms(), 50.0);
   std::cout << "[ stall    ] longest UI-thread stall " << probe.longest_ms() << " ms over the clicks and four solves\n";
 
   // The exported file gives the CLI the same offsets (same objective, same start), both methods.
@@ -296,7 +296,7 @@ TEST_F(KinematicsPanelTest, ALongSolveNeverStallsTheUiThreadAndCancelStopsIt) {
   const calibration::KinematicCalibration& r = *controller()->result()->clicks;
   EXPECT_GT(solve_ms, 300.0) << "long enough to mean something";
   EXPECT_GT(probe.ticks(), 30);
-  EXPECT_LE(probe.longest_ms(), 50.0) << "longest stall of the UI thread during a " << solve_ms << " ms solve";
+  SV_EXPECT_STALL_LE(probe.longest_ms(), 50.0) << "longest stall of the UI thread during a " << solve_ms << " ms solve";
   std::cout << "[ stall    ] longest UI-thread stall " << probe.longest_ms() << " ms during a " << solve_ms
             << " ms hill-climbing solve over 12000 correspondences (" << r.iterations << " rounds, chart updated live)\n";
   EXPECT_LT(test::ErrorsOf(r.offset, so.true_offset).translation_m, 0.01);
@@ -373,16 +373,13 @@ TEST_F(KinematicsPanelTest, EditsAreUndoneWithEditUndoAndTheWindowAsksBeforeLosi
   EXPECT_EQ(controller()->correspondences().size(), 2u) << "redo";
 
   // Closing with unexported correspondences asks; Cancel keeps the window, Discard closes it.
-  auto answer = [](QMessageBox::StandardButton button) {
-    QTimer::singleShot(200, [button] {
-      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      if (box) box->button(button)->click();
-    });
-  };
-  answer(QMessageBox::Cancel);
-  EXPECT_FALSE(window_->close());
+  {
+    test::MessageBoxAnswerer cancel(QMessageBox::Cancel);
+    EXPECT_FALSE(window_->close());
+    EXPECT_EQ(cancel.answered(), 1);
+  }
   EXPECT_TRUE(window_->isVisible());
-  answer(QMessageBox::Discard);
+  test::MessageBoxAnswerer discard(QMessageBox::Discard);
   EXPECT_TRUE(window_->close());
 }
 

@@ -102,7 +102,7 @@ TEST(SamplesPanelTest, ADraggedBoxIsTenSamplesOnDiskTrainingHandsTheModelToThePi
   probe.Stop();
   const auto& t = *panel->collector()->last_training();
   ASSERT_EQ(t.status, calibration::BallTrainingResult::Status::kTrained) << t.message;
-  EXPECT_LE(probe.longest_ms(), 50.0) << "the UI thread stalled during training";
+  SV_EXPECT_STALL_LE(probe.longest_ms(), 50.0) << "the UI thread stalled during training";
   // The running pipeline has the new model and processed the paused frame again with it.
   EXPECT_EQ(w.live()->config().ball_model, t.model);
   ASSERT_TRUE(WaitFor([&] { return w.live()->current()->config_serial == w.live()->config_serial(); }));

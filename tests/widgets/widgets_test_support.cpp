@@ -1,5 +1,6 @@
 #include "tests/widgets/widgets_test_support.h"
 
+#include <QAbstractButton>
 #include <QApplication>
 #include <QTest>
 #include <cstdlib>
@@ -74,6 +75,21 @@ void StallProbe::Start() {
 }
 
 void StallProbe::Stop() { timer_.stop(); }
+
+MessageBoxAnswerer::MessageBoxAnswerer(QMessageBox::StandardButton button) : button_(button) {
+  timer_.setInterval(10);
+  QObject::connect(&timer_, &QTimer::timeout, this, [this] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box) return;
+    last_text_ = box->text();
+    ++answered_;
+    if (QAbstractButton* b = box->button(button_))
+      b->click();
+    else
+      box->done(button_);
+  });
+  timer_.start();
+}
 
 }  // namespace sv::test
 

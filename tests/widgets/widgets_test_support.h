@@ -1,8 +1,11 @@
 #pragma once
 // Shared by the GUI tests: the QApplication they run in (offscreen), rendered recordings made once
-// per test run, waiting on the event loop, and a probe of the UI thread's longest stall.
+// per test run, waiting on the event loop, a probe of the UI thread's longest stall, and an answerer
+// of message boxes.
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QObject>
+#include <QString>
 #include <QTimer>
 #include <filesystem>
 #include <functional>
@@ -16,6 +19,23 @@ const std::filesystem::path& DemoRecording();
 
 // Processes events until `done` holds or `timeout_ms` passes; returns whether it held.
 bool WaitFor(const std::function<bool()>& done, int timeout_ms = 10000);
+
+// EXPECT_LE for a stall of the UI thread against the GUI's limit. Asserted in the normal build only:
+// a sanitizer build runs several times slower (TSan, ASan), so its timings say nothing about the
+// tool; there the workflow still runs, for the sanitizers to watch, and the limit is not applied.
+#ifdef SV_SANITIZER_BUILD
+#define SV_EXPECT_STALL_LE(ms, limit) \
+  if (true) {                         \
+  } else                              \
+    EXPECT_LE(ms, limit)
+#define SV_EXPECT_STALL_LT(ms, limit) \
+  if (true) {                         \
+  } else                              \
+    EXPECT_LT(ms, limit)
+#else
+#define SV_EXPECT_STALL_LE(ms, limit) EXPECT_LE(ms, limit)
+#define SV_EXPECT_STALL_LT(ms, limit) EXPECT_LT(ms, limit)
+#endif
 
 // Measures the longest time the UI thread went without running a 2 ms timer: its stalls.
 class StallProbe : public QObject {
@@ -32,6 +52,21 @@ class StallProbe : public QObject {
   qint64 last_ns_ = 0;
   double longest_ms_ = 0;
   int ticks_ = 0;
+};
+
+// While it lives, answers every message box that comes up (modal, so the test's own code cannot)
+// by pressing `button`, and keeps the text of the last one.
+class MessageBoxAnswerer : public QObject {
+ public:
+  explicit MessageBoxAnswerer(QMessageBox::StandardButton button = QMessageBox::Ok);
+  const QString& last_text() const { return last_text_; }
+  int answered() const { return answered_; }
+
+ private:
+  QTimer timer_;
+  QMessageBox::StandardButton button_;
+  QString last_text_;
+  int answered_ = 0;
 };
 
 }  // namespace sv::test

@@ -223,7 +223,7 @@ TEST_F(WorkbenchTest, TheUiThreadNeverStallsLongerThan50MsWhileThePipelineRunsFl
   const int64_t frames = live()->frames_shown() - shown;
   EXPECT_GE(frames, 20) << "the pipeline ran";
   EXPECT_GT(probe.ticks(), 200);
-  EXPECT_LE(probe.longest_ms(), 50.0) << "longest stall of the UI thread over " << frames << " frames";
+  SV_EXPECT_STALL_LE(probe.longest_ms(), 50.0) << "longest stall of the UI thread over " << frames << " frames";
   std::cout << "[ stall    ] longest UI-thread stall " << probe.longest_ms() << " ms over " << frames << " frames at full speed\n";
   auto* pipeline = static_cast<widgets::PipelinePanel*>(window_->panel("pipeline"));
   EXPECT_GT(pipeline->stats().frames(), 10u);

@@ -1,5 +1,6 @@
 #include "vision/core/yaml_io.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string_view>
 #include <regex>
@@ -40,6 +41,7 @@ bool MatrixSizeMatchesData(const cv::FileNode& n) {
 
 std::string YamlParserTrap(const std::string& text) {
   size_t first_indent = std::string::npos;
+  bool ended = false;  // after a "..." line
   int line_number = 0;
   for (size_t start = 0; start < text.size();) {
     size_t end = text.find('\n', start);
@@ -49,13 +51,21 @@ std::string YamlParserTrap(const std::string& text) {
     start = end + 1;
     const size_t indent = line.find_first_not_of(" \t");
     if (indent == std::string_view::npos || line[indent] == '#' || line[indent] == '\r') continue;  // blank or comment
+    const std::string where = "line " + std::to_string(line_number);
+    if (ended) return where + " follows the document end marker ...";
     if (line.substr(0, 3) == "---" && line.find_first_not_of(" \t\r", 3) != std::string_view::npos)
-      return "line " + std::to_string(line_number) + " has text after the document marker ---";
+      return where + " has text after the document marker ---";
+    if (line.substr(indent, 3) == "...") {
+      const size_t rest = line.find_first_not_of(" \t\r", indent + 3);
+      if (rest != std::string_view::npos && line[rest] != '#') return where + " has text after the document end marker ...";
+      ended = true;
+      continue;
+    }
     if (first_indent == std::string::npos) {
       if (line[0] == '%' || line.substr(0, 3) == "---") continue;  // directives
       first_indent = indent;
     } else if (indent < first_indent) {
-      return "line " + std::to_string(line_number) + " is indented less than the first key";
+      return where + " is indented less than the first key";
     }
   }
   return {};
@@ -269,6 +279,7 @@ Status YamlReader::Finish() {
 }
 
 std::string FormatDouble(double v) {
+  if (v == 0 && std::signbit(v)) return "-0.0";  // "-0" would read back as the integer 0
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;

@@ -18,10 +18,12 @@
 
 namespace sv::vision {
 
-// What in `text` OpenCV 4.6's YAML parser may never finish reading, or "" when there is none: a line
-// indented less than the document's first key (" a: 1\n-b\n-c" makes it loop), or text after a
-// "---" document marker ("---%YAML:1.0\n-z)-\nr:" does). The project's files have neither; the
-// parsers refuse such text before OpenCV sees it.
+// What in `text` would make OpenCV 4.6's YAML parser loop for ever, or "" when there is none.
+// OpenCV's document loop expects "---" wherever its first document ends before the text does, and
+// spins without advancing on any other line that starts with '-'. The first document ends early
+// only at a line indented less than its first key (" a: 1\n-b\n-c"; also "---%YAML:1.0\n-z", whose
+// first key sits after the marker) or at a "..." end marker with text after it ("a: 1\n...\n-x\n-y").
+// The parsers refuse all three before OpenCV sees the text; the project's files have none of them.
 std::string YamlParserTrap(const std::string& text);
 
 // An open YAML document. Plain YAML without the "%YAML:1.0" directive (ROS camera_info, hand-written

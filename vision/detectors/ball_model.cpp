@@ -1,5 +1,6 @@
 #include "vision/detectors/ball_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -52,8 +53,7 @@ struct NodeReader {
   }
 };
 
-Result<BallModel> FromStorage(const cv::FileStorage& fs, const std::string& name) {
-  const cv::FileNode root = fs.root();
+Result<BallModel> FromRoot(const cv::FileNode& root, const std::string& name) {
   if (!root.isMap()) return Error{name + ": not a ball model (expected a YAML mapping)"};
   const cv::FileNode format = root["format"];
   if (!format.isString() || static_cast<std::string>(format) != kBallModelFormat)
@@ -160,20 +160,14 @@ bool BallModel::Check(std::string* why) const {
 }
 
 Result<BallModel> ParseBallModel(const std::string& text, const std::string& name) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) return Error{name + ": empty file (not a ball model)"};
-  if (const std::string trap = YamlParserTrap(text); !trap.empty()) return Error{name + ": not valid YAML (" + trap + ")"};
+  auto doc = YamlDocument::Parse(text, name);  // empty text, OpenCV's hangs and its exceptions
+  if (!doc) return Error{doc.error()};
   try {
-    std::string body = text;
-    if (body.rfind("%YAML", 0) != 0) body = "%YAML:1.0\n---\n" + body;
-    const cv::FileStorage fs(body, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-    if (!fs.isOpened()) return Error{name + ": not valid YAML"};
-    return FromStorage(fs, name);
-  } catch (const cv::Exception& e) {
-    std::string what = e.err.empty() ? e.what() : e.err;
-    if (const size_t nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
-    return Error{name + ": not valid YAML (" + what + ")"};
-  } catch (const std::exception& e) {  // OpenCV's parser lets some inputs end in std::length_error
-    return Error{name + ": not valid YAML (" + e.what() + ")"};
+    return FromRoot(doc->root(), name);
+  } catch (const std::exception& e) {  // OpenCV may throw while reading a node
+    std::string what = e.what();
+    what.resize(std::min(what.find('\n'), what.size()));
+    return Error{name + ": not a ball model (" + what + ")"};
   }
 }
 

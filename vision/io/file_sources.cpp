@@ -132,7 +132,18 @@ Result<std::unique_ptr<VideoFileSource>> VideoFileSource::Open(const std::filesy
   if (!std::filesystem::is_regular_file(file, ec))
     return CodedError(ErrorCode::kNoSuchFile, file.string() + ": no such video file", {file.string()});
   std::unique_ptr<VideoFileSource> s(new VideoFileSource(file, options));
-  if (!s->capture_.open(file.string(), cv::CAP_ANY) || !s->capture_.isOpened())
+  // Only the file backends: with CAP_ANY, OpenCV also offers the name to its camera backends
+  // (gphoto2 and libdc1394 then scan the USB bus, slowly, and leak what they found).
+  bool opened = false;
+  for (const int backend : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
+    try {
+      opened = s->capture_.open(file.string(), backend) && s->capture_.isOpened();
+    } catch (const cv::Exception&) {
+      opened = false;
+    }
+    if (opened) break;
+  }
+  if (!opened)
     return CodedError(ErrorCode::kCannotOpenVideo, file.string() + ": cannot open as a video (unknown format or codec)", {file.string()});
   // A container can open while no frame decodes (a truncated file, or another file type that a
   // demuxer accepts): such a file is refused here, not taken for an empty video.

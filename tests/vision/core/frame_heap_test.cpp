@@ -11,7 +11,9 @@
 namespace sv::vision {
 namespace {
 
-#if defined(__GLIBC__)
+// Not in sanitizer trees: their malloc is the sanitizer's, which neither reads glibc's settings nor
+// reports through mallinfo2.
+#if defined(__GLIBC__) && !defined(SV_SANITIZER_BUILD)
 TEST(FrameHeap, GlibcTakesTheSettingsAndKeepsAMaskSizedBlockInTheHeap) {
   // glibc rejects an mmap threshold above 32 MiB without a word; a rejected setting leaves the
   // 128 kiB default, and every 300 kB mask of every frame is mmap'ed and faulted in afresh.

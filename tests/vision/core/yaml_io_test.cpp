@@ -1,5 +1,10 @@
 #include "vision/core/yaml_io.h"
 
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 namespace sv::vision {
@@ -81,7 +86,7 @@ namespace {
 // robot_config_fuzzer: tests/fuzz/corpus/robot_config_fuzzer/opencv_yaml_hang.yaml). Such text is
 // refused before OpenCV reads it; if the guard were gone, this test would never end.
 TEST(YamlIoTest, TextThatWouldHangOpenCvsParserIsRefusedNamingTheLine) {
-  for (const std::string text : {std::string(" AML:1.0\n-r-\n-o\xc2" "bot\x8a_gus HumO#"), std::string(" a: 1\n-r\n-o"),
+  for (const std::string& text : {std::string(" AML:1.0\n-r-\n-o\xc2" "bot\x8a_gus HumO#"), std::string(" a: 1\n-r\n-o"),
                                  std::string("%YAML:1.0\n  a: 1\n\n # note\n b: 2\n"),
                                  std::string("%Y&ML:[.0\n---%YAML:1.0\n-z)-\nrot_orso_m:")}) {
     auto doc = YamlDocument::Parse(text, "trap.yaml");
@@ -91,11 +96,47 @@ TEST(YamlIoTest, TextThatWouldHangOpenCvsParserIsRefusedNamingTheLine) {
                 doc.error().find("text after the document marker ---") != std::string::npos)
         << doc.error();
   }
+  // The third way to end the first document early: a "..." end marker with text after it. Each of
+  // these hangs OpenCV 4.6 (tried with a time limit); the guard names the line.
+  for (const auto& [text, line] : std::vector<std::pair<std::string, std::string>>{
+           {"a: 1\n...\n-x\n-y\n", "line 3 follows the document end marker ..."},
+           {"---\n...\n-x\n-y\n", "line 3 follows the document end marker ..."},
+           {"- 1\n...\n-x\n-y\n", "line 3 follows the document end marker ..."},
+           {"a: {b: 1}\n  ... -\n-x\n", "line 2 has text after the document end marker ..."},
+           {"a: 1\n...-\n-y\n", "line 2 has text after the document end marker ..."}}) {
+    auto doc = YamlDocument::Parse(text, "end.yaml");
+    ASSERT_FALSE(doc.ok()) << text;
+    EXPECT_EQ(doc.error(), "end.yaml: " + line);
+  }
+  // An end marker with nothing but comments after it is a whole document.
+  EXPECT_TRUE(YamlDocument::Parse("a: 1\n...\n# done\n\n", "end.yaml").ok());
   // Indented continuation lines, comments and directives are fine.
   EXPECT_EQ(YamlParserTrap("%YAML:1.0\n---\n# c\na: [1,\n   2]\nb:\n  c: 3\n"), "");
   EXPECT_EQ(YamlParserTrap("  a: 1\n  b: 2\n"), "");
   EXPECT_EQ(YamlParserTrap("%YAML:1.0\n--- \na: 1\n"), "");
   EXPECT_TRUE(YamlDocument::Parse("%YAML:1.0\n---\na: [1,\n   2]\nb:\n  c: 3\n", "fine.yaml").ok());
+}
+
+}  // namespace
+}  // namespace sv::vision
+
+namespace sv::vision {
+namespace {
+
+// robot_config_fuzzer found a config with "-0." whose written form "-0" read back as the integer 0,
+// so a second write differed from the first: FormatDouble keeps the sign of zero.
+TEST(YamlIoTest, FormattedNumbersReadBackAsTheSameDouble) {
+  for (const double v : {-0.0, 0.0, 1.2, -0.45000000000000001, 1e-300, -1e300, 3.0}) {
+    auto doc = YamlDocument::Parse("a: " + FormatDouble(v) + "\n", "n.yaml");
+    ASSERT_TRUE(doc.ok()) << doc.error();
+    YamlReader r(doc->root(), "n.yaml");
+    double back = 7;
+    r.Get("a", back);
+    ASSERT_TRUE(r.Finish().ok()) << FormatDouble(v);
+    EXPECT_EQ(back, v) << FormatDouble(v);
+    EXPECT_EQ(std::signbit(back), std::signbit(v)) << FormatDouble(v);
+    EXPECT_EQ(FormatDouble(back), FormatDouble(v));
+  }
 }
 
 }  // namespace

@@ -302,7 +302,8 @@ TEST(FieldLineDetectorTest, PosedLinesGetEquationOneOfTheirLengthAndCounts) {
   const FieldLineResult r = DetectFieldLines(*f.ctx, o);
   ASSERT_FALSE(r.image_space);
   const LineDetection* at[3] = {nullptr, nullptr, nullptr};
-  for (const LineDetection& l : r.Reported(o)) {
+  const std::vector<LineDetection> reported = r.Reported(o);  // `at` points into it
+  for (const LineDetection& l : reported) {
     const double x = 0.5 * (l.a_m.x() + l.b_m.x());
     for (int k = 0; k < 3; ++k)
       if (std::abs(x - std::array{1.2, 2.0, 3.0}[static_cast<size_t>(k)]) < 0.1) {

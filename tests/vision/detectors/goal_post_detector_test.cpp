@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tests/support/raycast_scene.h"
+#include "vision/detectors/goal_posts/base.h"
 #include "vision/geometry/kinematics.h"
 #include "vision/pipeline/pipeline.h"
 
@@ -661,6 +662,23 @@ TEST_F(NoPoseGoalTest, AShorterBarBetweenTwoPartnersIsInsideTheGoal) {
   EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(), [](const GoalPostResult::Rejection& j) {
     return j.reason == "inside a goal's mouth (net, back frame or beyond)";
   }));
+}
+
+// The walk down a post reads the pixel a step rounds to. A post that runs to the image's last row
+// once stepped to y = rows - 0.4, which rounds to the row below the image (AddressSanitizer found
+// the read past the buffer). Here the image is the top of a larger one whose next row is white, so
+// a read below the image would extend the post there; the base must be a pixel of the image.
+TEST(GoalPostBaseTest, TheWalkDownNeverLeavesTheImage) {
+  cv::Mat parent(60, 40, CV_8UC1, cv::Scalar(0));
+  parent.row(50).setTo(255);  // just below the image
+  cv::Mat white = parent.rowRange(0, 50);
+  white.col(20).setTo(255);
+  const cv::Mat value(50, 40, CV_8UC1, cv::Scalar(200)), saturation(50, 40, CV_8UC1, cv::Scalar(250));
+  for (const double y : {48.6, 48.5, 49.0, 49.4}) {
+    const Eigen::Vector2d base = goal_posts::ExtendDown(white, value, saturation, {20.0, y}, {20.0, 10.0}, 3, 60);
+    EXPECT_LT(cvRound(base.y()), white.rows) << "from y = " << y << ": " << base.transpose();
+    EXPECT_GE(base.y(), y - 1e-9) << "the walk only goes down";
+  }
 }
 
 }  // namespace

@@ -17,8 +17,10 @@ Eigen::Vector2d ExtendDown(const cv::Mat& white, const cv::Mat& value, const cv:
   const double n = d.norm();
   if (n < 1e-9) return bottom;
   const Eigen::Vector2d step = d / n;
+  // Whether q's pixel and its left and right neighbours are in the image (q rounded, as it is read).
   auto inside = [&](const Eigen::Vector2d& q) {
-    return q.x() >= 1 && q.y() >= 0 && q.x() < white.cols - 1 && q.y() < white.rows;
+    const int u = cvRound(q.x()), v = cvRound(q.y());
+    return u >= 1 && v >= 0 && u < white.cols - 1 && v < white.rows;
   };
   std::vector<int> along;
   for (double t = 0; t <= n; t += 2.0) {

@@ -1,0 +1,4 @@
+robot_name: "x"
+...
+-x
+-y
