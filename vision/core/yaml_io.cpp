@@ -51,13 +51,13 @@ std::string YamlParserTrap(const std::string& text) {
     start = end + 1;
     const size_t indent = line.find_first_not_of(" \t");
     if (indent == std::string_view::npos || line[indent] == '#' || line[indent] == '\r') continue;  // blank or comment
-    const std::string where = "line " + std::to_string(line_number);
-    if (ended) return where + " follows the document end marker ...";
+    const auto where = [&] { return "line " + std::to_string(line_number); };  // only for the message
+    if (ended) return where() + " follows the document end marker ...";
     if (line.substr(0, 3) == "---" && line.find_first_not_of(" \t\r", 3) != std::string_view::npos)
-      return where + " has text after the document marker ---";
+      return where() + " has text after the document marker ---";
     if (line.substr(indent, 3) == "...") {
       const size_t rest = line.find_first_not_of(" \t\r", indent + 3);
-      if (rest != std::string_view::npos && line[rest] != '#') return where + " has text after the document end marker ...";
+      if (rest != std::string_view::npos && line[rest] != '#') return where() + " has text after the document end marker ...";
       ended = true;
       continue;
     }
@@ -65,7 +65,7 @@ std::string YamlParserTrap(const std::string& text) {
       if (line[0] == '%' || line.substr(0, 3) == "---") continue;  // directives
       first_indent = indent;
     } else if (indent < first_indent) {
-      return where + " is indented less than the first key";
+      return where() + " is indented less than the first key";
     }
   }
   return {};

@@ -53,8 +53,8 @@ struct NodeReader {
   }
 };
 
+// `root` is a mapping (YamlDocument refuses any other top level).
 Result<BallModel> FromRoot(const cv::FileNode& root, const std::string& name) {
-  if (!root.isMap()) return Error{name + ": not a ball model (expected a YAML mapping)"};
   const cv::FileNode format = root["format"];
   if (!format.isString() || static_cast<std::string>(format) != kBallModelFormat)
     return Error{name + ": not a ball model (format must be \"" + std::string(kBallModelFormat) + "\")"};
