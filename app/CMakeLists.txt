@@ -7,6 +7,11 @@ target_link_libraries(sv_cli_commands PUBLIC sv_vision sv_calibration PRIVATE sv
 
 add_executable(soccer-vision-cli cli/main.cpp)
 target_link_libraries(soccer-vision-cli PRIVATE sv_cli_commands sv_warnings)
+if(SV_SANITIZE STREQUAL "thread")
+  # The ThreadSanitizer tree runs OpenCV's parallel loops on the calling thread in both executables
+  # too (the GUI tests start them as child processes): tests/support/thread_sanitizer_setup.cpp.
+  target_sources(soccer-vision-cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/thread_sanitizer_setup.cpp)
+endif()
 
 if(SV_BUILD_GUI)
   add_subdirectory(gui)

@@ -2045,10 +2045,6 @@ aus %4, Bild %5, Rahmen %6 x %7 bei %8, %9</translation>
         <translation>Ballmodell gespeichert in %1</translation>
     </message>
     <message>
-        <source>Scoring the new and the previous model on this recording: frame %1 of %2...</source>
-        <translation>Das neue und das bisherige Modell werden auf dieser Aufnahme bewertet: Bild %1 von %2...</translation>
-    </message>
-    <message>
         <source>Could not score the models on this recording: %1</source>
         <translation>Die Modelle konnten auf dieser Aufnahme nicht bewertet werden: %1</translation>
     </message>
@@ -2195,6 +2191,10 @@ bisheriges Modell: %3</translation>
     <message>
         <source>Samples</source>
         <translation>Proben</translation>
+    </message>
+    <message>
+        <source>Scoring the new and the previous model on this recording: %1 % done...</source>
+        <translation>Das neue und das vorige Modell werden auf dieser Aufnahme bewertet: %1 % erledigt ...</translation>
     </message>
 </context>
 <context>

@@ -17,3 +17,7 @@ qt_add_translations(sv_gui
 
 add_executable(soccer-vision main.cpp)
 target_link_libraries(soccer-vision PRIVATE sv_gui sv_warnings)
+if(SV_SANITIZE STREQUAL "thread")
+  # As soccer-vision-cli (app/CMakeLists.txt): OpenCV's loops on the calling thread under TSan.
+  target_sources(soccer-vision PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/thread_sanitizer_setup.cpp)
+endif()

@@ -218,6 +218,10 @@ TEST_F(WorkbenchTest, TheUiThreadNeverStallsLongerThan50MsWhileThePipelineRunsFl
   const int64_t shown = live()->frames_shown();
   live()->Play();
   test::WaitFor([] { return false; }, 4000);
+#if defined(SV_SANITIZER_BUILD)
+  // The instrumented pipeline is 10 to 20 times slower: the frames come, later.
+  test::WaitFor([&] { return live()->frames_shown() - shown >= 20; }, 120000);
+#endif
   probe.Stop();
   live()->Pause();
   const int64_t frames = live()->frames_shown() - shown;

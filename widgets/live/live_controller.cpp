@@ -1,7 +1,6 @@
 #include "widgets/live/live_controller.h"
 
 #include <QDir>
-#include <QMetaObject>
 #include <QStandardPaths>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +8,7 @@
 #include "vision/io/recording.h"
 #include "vision/synth/synth_recording.h"
 #include "widgets/core/error_text.h"
+#include "widgets/core/queued_call.h"
 
 namespace sv::widgets {
 
@@ -78,14 +78,14 @@ void LiveController::OpenSource(vision::OpenedInput opened, const QString& input
   const uint64_t gen = ++generation_;
   LiveWorker::Callbacks cb;
   cb.result_ready = [this, gen] {
-    QMetaObject::invokeMethod(this, [this, gen] { if (gen == generation_) TakeResult(); }, Qt::QueuedConnection);
+    PostQueued(this, [this, gen] { if (gen == generation_) TakeResult(); });
   };
   cb.status_changed = [this, gen](const LiveStatus& s) {
-    QMetaObject::invokeMethod(this, [this, gen, s] {
+    PostQueued(this, [this, gen, s] {
       if (gen != generation_) return;
       status_ = s;
       emit StatusChanged();
-    }, Qt::QueuedConnection);
+    });
   };
   worker_->Start(std::move(cb), playing);
   emit InputChanged();
@@ -120,8 +120,7 @@ void LiveController::OpenDemo(bool playing) {
     o.seed = 1;
     auto r = vision::WriteSynthRecording(o, [this, cancel](int64_t done, int64_t total) {
       if (*cancel) return false;
-      QMetaObject::invokeMethod(this, [this, done, total] { emit DemoProgress(static_cast<int>(done), static_cast<int>(total)); },
-                                Qt::QueuedConnection);
+      PostQueued(this, [this, done, total] { emit DemoProgress(static_cast<int>(done), static_cast<int>(total)); });
       return true;
     });
     if (*cancel) {
@@ -135,7 +134,7 @@ void LiveController::OpenDemo(bool playing) {
       std::filesystem::rename(tmp, dir, ec);
       if (ec) error = QString::fromStdString(dir.string() + ": " + ec.message());
     }
-    QMetaObject::invokeMethod(this, [this, dir, playing, error] {
+    PostQueued(this, [this, dir, playing, error] {
       if (demo_render_.joinable()) demo_render_.join();
       if (!error.isEmpty()) {
         emit DemoFailed(error);
@@ -143,7 +142,7 @@ void LiveController::OpenDemo(bool playing) {
       }
       const QString why = Open(QString::fromStdString(dir.string()), playing);
       if (!why.isEmpty()) emit DemoFailed(why);
-    }, Qt::QueuedConnection);
+    });
   });
 }
 

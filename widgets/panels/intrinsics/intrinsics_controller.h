@@ -35,7 +35,7 @@
 #include "widgets/live/live_controller.h"
 #include "widgets/panels/intrinsics/auto_capture.h"
 #include "widgets/panels/intrinsics/live_board_detector.h"
-#include "widgets/panels/kinematics/background_job.h"
+#include "widgets/core/background_job.h"
 
 namespace sv::widgets {
 

@@ -1,8 +1,9 @@
 #include "widgets/panels/intrinsics/live_board_detector.h"
 
-#include <QMetaObject>
 #include <chrono>
 #include <exception>
+
+#include "widgets/core/queued_call.h"
 
 namespace sv::widgets {
 
@@ -88,7 +89,7 @@ void LiveBoardDetector::Run() {
       ++detections_;
     }
     // Queued to the UI thread; `this` lives there until the destructor has joined this thread.
-    QMetaObject::invokeMethod(this, [this] { emit Detected(); }, Qt::QueuedConnection);
+    PostQueued(this, [this] { emit Detected(); });
   }
 }
 

@@ -31,7 +31,7 @@
 #include "vision/pipeline/overlay.h"
 #include "widgets/live/live_controller.h"
 #include "widgets/live/live_frame.h"
-#include "widgets/panels/kinematics/background_job.h"
+#include "widgets/core/background_job.h"
 #include "widgets/panels/kinematics/correspondences.h"
 
 namespace sv::widgets {

@@ -1,8 +1,8 @@
 #include "widgets/panels/samples/sample_collector.h"
 
-#include <QMetaObject>
 #include <QUndoCommand>
 #include <functional>
+#include <utility>
 
 #include "widgets/core/error_text.h"
 
@@ -78,15 +78,32 @@ class SampleCommand : public QUndoCommand {
   calibration::SampleLabel from_ = calibration::SampleLabel::kPositive, to_ = calibration::SampleLabel::kPositive;
 };
 
-SampleCollector::SampleCollector(QObject* parent) : QObject(parent) {}
-
-SampleCollector::~SampleCollector() {
-  if (cancel_) *cancel_ = true;
-  JoinJob();
+SampleCollector::SampleCollector(QObject* parent) : QObject(parent) {
+  connect(&job_, &BackgroundJob::Progress, this, [this] {
+    if (running_ == Job::kTraining) emit TrainingProgress(job_.fraction(), job_.stage());
+    if (running_ == Job::kScoring) emit ScoringProgress(job_.fraction());
+  });
+  connect(&job_, &BackgroundJob::Finished, this, &SampleCollector::OnJobFinished);
 }
 
-void SampleCollector::JoinJob() {
-  if (job_.joinable()) job_.join();
+SampleCollector::~SampleCollector() {
+  if (cancel_) *cancel_ = true;  // job_'s destructor then joins
+}
+
+void SampleCollector::OnJobFinished() {
+  const Job finished = std::exchange(running_, Job::kNone);
+  if (finished == Job::kTraining) {
+    last_training_ = std::move(*training_outcome_);
+    if (!job_.failure().isEmpty()) {  // the training threw (a contract violation): said, not lost
+      last_training_->status = calibration::BallTrainingResult::Status::kFailed;
+      last_training_->message = job_.failure().toStdString();
+    }
+    emit TrainingFinished();
+  } else if (finished == Job::kScoring) {
+    last_scores_ = std::move(*scores_outcome_);
+    if (!job_.failure().isEmpty()) last_scores_->error = job_.failure();
+    emit ScoresReady();
+  }
 }
 
 QString SampleCollector::folder() const { return set_ ? QString::fromStdString(set_->folder().string()) : QString(); }
@@ -166,52 +183,46 @@ QString SampleCollector::Relabel(int id, calibration::SampleLabel label) {
 bool SampleCollector::StartTraining(const calibration::BallTrainingOptions& options) {
   if (!set_ || training()) return false;
   cancel_ = std::make_shared<std::atomic<bool>>(false);
-  // The thread reads the set; the collector refuses edits until TrainingFinished.
-  job_ = std::thread([this, options, cancel = cancel_] {
-    auto result = calibration::TrainBallCascade(
-        *set_, options,
-        [this](double fraction, const std::string& message) {
-          QMetaObject::invokeMethod(this, [this, fraction, m = QString::fromStdString(message)] { emit TrainingProgress(fraction, m); },
-                                    Qt::QueuedConnection);
-        },
-        cancel.get());
-    QMetaObject::invokeMethod(this, [this, result = std::move(result)]() mutable {
-      JoinJob();
-      last_training_ = std::move(result);
-      emit TrainingFinished();
-    }, Qt::QueuedConnection);
+  training_outcome_ = std::make_shared<calibration::BallTrainingResult>();
+  // The job reads the set; the collector refuses edits until TrainingFinished.
+  const calibration::SampleSet* set = &*set_;
+  const bool started = job_.Start([set, options, cancel = cancel_, outcome = training_outcome_](
+                                       const calibration::JobCallbacks& callbacks, const auto&) {
+    *outcome = calibration::TrainBallCascade(
+        *set, options, [&callbacks](double fraction, const std::string& message) { callbacks.Report(fraction, message); }, cancel.get());
   });
-  return true;
+  if (started) running_ = Job::kTraining;
+  return started;
 }
 
 void SampleCollector::CancelTraining() {
   if (cancel_) *cancel_ = true;
+  job_.Cancel();
 }
 
 bool SampleCollector::StartScoring(const QString& recording, const vision::PipelineConfig& config,
                                    std::shared_ptr<const vision::BallModel> previous, std::shared_ptr<const vision::BallModel> next) {
   if (training()) return false;
   cancel_ = std::make_shared<std::atomic<bool>>(false);
-  job_ = std::thread([this, path = recording.toStdString(), config, previous, next, cancel = cancel_] {
-    Scores scores;
-    auto progress = [this](int done, int total) {
-      QMetaObject::invokeMethod(this, [this, done, total] { emit ScoringProgress(done, total); }, Qt::QueuedConnection);
+  scores_outcome_ = std::make_shared<Scores>();
+  const bool started = job_.Start([path = recording.toStdString(), config, previous, next, cancel = cancel_, outcome = scores_outcome_](
+                                       const calibration::JobCallbacks& callbacks, const auto&) {
+    // The new model's frames are the first half of the progress, the previous model's the second.
+    auto progress = [&callbacks](int model, int done, int total) {
+      if (total > 0) callbacks.Report((model + static_cast<double>(done) / total) / 2.0, "scoring");
     };
-    auto n = ScoreBallModel(path, config, next, progress, cancel.get());
-    if (n) scores.next = n.value();
-    else scores.error = ErrorText(n);
-    if (n) {
-      auto p = ScoreBallModel(path, config, previous, progress, cancel.get());
-      if (p) scores.previous = p.value();
-      else scores.error = ErrorText(p);
+    auto n = ScoreBallModel(path, config, next, [&](int done, int total) { progress(0, done, total); }, cancel.get());
+    if (!n) {
+      outcome->error = ErrorText(n);
+      return;
     }
-    QMetaObject::invokeMethod(this, [this, scores = std::move(scores)]() mutable {
-      JoinJob();
-      last_scores_ = std::move(scores);
-      emit ScoresReady();
-    }, Qt::QueuedConnection);
+    outcome->next = n.value();
+    auto p = ScoreBallModel(path, config, previous, [&](int done, int total) { progress(1, done, total); }, cancel.get());
+    if (p) outcome->previous = p.value();
+    else outcome->error = ErrorText(p);
   });
-  return true;
+  if (started) running_ = Job::kScoring;
+  return started;
 }
 
 }  // namespace sv::widgets

@@ -3,19 +3,19 @@
 // set being collected (calibration/ball/sample_set.h: every change is saved at once, atomically),
 // makes each addition, deletion and relabelling one step of its own undo stack, remembers the last
 // positive's ten versions (the original and its nine augmented ones), and trains the ball cascade
-// on a thread of its own with progress and Cancel, then scores the new and the previous model on
-// a rendered recording the same way, off the UI thread.
+// on a BackgroundJob with progress and Cancel, then scores the new and the previous model on a
+// rendered recording the same way, off the UI thread.
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
 #include <atomic>
 #include <memory>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "calibration/ball/ball_training.h"
 #include "calibration/ball/sample_set.h"
+#include "widgets/core/background_job.h"
 #include "widgets/panels/samples/ball_model_scoring.h"
 
 namespace sv::widgets {
@@ -47,7 +47,7 @@ class SampleCollector : public QObject {
   // panel disables its edits). TrainingFinished when done, cancelled or failed.
   bool StartTraining(const calibration::BallTrainingOptions& options);
   void CancelTraining();
-  bool training() const { return job_.joinable(); }
+  bool training() const { return job_.running(); }  // training or scoring
   const std::optional<calibration::BallTrainingResult>& last_training() const { return last_training_; }
 
   // Scores the new and the previous model on a rendered recording in the background (the new one
@@ -67,18 +67,23 @@ class SampleCollector : public QObject {
   void Error(QString why);
   void TrainingProgress(double fraction, QString message);
   void TrainingFinished();
-  void ScoringProgress(int done, int total);
+  void ScoringProgress(double fraction);  // of both models' frames
   void ScoresReady();
 
  private:
   friend class SampleCommand;
-  void JoinJob();
+  enum class Job { kNone, kTraining, kScoring };
+  void OnJobFinished();
 
-  std::optional<calibration::SampleSet> set_;
+  std::optional<calibration::SampleSet> set_;  // declared before job_: the training reads it until job_ has joined
   QUndoStack undo_;
   std::vector<int> last_positive_;
-  std::thread job_;
+  BackgroundJob job_;
+  Job running_ = Job::kNone;
+  // The training and the scoring poll a flag of their own (not JobCallbacks); Cancel sets both.
   std::shared_ptr<std::atomic<bool>> cancel_;
+  std::shared_ptr<calibration::BallTrainingResult> training_outcome_;  // written by the job, read after Finished
+  std::shared_ptr<Scores> scores_outcome_;
   std::optional<calibration::BallTrainingResult> last_training_;
   std::optional<Scores> last_scores_;
 };

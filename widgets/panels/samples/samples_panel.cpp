@@ -178,8 +178,8 @@ SamplesPanel::SamplesPanel(const Workbench& bench, QWidget* parent) : Panel(pare
     progress_->setFormat(m);
   });
   connect(collector_, &SampleCollector::TrainingFinished, this, &SamplesPanel::OnTrained);
-  connect(collector_, &SampleCollector::ScoringProgress, this, [this](int done, int total) {
-    scores_->setText(tr("Scoring the new and the previous model on this recording: frame %1 of %2...").arg(done).arg(total));
+  connect(collector_, &SampleCollector::ScoringProgress, this, [this](double fraction) {
+    scores_->setText(tr("Scoring the new and the previous model on this recording: %1 % done...").arg(std::lround(100 * fraction)));
   });
   connect(collector_, &SampleCollector::ScoresReady, this, [this] {
     const auto& s = collector_->last_scores();

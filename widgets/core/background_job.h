@@ -1,5 +1,5 @@
 #pragma once
-// BackgroundJob: runs one long calculation (a solve, a calibration over a recording) on a worker
+// BackgroundJob: runs one long calculation (a solve, a calibration, a training) on a worker
 // thread so the UI thread never waits for it (DESIGN.md, convention 8). The work gets JobCallbacks
 // (progress, cancel) and an iteration callback; what they report goes into a mutex-guarded slot and
 // the UI thread is told by a queued call, at most every kNotifyMs, that there is news (Progress).

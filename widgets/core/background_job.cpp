@@ -1,9 +1,10 @@
-#include "widgets/panels/kinematics/background_job.h"
+#include "widgets/core/background_job.h"
 
 #include <QDateTime>
-#include <QMetaObject>
 #include <QPointer>
 #include <exception>
+
+#include "widgets/core/queued_call.h"
 
 namespace sv::widgets {
 
@@ -33,13 +34,10 @@ bool BackgroundJob::Start(Work work) {
       if (!force && now - slot->last_notify_ms.load() < kNotifyMs) return;
       if (slot->notify_pending.exchange(true) && !force) return;
       slot->last_notify_ms.store(now);
-      QMetaObject::invokeMethod(
-          this,
-          [self, slot] {
-            slot->notify_pending.store(false);
-            if (self) emit self->Progress();
-          },
-          Qt::QueuedConnection);
+      PostQueued(this, [self, slot] {
+        slot->notify_pending.store(false);
+        if (self) emit self->Progress();
+      });
     };
     calibration::JobCallbacks callbacks;
     callbacks.progress = [slot, notify](double fraction, const std::string& stage) {
@@ -66,7 +64,7 @@ bool BackgroundJob::Start(Work work) {
     }
     notify(true);
     // Queued to the UI thread; `this` is alive there (the destructor joins before it goes).
-    QMetaObject::invokeMethod(this, [this, generation, failure] { OnWorkerDone(generation, failure); }, Qt::QueuedConnection);
+    PostQueued(this, [this, generation, failure] { OnWorkerDone(generation, failure); });
   });
   return true;
 }
