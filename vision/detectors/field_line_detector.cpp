@@ -6,37 +6,27 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detectors/masked_median.h"
+#include "vision/detectors/option_range_check.h"
 #include "vision/detectors/paper_probabilities.h"
 #include "vision/detectors/probabilistic_hough.h"
 
 namespace sv::vision {
 
 bool FieldLineOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (blur_px < 0 || blur_px > 9 || (blur_px > 1 && blur_px % 2 == 0)) return fail("blur_px: must be 0, 1 or odd up to 9");
-  if (!(canny_low > 0 && canny_low <= canny_high)) return fail("canny_low: must be in (0, canny_high]");
-  if (!(hough_rho_px > 0)) return fail("hough_rho_px: must be > 0");
-  if (!(hough_theta_deg > 0)) return fail("hough_theta_deg: must be > 0");
-  if (hough_threshold < 1) return fail("hough_threshold: must be >= 1");
-  if (!(hough_min_length_px > 0)) return fail("hough_min_length_px: must be > 0");
-  if (!(hough_max_gap_px >= 0)) return fail("hough_max_gap_px: must be >= 0");
-  if (field_erode_px < 0 || field_erode_px > 50) return fail("field_erode_px: must be in [0, 50]");
-  if (check_points < 2 || check_points > 50) return fail("check_points: must be in [2, 50]");
-  if (!(normal_half_length_m > 0 && normal_half_length_m <= 0.5)) return fail("normal_half_length_m: must be in (0, 0.5]");
-  if (!(min_normal_px >= 1 && min_normal_px <= 50)) return fail("min_normal_px: must be in [1, 50]");
-  if (white_contrast < 0 || white_contrast > 255) return fail("white_contrast: must be in [0, 255]");
-  if (min_v_w < 0 || min_v_w > check_points) return fail("min_v_w: must be in [0, check_points]");
-  if (min_v_g < 0 || min_v_g > 2 * check_points) return fail("min_v_g: must be in [0, 2*check_points]");
-  if (min_v_e < 0 || min_v_e > 2 * check_points) return fail("min_v_e: must be in [0, 2*check_points]");
-  if (!(max_distance_m > 0)) return fail("max_distance_m: must be > 0");
-  if (!(min_report_length_m > 0)) return fail("min_report_length_m: must be > 0");
-  if (!(saturation_weight >= 0 && saturation_weight <= 2)) return fail("saturation_weight: must be in [0, 2]");
-  if (white_saturation_drop < 0 || white_saturation_drop > 255) return fail("white_saturation_drop: must be in [0, 255]");
-  if (!(image_normal_half_px >= 1 && image_normal_half_px <= 50)) return fail("image_normal_half_px: must be in [1, 50]");
-  if (!(image_merge_distance_px > 0 && image_merge_distance_px <= 100)) return fail("image_merge_distance_px: must be in (0, 100]");
-  if (!(image_min_report_length_px > 0)) return fail("image_min_report_length_px: must be > 0");
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  OptionRangeCheck range;
+  VisitFieldLineOptions(*this, range);
+  if (!range.ok()) return fail(range.why());
+  if (blur_px > 1 && blur_px % 2 == 0) return fail("blur_px: must be 0, 1 or odd up to 9");
+  if (!(canny_low <= canny_high)) return fail("canny_low: must be <= canny_high");
+  if (min_v_w > check_points) return fail("min_v_w: must be <= check_points");
+  if (min_v_g > 2 * check_points) return fail("min_v_g: must be <= 2 * check_points");
+  if (min_v_e > 2 * check_points) return fail("min_v_e: must be <= 2 * check_points");
   std::string w;
-  if (!merge.Check(&w)) return fail("merge");
+  if (!merge.Check(&w)) return fail("merge." + w);
   return true;
 }
 

@@ -20,48 +20,84 @@
 namespace sv::vision {
 
 struct FieldLineOptions {
-  int blur_px = 3;                   // Gaussian kernel on V before Canny (odd, 0 or 1 = none); [0, 9]
-  double canny_low = 25;             // Canny hysteresis thresholds on V; 0 < low <= high
+  int blur_px = 3;                   // Gaussian kernel on V before Canny (odd, 0 or 1 = none)
+  double canny_low = 25;             // Canny hysteresis thresholds on V
   double canny_high = 75;
-  double hough_rho_px = 1.0;         // HoughLinesP resolution; > 0
-  double hough_theta_deg = 1.0;      // > 0
-  int hough_threshold = 18;          // accumulator votes; >= 1
-  double hough_min_length_px = 16;   // shortest segment; > 0
-  double hough_max_gap_px = 4;       // >= 0
-  int field_erode_px = 5;            // the field boundary's own edge is not a line: erode the field mask; [0, 50]
-  int check_points = 10;             // equally spaced points per segment (the paper's ten); [2, 50]
-  double normal_half_length_m = 0.06;  // each normal's length on the ground ("about 5 cm"); (0, 0.5]
+  double hough_rho_px = 1.0;         // HoughLinesP resolution
+  double hough_theta_deg = 1.0;
+  int hough_threshold = 18;          // accumulator votes
+  double hough_min_length_px = 16;   // shortest segment
+  double hough_max_gap_px = 4;
+  int field_erode_px = 5;            // the field boundary's own edge is not a line: erode the field mask
+  int check_points = 10;             // equally spaced points per segment (the paper's ten)
+  double normal_half_length_m = 0.06;  // each normal's length on the ground ("about 5 cm")
   // ...but at least this long in the image: far away 5 cm shrink to a pixel or two and the normal's
-  // ends would sit on the line's own blurred edge. [1, 50]
+  // ends would sit on the line's own blurred edge.
   double min_normal_px = 4.0;
-  int white_contrast = 10;           // V of the brightest normal pixel over its ends for the white check; [0, 255]
+  int white_contrast = 10;           // V of the brightest normal pixel over its ends for the white check
   // ...and its S at least this far below both ends' (paint is far paler than grass; a bright blade
-  // of grass is not). Beyond the paper; 0: off. [0, 255]
+  // of grass is not). Beyond the paper; 0: off.
   int white_saturation_drop = 30;
   int min_v_w = 5;                   // thresholds on the counts (V_W of check_points, V_G and V_E of 2*check_points)
   int min_v_g = 11;
   int min_v_e = 10;
-  double max_distance_m = 6.0;       // segments with an endpoint farther on the ground are dropped; > 0
+  double max_distance_m = 6.0;       // segments with an endpoint farther on the ground are dropped
   MergeOptions merge;                // Algorithm 3's thresholds (0.25 m, 15 deg)
   // Merged lines this short get probability 0 from eq. (1) (L <= 1): they feed the circle detector
-  // but are not reported as field lines. > 0
+  // but are not reported as field lines.
   double min_report_length_m = 1.0;
-  // The channel Canny and the white check read: W = V + w (S_grass - S) with w = saturation_weight
-  // * V_grass / 255 (S's noise grows as 1 / V: dim frames weigh it less), S_grass and V_grass the
-  // medians of this frame's grass (128 when unknown), saturated to 0..255. Lines whose V is only a
-  // little above the grass's while their S is far below it stand out in W; at the grass W equals
-  // V. 0: the paper's V. [0, 2]
+  // The channel Canny and the white check read: W = V + w (S_grass - S), saturated to 0..255, with
+  // S_grass the median S of this frame's grass (128 when unknown) and w = saturation_weight, scaled
+  // down where the grass is noisier in S than in V (by the ratio of their median gradients over the
+  // field, at most 1: S's noise grows as 1 / V in dim light). Lines whose V is only a little above
+  // the grass's while their S is far below it stand out in W; at the grass W equals V. 0: the
+  // paper's V.
   double saturation_weight = 0.35;
   // Without a camera pose (image space): the normals' half length at the image's bottom row, px,
   // shrinking linearly to min_normal_px at the top row (a stand-in for the distance), doubled (up to
-// twice) while an end is not green (a wide line near the camera covers it); segments
+  // twice) while an end is not green (a wide line near the camera covers it); segments
   // merge within image_merge_distance_px and merge.max_angle_deg; merged lines at least
   // image_min_report_length_px long are reported, with eq. (1)'s check terms only (no length in m).
-  double image_normal_half_px = 8.0;          // [1, 50]
-  double image_merge_distance_px = 20.0;      // (0, 100]
-  double image_min_report_length_px = 40.0;   // > 0
+  double image_normal_half_px = 8.0;
+  double image_merge_distance_px = 20.0;
+  double image_min_report_length_px = 40.0;
+  // Every field in VisitFieldLineOptions's range, blur_px 0, 1 or odd, canny_low <= canny_high,
+  // min_v_w <= check_points, min_v_g and min_v_e <= 2 * check_points; `why` names the first bad one.
   bool Check(std::string* why = nullptr) const;
 };
+
+// Every option with its config key, range and meaning, in the config file's order: calls
+// v.Int(key, field, lo, hi, doc) and v.Real(key, field, lo, hi, doc) on the fields of `l`
+// (FieldLineOptions, const or not). The config file's field_lines section and
+// FieldLineOptions::Check both go through it, so a range is stated once. Ranges are closed.
+template <typename L, typename V>
+void VisitFieldLineOptions(L& l, V& v) {
+  v.Int("blur_px", l.blur_px, 0, 9, "Gaussian kernel on V before Canny (odd; 0 or 1: none)");
+  v.Real("canny_low", l.canny_low, 1, 1000, "Canny hysteresis low threshold on V");
+  v.Real("canny_high", l.canny_high, 1, 1000, "Canny hysteresis high threshold on V");
+  v.Real("hough_rho_px", l.hough_rho_px, 0.1, 10, "HoughLinesP distance resolution, px");
+  v.Real("hough_theta_deg", l.hough_theta_deg, 0.1, 10, "HoughLinesP angle resolution, deg");
+  v.Int("hough_threshold", l.hough_threshold, 1, 1000, "HoughLinesP accumulator votes");
+  v.Real("hough_min_length_px", l.hough_min_length_px, 1, 2000, "shortest Hough segment, px");
+  v.Real("hough_max_gap_px", l.hough_max_gap_px, 0, 100, "largest gap bridged within a segment, px");
+  v.Int("field_erode_px", l.field_erode_px, 0, 50, "erosion of the field mask so its own edge is not a line, px");
+  v.Int("check_points", l.check_points, 2, 50, "equally spaced check points per segment (the paper's ten)");
+  v.Real("normal_half_length_m", l.normal_half_length_m, 0.001, 0.5, "length of each normal on the ground (about 5 cm), m");
+  v.Real("min_normal_px", l.min_normal_px, 1, 50, "...but at least this long in the image, px");
+  v.Int("white_contrast", l.white_contrast, 0, 255, "white check: V of the brightest normal pixel over the normal's ends");
+  v.Int("white_saturation_drop", l.white_saturation_drop, 0, 255, "white check: ...and S this far below both ends' (beyond the paper; 0: off)");
+  v.Int("min_v_w", l.min_v_w, 0, 50, "V_W threshold (of check_points)");
+  v.Int("min_v_g", l.min_v_g, 0, 100, "V_G threshold (of 2 * check_points)");
+  v.Int("min_v_e", l.min_v_e, 0, 100, "V_E threshold (of 2 * check_points)");
+  v.Real("max_distance_m", l.max_distance_m, 0.1, 50, "segments reaching farther on the ground are dropped, m");
+  v.Real("merge_max_distance_m", l.merge.max_distance, 0.001, 10, "Algorithm 3: MinDistance threshold, m (paper: 0.25)");
+  v.Real("merge_max_angle_deg", l.merge.max_angle_deg, 0.1, 90, "Algorithm 3: AngleDiff threshold, deg (paper: 15)");
+  v.Real("min_report_length_m", l.min_report_length_m, 0.001, 100, "shorter merged lines (eq. 1 gives them 0) only feed the circle, m");
+  v.Real("saturation_weight", l.saturation_weight, 0, 2, "Canny and the white check read V + this * (grass S - S) (beyond the paper; 0: V)");
+  v.Real("image_normal_half_px", l.image_normal_half_px, 1, 50, "without a pose: the normals' half length at the bottom row, px");
+  v.Real("image_merge_distance_px", l.image_merge_distance_px, 0.01, 100, "without a pose: segments this close merge (Algorithm 3 in the image), px");
+  v.Real("image_min_report_length_px", l.image_min_report_length_px, 0.01, 10000, "without a pose: shorter merged lines are not reported, px");
+}
 
 // A checked, accepted segment before merging (kept for the circle detector and overlays).
 struct LineCandidate {

@@ -56,32 +56,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("min_probability", b.min_probability, 0.5, 1, "balls the cascade accepts are reported from this probability on (0.5: its thresholds)");
   });
   v.Section("field_lines", "Canny on V, Hough segments, the V_W/V_G/V_E checks, Algorithms 2 and 3", [&] {
-    FieldLineOptions& l = c.field_lines;
-    v.Int("blur_px", l.blur_px, 0, 9, "Gaussian kernel on V before Canny (odd; 0 or 1: none)");
-    v.Real("canny_low", l.canny_low, 1, 1000, "Canny hysteresis low threshold on V");
-    v.Real("canny_high", l.canny_high, 1, 1000, "Canny hysteresis high threshold on V");
-    v.Real("hough_rho_px", l.hough_rho_px, 0.1, 10, "HoughLinesP distance resolution, px");
-    v.Real("hough_theta_deg", l.hough_theta_deg, 0.1, 10, "HoughLinesP angle resolution, deg");
-    v.Int("hough_threshold", l.hough_threshold, 1, 1000, "HoughLinesP accumulator votes");
-    v.Real("hough_min_length_px", l.hough_min_length_px, 1, 2000, "shortest Hough segment, px");
-    v.Real("hough_max_gap_px", l.hough_max_gap_px, 0, 100, "largest gap bridged within a segment, px");
-    v.Int("field_erode_px", l.field_erode_px, 0, 50, "erosion of the field mask so its own edge is not a line, px");
-    v.Int("check_points", l.check_points, 2, 50, "equally spaced check points per segment (the paper's ten)");
-    v.Real("normal_half_length_m", l.normal_half_length_m, 0.001, 0.5, "length of each normal on the ground (about 5 cm), m");
-    v.Real("min_normal_px", l.min_normal_px, 1, 50, "...but at least this long in the image, px");
-    v.Int("white_contrast", l.white_contrast, 0, 255, "white check: V of the brightest normal pixel over the normal's ends");
-    v.Int("white_saturation_drop", l.white_saturation_drop, 0, 255, "white check: ...and S this far below both ends' (beyond the paper; 0: off)");
-    v.Int("min_v_w", l.min_v_w, 0, 50, "V_W threshold (of check_points)");
-    v.Int("min_v_g", l.min_v_g, 0, 100, "V_G threshold (of 2 * check_points)");
-    v.Int("min_v_e", l.min_v_e, 0, 100, "V_E threshold (of 2 * check_points)");
-    v.Real("max_distance_m", l.max_distance_m, 0.1, 50, "segments reaching farther on the ground are dropped, m");
-    v.Real("merge_max_distance_m", l.merge.max_distance, 0.001, 10, "Algorithm 3: MinDistance threshold, m (paper: 0.25)");
-    v.Real("merge_max_angle_deg", l.merge.max_angle_deg, 0.1, 90, "Algorithm 3: AngleDiff threshold, deg (paper: 15)");
-    v.Real("min_report_length_m", l.min_report_length_m, 0.001, 100, "shorter merged lines (eq. 1 gives them 0) only feed the circle, m");
-    v.Real("saturation_weight", l.saturation_weight, 0, 2, "Canny and the white check read V + this * (grass S - S) (beyond the paper; 0: V)");
-    v.Real("image_normal_half_px", l.image_normal_half_px, 1, 50, "without a pose: the normals' half length at the bottom row, px");
-    v.Real("image_merge_distance_px", l.image_merge_distance_px, 0.01, 100, "without a pose: segments this close merge (Algorithm 3 in the image), px");
-    v.Real("image_min_report_length_px", l.image_min_report_length_px, 0.01, 10000, "without a pose: shorter merged lines are not reported, px");
+    VisitFieldLineOptions(c.field_lines, v);  // vision/detectors/field_line_detector.h: the keys, their ranges and meanings
   });
   v.Section("centre_circle", "Algorithm 1 over the short merged lines (and unmerged segments), candidates checked in the image", [&] {
     CentreCircleOptions& cc = c.centre_circle;

@@ -16,7 +16,9 @@ TEST(PipelineParametersTest, EveryKeyOfTheFileIsListedOnceWithItsMeaning) {
   for (const ParameterInfo& p : table) {
     EXPECT_TRUE(keys.insert(p.key).second) << p.key << " listed twice";
     EXPECT_FALSE(p.meaning.empty()) << p.key;
-    if (p.type == ParameterType::kInt || p.type == ParameterType::kReal) EXPECT_LE(p.min, p.max) << p.key;
+    if (p.type == ParameterType::kInt || p.type == ParameterType::kReal) {
+      EXPECT_LE(p.min, p.max) << p.key;
+    }
     // The written file holds every listed key (the same table writes it).
     EXPECT_NE(FormatPipelineConfig({}).find(p.name), std::string::npos) << p.key;
   }
