@@ -4,6 +4,7 @@
 // UI thread's longest stall while the pipeline runs flat out, and the German interface.
 #include <QDockWidget>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -268,6 +269,29 @@ TEST_F(WorkbenchTest, TheInterfaceSpeaksGerman) {
   window_->SetLanguage("en");
   EXPECT_TRUE(WaitFor([&] { return window_->menuBar()->actions().at(0)->text() == QString("&File"); }));
   EXPECT_EQ(dock->windowTitle(), QString("Parameters"));
+}
+
+// A team member's laptop has 1366 px: a docked panel must leave the image most of the width, in
+// either language (German words are longer).
+TEST_F(WorkbenchTest, EveryPanelFitsBesideTheImageOnALaptopScreenInEitherLanguage) {
+  Open(test::SmallRecording());
+  for (const QString lang : {"en", "de"}) {
+    window_->SetLanguage(lang);
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LanguageChange);  // the panels retranslate
+    QCoreApplication::processEvents();
+    ASSERT_EQ(window_->panel("kinematics")->title(), lang == "de" ? QString("Kinematik") : QString("Kinematics"));
+    for (const QString& id : window_->PanelIds()) {
+      widgets::Panel* p = window_->panel(id);
+      ASSERT_NE(p, nullptr);
+      // The controls (inside the panel's scroll area, if it has one: a narrower dock clips them or
+      // scrolls across).
+      const auto* scroll = p->findChild<QScrollArea*>();
+      const int width = (scroll && scroll->widget() ? scroll->widget() : p)->minimumSizeHint().width();
+      EXPECT_LE(width, 480) << id.toStdString() << " in " << lang.toStdString();
+      std::cout << "[ width    ] " << id.toStdString() << " (" << lang.toStdString() << "): at least " << width << " px\n";
+    }
+  }
+  window_->SetLanguage("en");
 }
 
 }  // namespace

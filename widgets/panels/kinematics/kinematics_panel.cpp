@@ -52,12 +52,14 @@ KinematicsPanel::KinematicsPanel(const Workbench& bench, QWidget* parent)
   robot_box_ = new QGroupBox(this);
   robot_label_ = new QLabel(this);
   robot_file_ = new QLabel(this);
+  robot_file_->setWordWrap(true);  // a long name wraps rather than widening the dock
   open_robot_ = new QPushButton(this);
   open_robot_->setObjectName(QStringLiteral("open_robot_config"));  // found by the tests
   save_offsets_ = new QPushButton(this);
   save_offsets_->setObjectName(QStringLiteral("save_offsets"));  // found by the tests
   field_label_ = new QLabel(this);
   field_file_ = new QLabel(this);
+  field_file_->setWordWrap(true);
   open_field_ = new QPushButton(this);
   open_field_->setObjectName(QStringLiteral("open_field_file"));  // found by the tests
   for (size_t i = 0; i < 3; ++i) {
@@ -144,9 +146,12 @@ KinematicsPanel::KinematicsPanel(const Workbench& bench, QWidget* parent)
   auto* table_buttons = new QHBoxLayout;
   for (QPushButton* b : {delete_, jump_, clear_}) table_buttons->addWidget(b);
   table_buttons->addStretch(1);
-  table_buttons->addWidget(import_);
-  table_buttons->addWidget(export_);
   table_layout->addLayout(table_buttons);
+  auto* file_buttons = new QHBoxLayout;
+  file_buttons->addStretch(1);
+  file_buttons->addWidget(import_);
+  file_buttons->addWidget(export_);
+  table_layout->addLayout(file_buttons);
 
   // The solve.
   solve_box_ = new QGroupBox(this);
@@ -193,11 +198,13 @@ KinematicsPanel::KinematicsPanel(const Workbench& bench, QWidget* parent)
   options_row->addWidget(loss_);
   options_row->addWidget(huber_);
   solve_layout->addLayout(options_row);
-  auto* free_row = new QHBoxLayout;
-  free_row->addWidget(free_label_);
-  for (QCheckBox* c : free_) free_row->addWidget(c);
-  free_row->addStretch(1);
-  solve_layout->addLayout(free_row);
+  // The translations over the rotations, the focal scale beside them: narrow enough for a dock.
+  auto* free_grid = new QGridLayout;
+  free_grid->addWidget(free_label_, 0, 0);
+  for (int i = 0; i < 6; ++i) free_grid->addWidget(free_[static_cast<size_t>(i)], i / 3, 1 + i % 3);
+  free_grid->addWidget(free_[6], 0, 4);
+  free_grid->setColumnStretch(5, 1);
+  solve_layout->addLayout(free_grid);
   auto* run_row = new QHBoxLayout;
   run_row->addWidget(solve_);
   run_row->addWidget(cancel_);

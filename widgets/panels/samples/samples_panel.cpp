@@ -118,12 +118,15 @@ SamplesPanel::SamplesPanel(const Workbench& bench, QWidget* parent) : Panel(pare
   l->addLayout(browse);
   l->addWidget(grid_, 2);
   l->addWidget(negatives_);
+  auto* weak_row = new QHBoxLayout;
+  weak_row->addWidget(weak_label_);
+  weak_row->addWidget(weak_);
+  weak_row->addStretch(1);
+  l->addLayout(weak_row);
   auto* train_row = new QHBoxLayout;
-  train_row->addWidget(weak_label_);
-  train_row->addWidget(weak_);
-  train_row->addStretch(1);
   train_row->addWidget(train_);
   train_row->addWidget(cancel_);
+  train_row->addStretch(1);
   train_row->addWidget(save_model_);
   l->addLayout(train_row);
   l->addWidget(progress_);
