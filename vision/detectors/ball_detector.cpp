@@ -18,6 +18,14 @@ bool BallOptions::Check(std::string* why) const {
     if (why) *why = "max_colour_distance: must be in [0, 1]";
     return false;
   }
+  if (!(partial_arc_fraction >= 0 && partial_arc_fraction <= 1)) {
+    if (why) *why = "partial_arc_fraction: must be in [0, 1]";
+    return false;
+  }
+  if (!(partial_min_probability >= 0.5 && partial_min_probability <= 1)) {
+    if (why) *why = "partial_min_probability: must be in [0.5, 1]";
+    return false;
+  }
   return true;
 }
 
@@ -48,7 +56,9 @@ BallResult DetectBalls(const FrameContext& ctx, const cv::Mat& colour_mask, cons
       const CascadeVerdict v = model.cascade.Classify(x.data());
       c.stages_passed = v.stages_passed;
       c.probability = v.probability;
-      pass = v.accepted && v.probability >= o.min_probability;
+      const double min_probability =
+          c.arc_fraction <= o.partial_arc_fraction ? std::max(o.min_probability, o.partial_min_probability) : o.min_probability;
+      pass = v.accepted && v.probability >= min_probability;
       if (!pass) c.verdict = BallVerdict::kCascade;
     } else if (pass) {
       c.probability = 1.0;

@@ -29,6 +29,12 @@ struct BallOptions {
   // 0.5 is the cascade's own thresholds; more asks every stage for a margin (a fifth of the way to
   // the training positives' median at 0.6). [0.5, 1]
   double min_probability = 0.6;
+  // Beyond the paper: a candidate whose outline covers at most partial_arc_fraction of its circle
+  // (a ball partly hidden or cut by the image's edge, or a curved edge that is no ball) is reported
+  // from partial_min_probability on: weaker evidence of shape asks the cascade for more. [0, 1]
+  // and [0.5, 1]; partial_arc_fraction 0: off (every outline covers more), 1: every candidate.
+  double partial_arc_fraction = 0.6;
+  double partial_min_probability = 0.7;
   bool Check(std::string* why = nullptr) const;
 };
 

@@ -52,6 +52,8 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Int("close_px", b.close_px, 0, 15, "closing of the ball's colour mask against speckle in dim light, px (0: off)");
     v.Bool("colour_check", b.colour_check, "candidates' HSV histograms must be close to the ball's (Bhattacharyya)");
     v.Real("max_colour_distance", b.max_colour_distance, 0, 1, "largest mean Bhattacharyya distance (0: the model's learned one)");
+    v.Real("partial_arc_fraction", b.partial_arc_fraction, 0, 1, "candidates covering less of their circle need more of the cascade (beyond the paper; 0: off)");
+    v.Real("partial_min_probability", b.partial_min_probability, 0.5, 1, "...and are reported from this probability on");
     v.Bool("cascade", b.cascade, "the HOG/AdaBoost cascade classifies the candidates");
     v.Real("min_probability", b.min_probability, 0.5, 1, "balls the cascade accepts are reported from this probability on (0.5: its thresholds)");
   });

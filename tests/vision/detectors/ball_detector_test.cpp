@@ -97,5 +97,37 @@ TEST(BallDetectorTest, TheSwitchesDoWhatTheySay) {
   EXPECT_EQ(Detect(v, handed).balls.size(), every.ball_candidates.size());
 }
 
+// A candidate whose outline covers at most partial_arc_fraction of its circle is reported only
+// from partial_min_probability on: the same ball, made "partial" by raising partial_arc_fraction
+// to its arc, is dropped when its probability is below that bar and kept when it is above.
+TEST(BallDetectorTest, APartialOutlineNeedsTheHigherProbability) {
+  bool tried = false;
+  for (const double distance : {1.0, 2.0, 3.0}) {
+    Scene s = MakeFieldScene(FieldDimensions{});
+    AddBall(s, Ahead(distance));
+    const test::SynthView v = test::RenderView(s, kPose, kYaw, kPitch, CameraLighting());
+    const Detections d = Detect(v);
+    ASSERT_EQ(d.balls.size(), 1u) << distance << " m";
+    const double p = d.balls.front().probability;
+    if (p >= 0.99) continue;  // no room above it for the bar
+    double arc = 0;
+    for (const BallCandidate& c : d.ball_candidates)
+      if (c.verdict == BallVerdict::kBall) arc = c.arc_fraction;
+    tried = true;
+    PipelineConfig strict;
+    strict.ball.partial_arc_fraction = arc;
+    strict.ball.partial_min_probability = std::min(1.0, p + 0.01);
+    const Detections dropped = Detect(v, strict);
+    EXPECT_TRUE(dropped.balls.empty()) << distance << " m: arc " << arc << ", probability " << p;
+    PipelineConfig lenient = strict;
+    lenient.ball.partial_min_probability = std::max(0.5, p - 0.01);
+    EXPECT_EQ(Detect(v, lenient).balls.size(), 1u) << distance << " m";
+    PipelineConfig whole = strict;
+    whole.ball.partial_arc_fraction = std::max(0.0, arc - 0.01);  // the outline is not partial
+    EXPECT_EQ(Detect(v, whole).balls.size(), 1u) << distance << " m";
+  }
+  EXPECT_TRUE(tried) << "every rendered ball had probability 1: the test needs one below it";
+}
+
 }  // namespace
 }  // namespace sv::vision
