@@ -54,7 +54,23 @@ Recordings& TheRecordings() {
 const std::filesystem::path& SmallRecording() { return TheRecordings().Get("small", 8, 3, false); }
 const std::filesystem::path& DemoRecording() { return TheRecordings().Get("demo", 40, 1, true); }
 
-bool WaitFor(const std::function<bool()>& done, int timeout_ms) { return QTest::qWaitFor(done, timeout_ms); }
+// An event loop that checks `done` every millisecond, as the application's own loop runs: no sleeps
+// between event batches (QTest::qWaitFor sleeps 10 ms between them, which a stall probe would
+// count as the UI thread's).
+bool WaitFor(const std::function<bool()>& done, int timeout_ms) {
+  if (done()) return true;
+  QEventLoop loop;
+  QTimer poll;
+  poll.setInterval(1);
+  QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
+    if (done()) loop.quit();
+  });
+  QTimer::singleShot(timeout_ms, &loop, &QEventLoop::quit);
+  poll.start();
+  loop.exec();
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+  return done();
+}
 
 StallProbe::StallProbe() {
   timer_.setInterval(2);
@@ -68,6 +84,7 @@ StallProbe::StallProbe() {
 }
 
 void StallProbe::Start() {
+
   longest_ms_ = 0;
   ticks_ = 0;
   clock_.start();

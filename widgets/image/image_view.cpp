@@ -105,20 +105,20 @@ void ImageView::paintEvent(QPaintEvent*) {
     painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, placeholder_.isEmpty() ? tr("No image") : placeholder_);
     return;
   }
-  // Pixels stay crisp squares when enlarged (so single pixels can be picked); smooth when reduced,
-  // from a copy scaled once per image and zoom (repaints for the overlay or the cursor are many).
+  // Pixels stay crisp squares when enlarged (so single pixels can be picked); smooth when reduced.
+  // The copy drawn is made once per image and zoom, in the window's own 32-bit format, so the
+  // repaints for the overlay or the cursor (many) neither scale nor convert it again.
   const QRectF target(offset_, QSizeF(image_.width() * scale_, image_.height() * scale_));
-  if (scale_ < 1.0) {
-    if (reduced_.isNull() || reduced_key_ != image_.cacheKey() || reduced_scale_ != scale_) {
-      reduced_ = image_.scaled(std::max(1, qRound(target.width())), std::max(1, qRound(target.height())), Qt::IgnoreAspectRatio,
-                               Qt::SmoothTransformation);
-      reduced_key_ = image_.cacheKey();
-      reduced_scale_ = scale_;
-    }
-    painter.drawImage(target, reduced_);
-  } else {
-    painter.drawImage(target, image_);
+  const double drawn_scale = std::min(scale_, 1.0);
+  if (drawn_.isNull() || drawn_key_ != image_.cacheKey() || drawn_scale_ != drawn_scale) {
+    const QImage sized = scale_ < 1.0 ? image_.scaled(std::max(1, qRound(target.width())), std::max(1, qRound(target.height())),
+                                                      Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
+                                      : image_;
+    drawn_ = sized.convertToFormat(QImage::Format_RGB32);
+    drawn_key_ = image_.cacheKey();
+    drawn_scale_ = drawn_scale;
   }
+  painter.drawImage(target, drawn_);
   painter.setRenderHint(QPainter::Antialiasing);
   PaintShapes(painter);
   if (drag_ == Drag::kPick && dragged_) {

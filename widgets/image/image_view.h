@@ -64,9 +64,9 @@ class ImageView : public QWidget {
   void PaintShapes(class QPainter& painter) const;
 
   QImage image_;
-  mutable QImage reduced_;  // image_ smoothly reduced to scale_ (scale_ < 1), for repaints
-  mutable qint64 reduced_key_ = 0;
-  mutable double reduced_scale_ = 0.0;
+  mutable QImage drawn_;  // image_ as painted: reduced to scale_ (when below 1) and in RGB32
+  mutable qint64 drawn_key_ = 0;
+  mutable double drawn_scale_ = 0.0;
   std::vector<vision::OverlayShape> shapes_;
   std::optional<std::pair<vision::OverlayLayer, int>> highlight_;
   QString placeholder_;
