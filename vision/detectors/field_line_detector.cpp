@@ -1,11 +1,11 @@
 #include "vision/detectors/field_line_detector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
-#include "vision/detectors/masked_median.h"
 #include "vision/detectors/option_range_check.h"
 #include "vision/detectors/paper_probabilities.h"
 #include "vision/detectors/probabilistic_hough.h"
@@ -39,12 +39,33 @@ std::vector<LineDetection> FieldLineResult::Reported(const FieldLineOptions& opt
 }
 
 double MedianFieldGradient(const cv::Mat& channel, const cv::Mat& field_mask, const cv::Rect& roi) {
-  cv::Mat gx, gy, magnitude;
-  cv::Sobel(channel(roi), gx, CV_32F, 1, 0, 3);
-  cv::Sobel(channel(roi), gy, CV_32F, 0, 1, 3);
-  cv::magnitude(gx, gy, magnitude);
-  const int bin = MaskedMedianBin(magnitude, field_mask(roi), 512, 1024, 1);
-  return bin < 0 ? 0.0 : (bin + 0.5) * 2.0;  // bins of 2
+  // Sampled on every second row and column, each sample with its full 3x3 neighbourhood: a quarter
+  // of the field's pixels, whose median is the full one's within about a bin, in a quarter of the
+  // time (two float Sobel passes and a masked histogram per channel took a third of the stage).
+  constexpr int kStep = 2, kBins = 512;
+  constexpr float kBinWidth = 2.0f;
+  std::array<int, kBins> hist{};
+  int count = 0;
+  const cv::Rect inner = roi & cv::Rect(1, 1, channel.cols - 2, channel.rows - 2);
+  for (int v = inner.y; v < inner.y + inner.height; v += kStep) {
+    const uint8_t* up = channel.ptr<uint8_t>(v - 1);
+    const uint8_t* mid = channel.ptr<uint8_t>(v);
+    const uint8_t* down = channel.ptr<uint8_t>(v + 1);
+    const uint8_t* mask = field_mask.ptr<uint8_t>(v);
+    for (int u = inner.x; u < inner.x + inner.width; u += kStep) {
+      if (mask[u] == 0) continue;
+      const int gx = (up[u + 1] - up[u - 1]) + 2 * (mid[u + 1] - mid[u - 1]) + (down[u + 1] - down[u - 1]);
+      const int gy = (down[u - 1] + 2 * down[u] + down[u + 1]) - (up[u - 1] + 2 * up[u] + up[u + 1]);
+      const int bin = static_cast<int>(std::sqrt(static_cast<float>(gx * gx + gy * gy)) / kBinWidth);
+      if (bin >= kBins) continue;  // beyond the histogram's range, as before
+      ++hist[static_cast<size_t>(bin)];
+      ++count;
+    }
+  }
+  if (count == 0) return 0.0;
+  int seen = 0, bin = 0;
+  for (; bin < kBins - 1 && 2 * (seen + hist[static_cast<size_t>(bin)]) < count; ++bin) seen += hist[static_cast<size_t>(bin)];
+  return (bin + 0.5) * kBinWidth;
 }
 
 cv::Mat LineChannel(const FrameContext& ctx, const FieldLineOptions& o, const cv::Rect& roi) {

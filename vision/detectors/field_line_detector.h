@@ -128,7 +128,8 @@ bool CheckLineSegment(const FrameContext& ctx, const cv::Mat& value, const cv::M
                       const Eigen::Vector2d& a_px, const Eigen::Vector2d& b_px, LineCandidate& out);
 
 // The median L2 gradient magnitude (3x3 Sobel, as Canny computes it) of `channel` over the field
-// mask's pixels inside `roi`; 0 when the field has none there.
+// mask's pixels inside `roi`, sampled on every second row and column, in bins of 2; 0 when the
+// field has none there.
 double MedianFieldGradient(const cv::Mat& channel, const cv::Mat& field_mask, const cv::Rect& roi);
 
 // The channel the line stage reads inside `roi` (saturation_weight; the V plane itself when 0),

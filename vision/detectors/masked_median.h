@@ -1,6 +1,6 @@
 #pragma once
-// The median of a one-channel image's values under a mask, by histogram (cv::calcHist): the line
-// stage's texture measure and the pipeline's grass statistics.
+// The median of a one-channel image's values under a mask, by histogram (cv::calcHist): the
+// pipeline's grass statistics.
 #include <opencv2/core/mat.hpp>
 
 namespace sv::vision {

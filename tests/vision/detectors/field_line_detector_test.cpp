@@ -104,6 +104,32 @@ TEST(FieldLineDetectorTest, SaturationWeightFallsWithTheGrassSaturationNoise) {
   EXPECT_EQ(LineChannel(ctx, o, all).data, ctx.planes[2].data);
 }
 
+// The sampled median gradient (every second row and column) is the median of every field pixel's
+// gradient to within a bin of 2, on grass of several textures, in a part of the image too.
+TEST(FieldLineDetectorTest, SampledMedianGradientIsTheFullMedian) {
+  for (const double sigma : {1.0, 4.0, 12.0}) {
+    SyntheticField f(200, 120, sigma, sigma);
+    const FrameContext& ctx = f.Context();
+    for (const cv::Rect roi : {cv::Rect(0, 0, 640, 480), cv::Rect(101, 37, 300, 211)}) {
+      for (const int plane : {1, 2}) {
+        cv::Mat gx, gy, magnitude;
+        cv::Sobel(ctx.planes[plane](roi), gx, CV_32F, 1, 0, 3);
+        cv::Sobel(ctx.planes[plane](roi), gy, CV_32F, 0, 1, 3);
+        cv::magnitude(gx, gy, magnitude);
+        std::vector<float> values;
+        for (int v = 0; v < roi.height; ++v)
+          for (int u = 0; u < roi.width; ++u)
+            if (ctx.field_mask(roi).at<uint8_t>(v, u) != 0) values.push_back(magnitude.at<float>(v, u));
+        ASSERT_GT(values.size(), 1000u);
+        std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
+        const double full = values[values.size() / 2];
+        EXPECT_NEAR(MedianFieldGradient(ctx.planes[plane], ctx.field_mask, roi), full, 2.0)
+            << "sigma " << sigma << ", plane " << plane << ", roi " << roi;
+      }
+    }
+  }
+}
+
 // A bright band of grass that is as saturated as the grass beside it is not paint.
 TEST(FieldLineDetectorTest, BrightButSaturatedBandIsNotALine) {
   SyntheticField f(220, 110, 1.0, 1.0);
