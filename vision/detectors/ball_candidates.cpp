@@ -155,26 +155,6 @@ bool InRange(const std::optional<std::pair<double, double>>& range, double r, do
 
 }  // namespace
 
-bool BallCandidateOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(diameter_m > 0 && diameter_m <= 1)) return fail("diameter_m: must be in (0, 1]");
-  if (!(contour_epsilon_px >= 0 && contour_epsilon_px <= 10)) return fail("contour_epsilon_px: must be in [0, 10]");
-  if (min_outline_px < 3 || min_outline_px > 10000) return fail("min_outline_px: must be in [3, 10000]");
-  if (!(min_arc_fraction > 0 && min_arc_fraction <= 1)) return fail("min_arc_fraction: must be in (0, 1]");
-  if (!(radius_tolerance > 0 && radius_tolerance < 1)) return fail("radius_tolerance: must be in (0, 1)");
-  if (!(min_radius_px >= 1 && min_radius_px <= 500)) return fail("min_radius_px: must be in [1, 500]");
-  if (!(max_radius_px >= min_radius_px && max_radius_px <= 500)) return fail("max_radius_px: must be in [min_radius_px, 500]");
-  if (!(outline_tolerance > 0 && outline_tolerance <= 0.5)) return fail("outline_tolerance: must be in (0, 0.5]");
-  if (max_chord_span < 1 || max_chord_span > 20) return fail("max_chord_span: must be in [1, 20]");
-  if (!(min_fill >= 0 && min_fill <= 1)) return fail("min_fill: must be in [0, 1]");
-  if (field_margin_px < -1 || field_margin_px > 100) return fail("field_margin_px: must be in [-1, 100]");
-  if (max_candidates < 1 || max_candidates > 1000) return fail("max_candidates: must be in [1, 1000]");
-  return true;
-}
-
 std::optional<double> ExpectedBallRadiusPx(const Projection& projection, const Eigen::Vector2d& center_px, double diameter_m) {
   const double r = diameter_m / 2;
   const auto ray = projection.PixelToRay(center_px);

@@ -24,28 +24,28 @@
 
 namespace sv::vision {
 
+// The candidates' options; their ranges are in VisitBallOptions (ball_detector.h).
 struct BallCandidateOptions {
-  double diameter_m = 0.2;            // FIFA size 4 (about 0.2 m); (0, 1]
-  double contour_epsilon_px = 1.0;    // RDP tolerance on the white outlines, px; [0, 10]
-  int min_outline_px = 10;            // outlines with fewer contour points are specks; [3, 10000]
-  double min_arc_fraction = 1.0 / 3;  // share of the circle the outline must cover (paper: a third); (0, 1]
-  // With a pose: the circle's radius within this fraction of the radius a ball has there. (0, 1)
+  double diameter_m = 0.2;            // FIFA size 4 (about 0.2 m)
+  double contour_epsilon_px = 1.0;    // RDP tolerance on the white outlines, px
+  int min_outline_px = 10;            // outlines with fewer contour points are specks
+  double min_arc_fraction = 1.0 / 3;  // share of the circle the outline must cover (paper: a third)
+  // With a pose: the circle's radius within this fraction of the radius a ball has there.
   double radius_tolerance = 0.3;
-  // Without a pose: the radius range, px. [1, 500], min <= max
+  // Without a pose: the radius range, px (min <= max).
   double min_radius_px = 4, max_radius_px = 60;
-  // Outline points within max(1 px, this fraction of the radius) of the circle lie on it. (0, 0.5]
+  // Outline points within max(1 px, this fraction of the radius) of the circle lie on it.
   double outline_tolerance = 0.15;
-  int max_chord_span = 4;             // chords at most this many RDP edges apart vote together; [1, 20]
+  int max_chord_span = 4;             // chords at most this many RDP edges apart vote together
   // Beyond the paper: at least this share of the disc of 0.8 radius inside the circle must be the
   // ball's colour (a ball, its patches and shade included, shows 0.4-0.9; an arc of a painted line
-  // or of a robot's edge encloses grass). [0, 1]; 0 = off
+  // or of a robot's edge encloses grass). 0 = off
   double min_fill = 0.2;
   // Beyond the paper: a ball lies on the field, so the lowest point of its circle (in the image)
   // lies inside the field boundary, within field_margin_px of it (the component may only touch it:
-  // a white wall or the hall floor beyond the carpet touches the field too). -1 = off; [-1, 100]
+  // a white wall or the hall floor beyond the carpet touches the field too). -1 = off
   int field_margin_px = 2;
-  int max_candidates = 32;            // most circles kept per frame (by arc covered); [1, 1000]
-  bool Check(std::string* why = nullptr) const;
+  int max_candidates = 32;            // most circles kept per frame (by arc covered)
 };
 
 // A circle found in a white outline.

@@ -2,31 +2,17 @@
 
 #include <algorithm>
 
+#include "vision/detectors/option_range_check.h"
+
 namespace sv::vision {
 
 bool BallOptions::Check(std::string* why) const {
-  if (!candidates.Check(why)) return false;
-  if (close_px < 0 || close_px > 15) {
-    if (why) *why = "close_px: must be in [0, 15]";
-    return false;
-  }
-  if (!(min_probability >= 0.5 && min_probability <= 1)) {
-    if (why) *why = "min_probability: must be in [0.5, 1]";
-    return false;
-  }
-  if (!(max_colour_distance >= 0 && max_colour_distance <= 1)) {
-    if (why) *why = "max_colour_distance: must be in [0, 1]";
-    return false;
-  }
-  if (!(partial_arc_fraction >= 0 && partial_arc_fraction <= 1)) {
-    if (why) *why = "partial_arc_fraction: must be in [0, 1]";
-    return false;
-  }
-  if (!(partial_min_probability >= 0.5 && partial_min_probability <= 1)) {
-    if (why) *why = "partial_min_probability: must be in [0.5, 1]";
-    return false;
-  }
-  return true;
+  OptionRangeCheck range;
+  VisitBallOptions(*this, range);
+  std::string bad = range.why();
+  if (bad.empty() && candidates.max_radius_px < candidates.min_radius_px) bad = "max_radius_px: must be >= min_radius_px";
+  if (why && !bad.empty()) *why = bad;
+  return bad.empty();
 }
 
 BallResult DetectBalls(const FrameContext& ctx, const cv::Mat& colour_mask, const BallOptions& o, const BallModel& model) {

@@ -1,5 +1,5 @@
 #pragma once
-// A visitor for the detectors' option tables (VisitGoalPostOptions, VisitObstacleOptions): checks
+// A visitor for the detectors' option tables (VisitBallOptions, VisitGoalPostOptions, ...): checks
 // each visited field against the range the table states (closed intervals) and keeps the first one
 // out of it, as "key: must be in [lo, hi]". The options' Check() runs it, so Check() and the config
 // file's key table (vision/pipeline/pipeline_config_keys.h) share one statement of each range.

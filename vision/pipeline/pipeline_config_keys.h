@@ -35,27 +35,7 @@ void VisitConfig(PipelineConfig& c, V& v) {
     v.Real("min_region_fraction", f.min_region_fraction, 0, 1, "regions smaller than this fraction of the largest are ignored");
   });
   v.Section("ball", "white outlines with a third of a ball's circle, the colour histograms, the HOG cascade", [&] {
-    BallOptions& b = c.ball;
-    v.Bool("enabled", b.enabled, "run the ball stage");
-    v.Real("diameter_m", b.candidates.diameter_m, 0.01, 1, "the ball's diameter (FIFA size 4: about 0.2), m");
-    v.Real("contour_epsilon_px", b.candidates.contour_epsilon_px, 0, 10, "Ramer-Douglas-Peucker tolerance on the white outlines, px");
-    v.Int("min_outline_px", b.candidates.min_outline_px, 3, 10000, "white outlines with fewer contour points are ignored");
-    v.Real("min_arc_fraction", b.candidates.min_arc_fraction, 0.01, 1, "share of the circle the outline must cover (paper: a third)");
-    v.Real("radius_tolerance", b.candidates.radius_tolerance, 0.01, 0.99, "with a pose: the radius within this fraction of a ball's there");
-    v.Real("min_radius_px", b.candidates.min_radius_px, 1, 500, "without a pose: smallest ball radius, px");
-    v.Real("max_radius_px", b.candidates.max_radius_px, 1, 500, "without a pose: largest ball radius, px");
-    v.Real("outline_tolerance", b.candidates.outline_tolerance, 0.01, 0.5, "outline points this close to the circle (fraction of the radius) lie on it");
-    v.Int("max_chord_span", b.candidates.max_chord_span, 1, 20, "chords at most this many outline edges apart vote for a centre together");
-    v.Int("field_margin_px", b.candidates.field_margin_px, -1, 100, "the circle's lowest point inside the field, within this, px (beyond the paper; -1: off)");
-    v.Real("min_fill", b.candidates.min_fill, 0, 1, "share of the circle's inner disc in the ball's colour, at least (beyond the paper; 0: off)");
-    v.Int("max_candidates", b.candidates.max_candidates, 1, 1000, "most candidates per frame (by arc covered)");
-    v.Int("close_px", b.close_px, 0, 15, "closing of the ball's colour mask against speckle in dim light, px (0: off)");
-    v.Bool("colour_check", b.colour_check, "candidates' HSV histograms must be close to the ball's (Bhattacharyya)");
-    v.Real("max_colour_distance", b.max_colour_distance, 0, 1, "largest mean Bhattacharyya distance (0: the model's learned one)");
-    v.Real("partial_arc_fraction", b.partial_arc_fraction, 0, 1, "candidates covering less of their circle need more of the cascade (beyond the paper; 0: off)");
-    v.Real("partial_min_probability", b.partial_min_probability, 0.5, 1, "...and are reported from this probability on");
-    v.Bool("cascade", b.cascade, "the HOG/AdaBoost cascade classifies the candidates");
-    v.Real("min_probability", b.min_probability, 0.5, 1, "balls the cascade accepts are reported from this probability on (0.5: its thresholds)");
+    VisitBallOptions(c.ball, v);  // vision/detectors/ball_detector.h: the keys, their ranges and meanings
   });
   v.Section("field_lines", "Canny on V, Hough segments, the V_W/V_G/V_E checks, Algorithms 2 and 3", [&] {
     VisitFieldLineOptions(c.field_lines, v);  // vision/detectors/field_line_detector.h: the keys, their ranges and meanings

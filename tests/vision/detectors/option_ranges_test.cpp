@@ -1,12 +1,13 @@
-// The detectors' option tables (VisitFieldLineOptions, VisitGoalPostOptions, VisitObstacleOptions)
-// state each range once; Check() must refuse a value just outside every one of them, naming its key,
-// and take the defaults.
+// The detectors' option tables (VisitBallOptions, VisitFieldLineOptions, VisitGoalPostOptions,
+// VisitObstacleOptions) state each range once; Check() must refuse a value just outside every one
+// of them, naming its key, and take the defaults.
 #include <cmath>
 #include <functional>
 #include <gtest/gtest.h>
 #include <string>
 #include <vector>
 
+#include "vision/detectors/ball_detector.h"
 #include "vision/detectors/field_line_detector.h"
 #include "vision/detectors/goal_post_options.h"
 #include "vision/detectors/obstacle_options.h"
@@ -51,6 +52,10 @@ void ExpectEveryRangeChecked(Visit visit) {
   }
 }
 
+TEST(OptionRangesTest, BallOptionsRefuseEveryValueOutsideTheTablesRange) {
+  ExpectEveryRangeChecked<BallOptions>([](BallOptions& o, OutOfRange& r) { VisitBallOptions(o, r); });
+}
+
 TEST(OptionRangesTest, FieldLineOptionsRefuseEveryValueOutsideTheTablesRange) {
   ExpectEveryRangeChecked<FieldLineOptions>([](FieldLineOptions& o, OutOfRange& r) { VisitFieldLineOptions(o, r); });
 }
@@ -61,6 +66,14 @@ TEST(OptionRangesTest, GoalPostOptionsRefuseEveryValueOutsideTheTablesRange) {
 
 TEST(OptionRangesTest, ObstacleOptionsRefuseEveryValueOutsideTheTablesRange) {
   ExpectEveryRangeChecked<ObstacleOptions>([](ObstacleOptions& o, OutOfRange& r) { VisitObstacleOptions(o, r); });
+}
+
+TEST(OptionRangesTest, BallOptionsCheckWhatRelatesTwoFields) {
+  BallOptions o;
+  o.candidates.max_radius_px = o.candidates.min_radius_px - 1;
+  std::string why;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_EQ(why.rfind("max_radius_px", 0), 0u) << why;
 }
 
 TEST(OptionRangesTest, FieldLineOptionsCheckWhatRelatesTwoFields) {
