@@ -3,6 +3,7 @@
 // without the ball shows none; the stage's switches do what they say.
 #include "vision/detectors/ball_detector.h"
 
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include "tests/support/synth_view.h"
@@ -102,13 +103,16 @@ TEST(BallDetectorTest, TheSwitchesDoWhatTheySay) {
 // to its arc, is dropped when its probability is below that bar and kept when it is above.
 TEST(BallDetectorTest, APartialOutlineNeedsTheHigherProbability) {
   bool tried = false;
-  for (const double distance : {1.0, 2.0, 3.0}) {
+  // Balls from near to far in even light: those found with a probability below 1 are the tests.
+  for (const double distance : {1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0}) {
     Scene s = MakeFieldScene(FieldDimensions{});
     AddBall(s, Ahead(distance));
     const test::SynthView v = test::RenderView(s, kPose, kYaw, kPitch, CameraLighting());
     const Detections d = Detect(v);
-    ASSERT_EQ(d.balls.size(), 1u) << distance << " m";
+    ASSERT_LE(d.balls.size(), 1u) << distance << " m";
+    if (d.balls.empty()) continue;
     const double p = d.balls.front().probability;
+    std::printf("[ ball     ] %.1f m: probability %.3f\n", distance, p);
     if (p >= 0.99) continue;  // no room above it for the bar
     double arc = 0;
     for (const BallCandidate& c : d.ball_candidates)

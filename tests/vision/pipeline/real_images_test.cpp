@@ -117,15 +117,18 @@ TEST(RealImagesTest, BallsAmongTheCandidatesAndWhatTheCascadeMakesOfThem) {
   // Measured (the thresholds sit just under it, to catch regressions): Bit-Bots, the one labelled
   // ball among 64 candidates, which the cascade (trained on rendered balls) does not accept, and no
   // false detection; MSL (yellow balls, resources/configs/robocup_ml_msl.yaml's ball colour, the
-  // colour check off), 25 of 40 labelled balls among 131 candidates, the cascade accepting 10 of
-  // them and nothing else (most of the balls missed are a few pixels across, or half hidden).
+  // colour check off), 25 of 40 labelled balls among 131 candidates, the cascade accepting 5 of
+  // them and nothing else (most of the balls missed are a few pixels across, or half hidden). The
+  // model trained on the white balls of seeds 1001-1003 alone accepted 8, also nothing else; the
+  // shipped one, trained with wide-variety scenes too, finds more rendered balls of every kind and
+  // fewer of these yellow ones (docs/results.md, "Ball"). No false ball on either source.
   EXPECT_EQ(bitbots.balls.labelled, 1);
   EXPECT_EQ(bitbots.ball_candidates.found, 1);
-  EXPECT_LE(bitbots.balls.false_detections, 1);
+  EXPECT_EQ(bitbots.balls.false_detections, 0);
   EXPECT_EQ(msl.balls.labelled, 40);
   EXPECT_GE(msl.ball_candidates.found, 22);
-  EXPECT_GE(msl.balls.found, 7);
-  EXPECT_LE(msl.balls.false_detections, 2);
+  EXPECT_GE(msl.balls.found, 4);
+  EXPECT_EQ(msl.balls.false_detections, 0);
 }
 
 // The field lines against the Bit-Bots masks' line pixels (value 1; docs/evaluation.md "Real
