@@ -102,7 +102,7 @@ xdotool key --window "$win" space
 xdotool mousemove --window "$win" 1200 600
 for _ in $(seq 1 15); do xdotool click 5; done
 sleep 1
-click 1222 601
+click 1222 683
 sleep 8
 shot "$out/gui_kinematics.png"
 stop
