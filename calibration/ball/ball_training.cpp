@@ -121,7 +121,7 @@ bool BallTrainingOptions::Check(std::string* why) const {
 }
 
 BallTrainingResult TrainBallCascade(const SampleSet& set, const BallTrainingOptions& o, const TrainingProgress& progress,
-                                    const std::atomic<bool>* cancel) {
+                                    const std::function<bool()>& cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   BallTrainingResult out;
   auto finish = [&](BallTrainingResult::Status status, std::string message) {
@@ -130,7 +130,7 @@ BallTrainingResult TrainBallCascade(const SampleSet& set, const BallTrainingOpti
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
   };
-  auto cancelled = [&] { return cancel && cancel->load(); };
+  auto cancelled = [&] { return cancel && cancel(); };
   auto report = [&](double f, const std::string& m) {
     if (progress) progress(std::clamp(f, 0.0, 1.0), m);
   };

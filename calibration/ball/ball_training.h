@@ -8,7 +8,6 @@
 // The paper trained 20 weak classifiers on about 400 positives (4000 with the augmented ones) and
 // 700 negatives in about 10 hours; this takes seconds (one cv::ml::Boost per stage on 324 HOG
 // features), so the GUI can train on the samples just collected.
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -60,9 +59,9 @@ struct BallTrainingResult {
 // (fraction done in [0, 1], what it is doing). Called on the calling thread.
 using TrainingProgress = std::function<void(double fraction, const std::string& message)>;
 
-// Needs positives and negatives in the set (else kFailed, saying so). `cancel`, when set, stops
-// the training at the next check (features, each stage) with kCancelled.
+// Needs positives and negatives in the set (else kFailed, saying so). `cancelled`, when set and
+// true, stops the training at the next check (features, each stage) with kCancelled.
 BallTrainingResult TrainBallCascade(const SampleSet& set, const BallTrainingOptions& options, const TrainingProgress& progress = {},
-                                    const std::atomic<bool>* cancel = nullptr);
+                                    const std::function<bool()>& cancelled = {});
 
 }  // namespace sv::calibration

@@ -73,7 +73,7 @@ bool CascadeTrainingOptions::Check(std::string* why) const {
 }
 
 CascadeTrainingResult TrainBoostedCascade(const cv::Mat& positives, const cv::Mat& negatives, const CascadeTrainingOptions& o,
-                                          const CascadeProgress& progress, const std::atomic<bool>* cancel) {
+                                          const CascadeProgress& progress, const std::function<bool()>& cancelled) {
   std::string why;
   SV_REQUIRE(o.Check(&why), why);
   SV_REQUIRE(positives.type() == CV_32F && negatives.type() == CV_32F && positives.rows > 0 && negatives.rows > 0 &&
@@ -83,7 +83,7 @@ CascadeTrainingResult TrainBoostedCascade(const cv::Mat& positives, const cv::Ma
   cv::Mat pos = positives, neg = negatives;
   int budget = o.weak_classifiers;
   while (budget > 0 && static_cast<int>(out.cascade.stages.size()) < o.max_stages && neg.rows >= o.min_negatives && pos.rows > 0) {
-    if (cancel && cancel->load()) {
+    if (cancelled && cancelled()) {
       out.cancelled = true;
       return out;
     }

@@ -10,7 +10,6 @@
 //    (AdaBoost is sequential, so the first k stumps of one run are what a run of k would give);
 //  - stages are added until the weak classifiers of all stages reach weak_classifiers (the paper:
 //    20 in all), max_stages, or fewer than min_negatives negatives are left.
-#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -54,8 +53,8 @@ using CascadeProgress = std::function<void(double fraction, const std::string& m
 std::vector<vision::Stump> StumpsOf(const cv::ml::Boost& boost);
 
 // `positives`, `negatives`: CV_32F, one sample per row, the same number of columns (>= 1). Both
-// need rows (a contract violation otherwise). `cancel` is polled between stages.
+// need rows (a contract violation otherwise). `cancelled` (when set) is polled between stages.
 CascadeTrainingResult TrainBoostedCascade(const cv::Mat& positives, const cv::Mat& negatives, const CascadeTrainingOptions& options,
-                                          const CascadeProgress& progress = {}, const std::atomic<bool>* cancel = nullptr);
+                                          const CascadeProgress& progress = {}, const std::function<bool()>& cancelled = {});
 
 }  // namespace sv::calibration

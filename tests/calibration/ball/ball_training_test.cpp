@@ -3,7 +3,6 @@
 // negatives on none; training gives a consistent model with per-stage rates and held-out figures,
 // is cancelled when asked and refuses a set without negatives; the trained model, handed to the
 // scorer as an object, finds balls on the recording.
-#include <atomic>
 
 #include <gtest/gtest.h>
 
@@ -79,8 +78,12 @@ TEST_F(BallTrainingTest, HarvestTrainAndScore) {
   auto score = ScoreBallModel(Rec(), vision::PipelineConfig{}, r.model);
   ASSERT_TRUE(score.ok()) << score.error();
   EXPECT_EQ(score->frames, 60);
-  ASSERT_GT(score->instances, 0);
-  EXPECT_GE(score->hit_rate(), 0.6) << score->found << " of " << score->instances;
+  ASSERT_GT(score->ball.instances, 0);
+  EXPECT_GE(score->ball.SuccessRate(), 0.6) << score->ball.found << " of " << score->ball.instances;
+  // Cancelled from the first frame on, the scoring stops and says so.
+  JobCallbacks stop;
+  stop.cancel = [] { return true; };
+  EXPECT_FALSE(ScoreBallModel(Rec(), vision::PipelineConfig{}, r.model, stop).ok());
 }
 
 TEST_F(BallTrainingTest, CancelledAndRefused) {
@@ -91,8 +94,7 @@ TEST_F(BallTrainingTest, CancelledAndRefused) {
   h.max_negatives = 1;
   h.every = 3;
   ASSERT_TRUE(HarvestBallSamples(Rec(), set.value(), vision::PipelineConfig{}, h).ok());
-  const std::atomic<bool> cancel{true};
-  EXPECT_EQ(TrainBallCascade(set.value(), {}, {}, &cancel).status, BallTrainingResult::Status::kCancelled);
+  EXPECT_EQ(TrainBallCascade(set.value(), {}, {}, [] { return true; }).status, BallTrainingResult::Status::kCancelled);
   std::vector<int> negatives;
   for (const SampleEntry& e : set.value().entries())
     if (e.label == SampleLabel::kNegative) negatives.push_back(e.id);

@@ -79,8 +79,7 @@ TEST(CascadeTrainingTest, StumpsVoteAsBoostPredicts) {
 
 TEST(CascadeTrainingTest, CancelStopsBeforeTheFirstStage) {
   std::mt19937 rng(1);
-  const std::atomic<bool> cancel{true};
-  const CascadeTrainingResult r = TrainBoostedCascade(Samples(50, true, rng), Samples(50, false, rng), {}, {}, &cancel);
+  const CascadeTrainingResult r = TrainBoostedCascade(Samples(50, true, rng), Samples(50, false, rng), {}, {}, [] { return true; });
   EXPECT_TRUE(r.cancelled);
   EXPECT_TRUE(r.cascade.stages.empty());
 }

@@ -86,9 +86,7 @@ SampleCollector::SampleCollector(QObject* parent) : QObject(parent) {
   connect(&job_, &BackgroundJob::Finished, this, &SampleCollector::OnJobFinished);
 }
 
-SampleCollector::~SampleCollector() {
-  if (cancel_) *cancel_ = true;  // job_'s destructor then joins
-}
+SampleCollector::~SampleCollector() = default;  // job_'s destructor cancels and joins
 
 void SampleCollector::OnJobFinished() {
   const Job finished = std::exchange(running_, Job::kNone);
@@ -182,42 +180,38 @@ QString SampleCollector::Relabel(int id, calibration::SampleLabel label) {
 
 bool SampleCollector::StartTraining(const calibration::BallTrainingOptions& options) {
   if (!set_ || training()) return false;
-  cancel_ = std::make_shared<std::atomic<bool>>(false);
   training_outcome_ = std::make_shared<calibration::BallTrainingResult>();
   // The job reads the set; the collector refuses edits until TrainingFinished.
   const calibration::SampleSet* set = &*set_;
-  const bool started = job_.Start([set, options, cancel = cancel_, outcome = training_outcome_](
-                                       const calibration::JobCallbacks& callbacks, const auto&) {
+  const bool started = job_.Start([set, options, outcome = training_outcome_](const calibration::JobCallbacks& callbacks, const auto&) {
     *outcome = calibration::TrainBallCascade(
-        *set, options, [&callbacks](double fraction, const std::string& message) { callbacks.Report(fraction, message); }, cancel.get());
+        *set, options, [&callbacks](double fraction, const std::string& message) { callbacks.Report(fraction, message); }, callbacks.cancel);
   });
   if (started) running_ = Job::kTraining;
   return started;
 }
 
-void SampleCollector::CancelTraining() {
-  if (cancel_) *cancel_ = true;
-  job_.Cancel();
-}
+void SampleCollector::CancelTraining() { job_.Cancel(); }
 
 bool SampleCollector::StartScoring(const QString& recording, const vision::PipelineConfig& config,
                                    std::shared_ptr<const vision::BallModel> previous, std::shared_ptr<const vision::BallModel> next) {
   if (training()) return false;
-  cancel_ = std::make_shared<std::atomic<bool>>(false);
   scores_outcome_ = std::make_shared<Scores>();
-  const bool started = job_.Start([path = recording.toStdString(), config, previous, next, cancel = cancel_, outcome = scores_outcome_](
+  const bool started = job_.Start([path = recording.toStdString(), config, previous, next, outcome = scores_outcome_](
                                        const calibration::JobCallbacks& callbacks, const auto&) {
     // The new model's frames are the first half of the progress, the previous model's the second.
-    auto progress = [&callbacks](int model, int done, int total) {
-      if (total > 0) callbacks.Report((model + static_cast<double>(done) / total) / 2.0, "scoring");
+    auto half = [&callbacks](int model) {
+      calibration::JobCallbacks h = callbacks;
+      h.progress = [&callbacks, model](double f, const std::string& stage) { callbacks.Report((model + f) / 2.0, stage); };
+      return h;
     };
-    auto n = ScoreBallModel(path, config, next, [&](int done, int total) { progress(0, done, total); }, cancel.get());
+    auto n = calibration::ScoreBallModel(path, config, next, half(0));
     if (!n) {
       outcome->error = ErrorText(n);
       return;
     }
     outcome->next = n.value();
-    auto p = ScoreBallModel(path, config, previous, [&](int done, int total) { progress(1, done, total); }, cancel.get());
+    auto p = calibration::ScoreBallModel(path, config, previous, half(1));
     if (p) outcome->previous = p.value();
     else outcome->error = ErrorText(p);
   });

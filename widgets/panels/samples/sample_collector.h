@@ -8,7 +8,6 @@
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -16,7 +15,7 @@
 #include "calibration/ball/ball_training.h"
 #include "calibration/ball/sample_set.h"
 #include "widgets/core/background_job.h"
-#include "widgets/panels/samples/ball_model_scoring.h"
+#include "calibration/ball/ball_model_score.h"
 
 namespace sv::widgets {
 
@@ -55,7 +54,7 @@ class SampleCollector : public QObject {
   bool StartScoring(const QString& recording, const vision::PipelineConfig& config, std::shared_ptr<const vision::BallModel> previous,
                     std::shared_ptr<const vision::BallModel> next);
   struct Scores {
-    std::optional<BallModelScore> previous, next;
+    std::optional<calibration::BallModelScore> previous, next;
     QString error;
   };
   const std::optional<Scores>& last_scores() const { return last_scores_; }
@@ -80,8 +79,6 @@ class SampleCollector : public QObject {
   std::vector<int> last_positive_;
   BackgroundJob job_;
   Job running_ = Job::kNone;
-  // The training and the scoring poll a flag of their own (not JobCallbacks); Cancel sets both.
-  std::shared_ptr<std::atomic<bool>> cancel_;
   std::shared_ptr<calibration::BallTrainingResult> training_outcome_;  // written by the job, read after Finished
   std::shared_ptr<Scores> scores_outcome_;
   std::optional<calibration::BallTrainingResult> last_training_;

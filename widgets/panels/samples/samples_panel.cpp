@@ -191,7 +191,7 @@ SamplesPanel::SamplesPanel(const Workbench& bench, QWidget* parent) : Panel(pare
       scores_->setText(tr("Could not score the models on this recording: %1").arg(s->error));
       return;
     }
-    auto line = [](const BallModelScore& b) {
+    auto line = [](const calibration::BallModelScore& b) {
       return tr("balls %1 of %2 found (%3 %), %4 false positives; robots' false positives %5")
           .arg(b.ball.found)
           .arg(b.ball.instances)
