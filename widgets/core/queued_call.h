@@ -4,8 +4,8 @@
 // thread goes through here (DESIGN.md, convention 8). Qt is not built with ThreadSanitizer, so TSan
 // cannot see the event queue's lock that orders what the worker wrote before posting against what
 // the UI thread reads after the call arrives; in the TSan tree each call says so explicitly
-// (released when posted, acquired on arrival and before its captures go). Elsewhere it is exactly
-// QMetaObject::invokeMethod(context, fn, Qt::QueuedConnection).
+// (released when posted and when run, acquired on arrival and before its captures go). Elsewhere
+// it is exactly QMetaObject::invokeMethod(context, fn, Qt::QueuedConnection).
 #include <QMetaObject>
 #include <QObject>
 #include <type_traits>
@@ -23,7 +23,9 @@ namespace detail {
 // The posted call in the TSan tree. The object's own address is the hand-off's: each construction
 // releases last, so the copy Qt makes inside invokeMethod is whole before the release; the call and
 // the destructor acquire first (also when the call is dropped, undelivered, with its context).
-// Computing `this` reads no memory, so the acquire itself is not a racing read.
+// The call releases again when it returns: the poster may hold the last reference and destroy the
+// call after it ran on the other thread. Computing `this` reads no memory, so the acquire itself
+// is not a racing read.
 template <typename Fn>
 struct OrderedCall {
   Fn fn;
@@ -34,6 +36,7 @@ struct OrderedCall {
   void operator()() {
     __tsan_acquire(this);
     fn();
+    __tsan_release(this);
   }
 };
 }  // namespace detail
