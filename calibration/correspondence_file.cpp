@@ -1,6 +1,7 @@
 #include "calibration/correspondence_file.h"
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "vision/camera/camera_file.h"
@@ -31,9 +32,26 @@ class Problems {
   std::optional<std::string> first_;
 };
 
+// A key from the file as the error shows it: control characters (a JSON "\n" in a key is a line
+// break) escaped, so the message stays one line.
+std::string Shown(const std::string& key) {
+  std::string out;
+  for (const char c : key) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+      continue;
+    }
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "\\x%02x", u);
+    out += hex;
+  }
+  return out;
+}
+
 void CheckKeys(const Json& object, const std::set<std::string>& known, const std::string& where, Problems& p) {
   for (const auto& [key, value] : object.as_object())
-    if (!known.count(key)) p.Fail(where.empty() ? key : where + "." + key, "unknown key");
+    if (!known.count(key)) p.Fail(where.empty() ? Shown(key) : where + "." + Shown(key), "unknown key");
 }
 
 std::optional<double> Number(const Json& j, const std::string& where, Problems& p) {
