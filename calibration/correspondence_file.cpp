@@ -1,7 +1,6 @@
 #include "calibration/correspondence_file.h"
 
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 #include "vision/camera/camera_file.h"
@@ -32,21 +31,11 @@ class Problems {
   std::optional<std::string> first_;
 };
 
-// A key from the file as the error shows it: control characters (a JSON "\n" in a key is a line
-// break) escaped, so the message stays one line.
+// A key from the file as the error shows it: escaped as JSON writes it, without the quotes (a
+// JSON "\n" in a key is a line break; shown escaped, the message stays one line).
 std::string Shown(const std::string& key) {
-  std::string out;
-  for (const char c : key) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u != 0x7f) {
-      out += c;
-      continue;
-    }
-    char hex[8];
-    std::snprintf(hex, sizeof hex, "\\x%02x", u);
-    out += hex;
-  }
-  return out;
+  const std::string quoted = Json(key).Dump();
+  return quoted.substr(1, quoted.size() - 2);
 }
 
 void CheckKeys(const Json& object, const std::set<std::string>& known, const std::string& where, Problems& p) {

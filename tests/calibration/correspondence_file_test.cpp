@@ -94,7 +94,7 @@ TEST(CorrespondenceFileTest, ErrorsNameTheFileAndTheField) {
   EXPECT_EQ(ErrorOf("{\"samples\": []}"), "clicks.json: camera: missing (required)");
   EXPECT_EQ(ErrorOf("{\"camera\": \"c.yaml\", \"samples\": [], \"extra\": 1}"), "clicks.json: extra: unknown key");
   // A key with a line break in it (found by correspondence_file_fuzzer) still gives one line.
-  EXPECT_EQ(ErrorOf("{\"camera\": \"c.yaml\", \"samples\": [], \"a\\nb\\tc\": 1}"), "clicks.json: a\\x0ab\\x09c: unknown key");
+  EXPECT_EQ(ErrorOf("{\"camera\": \"c.yaml\", \"samples\": [], \"a\\nb\\tc\": 1}"), "clicks.json: a\\nb\\tc: unknown key");
   EXPECT_EQ(ErrorOf("{\"camera\": \"c.yaml\", \"version\": 2, \"samples\": []}"),
             "clicks.json: version: only version 1 is known");
   EXPECT_EQ(ErrorOf("[1, 2]"), "clicks.json: expected a JSON object at the top");
