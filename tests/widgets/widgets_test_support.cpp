@@ -84,7 +84,6 @@ StallProbe::StallProbe() {
 }
 
 void StallProbe::Start() {
-
   longest_ms_ = 0;
   ticks_ = 0;
   clock_.start();
