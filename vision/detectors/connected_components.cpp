@@ -14,18 +14,26 @@ int ConnectedComponentsWithBoxes(const cv::Mat& mask, cv::Mat& labels, cv::Mat& 
   };
   std::vector<Box> boxes(static_cast<size_t>(n), Box{mask.cols, mask.rows, -1, -1, 0});
   int foreground = 0;
+  // Run by run: a run of one label updates its box once (a mask's components are mostly long runs,
+  // and a per-pixel update chains every pixel's min / max through the same box in memory).
   for (int v = 0; v < labels.rows; ++v) {
     const int* row = labels.ptr<int>(v);
-    for (int u = 0; u < labels.cols; ++u) {
+    for (int u = 0; u < labels.cols;) {
       const int l = row[u];
-      if (l == 0) continue;
+      if (l == 0) {
+        ++u;
+        continue;
+      }
+      const int start = u;
+      while (++u < labels.cols && row[u] == l) {
+      }
       Box& b = boxes[static_cast<size_t>(l)];
-      b.x0 = std::min(b.x0, u);
-      b.x1 = std::max(b.x1, u);
+      b.x0 = std::min(b.x0, start);
+      b.x1 = std::max(b.x1, u - 1);
       b.y0 = std::min(b.y0, v);
       b.y1 = v;  // rows are scanned top to bottom
-      ++b.area;
-      ++foreground;
+      b.area += u - start;
+      foreground += u - start;
     }
   }
   stats.create(n, 5, CV_32S);
