@@ -18,9 +18,7 @@ namespace {
 
 // The median S and V of the green pixels inside the field ({-1, -1} with fewer than 100 of them).
 std::pair<int, int> GrassMedianSV(const FrameContext& ctx) {
-  cv::Mat grass;
-  cv::bitwise_and(ctx.green_mask, ctx.field_mask, grass);
-  return {MaskedMedianBin(ctx.planes[1], grass, 256, 256, 100), MaskedMedianBin(ctx.planes[2], grass, 256, 256, 100)};
+  return MaskedMedians8U(ctx.planes[1], ctx.planes[2], ctx.green_mask, ctx.field_mask, 100);
 }
 
 // A colour class whose v_min follows the field's brightness (RelativeWhiteOptions): lowered to
