@@ -84,16 +84,10 @@ void Run(const cv::Mat& edges, float rho, float theta, int threshold, int min_le
   std::vector<Count> votes(static_cast<size_t>(t.angles));
 
   // Every edge point, row by row; `live` marks those not yet taken by a segment.
-  cv::Mat live(height, width, CV_8U);
+  cv::Mat live;
+  cv::compare(edges, 0, live, cv::CMP_NE);
   std::vector<cv::Point> points;
-  for (int y = 0; y < height; ++y) {
-    const uint8_t* in = edges.ptr<uint8_t>(y);
-    uint8_t* l = live.ptr<uint8_t>(y);
-    for (int x = 0; x < width; ++x) {
-      l[x] = in[x] != 0;
-      if (in[x] != 0) points.emplace_back(x, y);
-    }
-  }
+  cv::findNonZero(edges, points);
   uint8_t* const live0 = live.ptr<uint8_t>();
   auto is_live = [&](int x, int y) -> uint8_t& { return live0[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)]; };
 
