@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detectors/connected_components.h"
+
 namespace sv::vision::obstacles {
 
 namespace {
@@ -33,8 +35,8 @@ std::optional<double> ShareAbove(const FrameContext& ctx, const Eigen::Vector2d&
 // top-left is `origin`) within 2 px of it; nullopt when there is no such white, or when it reaches
 // the window's edge (larger than any ball: a line, a robot, a wall).
 std::optional<cv::Rect> WhiteAround(const cv::Mat& white, const cv::Point& origin, const cv::Rect& box) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(white, labels, stats, centroids, 8, CV_32S);
+  cv::Mat labels, stats;
+  const int n = ConnectedComponentsWithBoxes(white, labels, stats);
   const cv::Rect near = (cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) - origin) & cv::Rect(0, 0, white.cols, white.rows);
   std::optional<cv::Rect> blob;
   std::vector<bool> seen(n, false);
