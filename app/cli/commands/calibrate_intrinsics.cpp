@@ -94,6 +94,18 @@ int RunCalibrateIntrinsics(const Argv& argv, std::ostream& out, std::ostream&) {
       vision::Json v = vision::Json::MakeObject();
       v.Set("name", r.view_names[i]);
       v.Set("rms_px", r.per_view_rms_px[i]);
+      // What the solve used, so another tool can solve the same data: each point as [id, u, v]
+      // (id into "object_points"), and the board's pose (camera_from_board, Rodrigues and m).
+      vision::Json points = vision::Json::MakeArray();
+      const calibration::BoardView& view = r.views[i];
+      for (size_t k = 0; k < view.ids.size(); ++k)
+        points.Push(vision::Json(vision::Json::Array{view.ids[k], view.corners[k].x, view.corners[k].y}));
+      v.Set("points", std::move(points));
+      if (i < r.fit.rvecs.size()) {
+        const cv::Vec3d &rv = r.fit.rvecs[i], &tv = r.fit.tvecs[i];
+        v.Set("rvec", vision::Json(vision::Json::Array{rv[0], rv[1], rv[2]}));
+        v.Set("tvec", vision::Json(vision::Json::Array{tv[0], tv[1], tv[2]}));
+      }
       used.Push(std::move(v));
     }
     j.Set("views_used", std::move(used));
@@ -133,8 +145,25 @@ int RunCalibrateIntrinsics(const Argv& argv, std::ostream& out, std::ostream&) {
     for (const calibration::BoardView& v : r.views) points += v.ids.size();
     j.Set("points", points);
     j.Set("lens_passes", r.lens_passes);
+    // The solve's size: 2 per point used, and the free intrinsics plus 6 per view.
+    j.Set("observations", r.covariance.observations);
+    j.Set("unknowns", r.covariance.unknowns);
+    vision::Json objects = vision::Json::MakeArray();
+    for (const cv::Point3f& o : r.board.ObjectPoints()) objects.Push(vision::Json(vision::Json::Array{o.x, o.y, o.z}));
+    j.Set("object_points", std::move(objects));
     j.Set("uncertainty_max_px", r.uncertainty.Max());
     j.Set("uncertainty_mean_px", r.uncertainty.Mean());
+    // The map itself: node (c, r) at pixel (c step, r step), clamped to the last row and column;
+    // null where the lens cannot unproject.
+    vision::Json map = vision::Json::MakeObject();
+    map.Set("step_px", r.uncertainty.step_px);
+    map.Set("columns", r.uncertainty.columns);
+    map.Set("rows", r.uncertainty.rows);
+    map.Set("distance_m", r.uncertainty.distance_m);
+    vision::Json sigma = vision::Json::MakeArray();
+    for (const float v : r.uncertainty.sigma_px) sigma.Push(std::isfinite(v) ? vision::Json(static_cast<double>(v)) : vision::Json());
+    map.Set("sigma_px", std::move(sigma));
+    j.Set("uncertainty", std::move(map));
     j.Set("coverage", CoverageJson(r.coverage));
     j.Set("notes", vision::Json::ArrayOf(r.notes));
     j.Set("out", out_path);
