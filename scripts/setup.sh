@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package the build, the tests and the GUI need. Idempotent: packages
-# already present are not reinstalled and apt-get update runs only when something is missing.
+# Installs every Debian 12 package the build, the tests and the GUI need (--tests: also the test
+# references below). Idempotent: packages already present are not reinstalled and apt-get update
+# runs only when something is missing.
 set -euo pipefail
 
 packages=(
@@ -13,6 +14,12 @@ packages=(
   clang        # scripts/fuzz.sh: libFuzzer
   opencv-doc   # OpenCV's sample chessboard views (left*.jpg): the intrinsics reference test
 )
+# With --tests (scripts/test.sh) also the references that only tests use, kept off a plain start.
+if [ "${1:-}" = "--tests" ]; then
+  # mrcal, the projection uncertainty's reference (tests/app/uncertainty_mrcal_test.cpp); gnuplot-nox
+  # satisfies its plotting library's gnuplot without pulling in a desktop toolkit.
+  packages+=(python3-mrcal gnuplot-nox)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
