@@ -2,12 +2,16 @@
 // 9x6 board through a known lens, a folder of images played as the live input one frame at a time,
 // with the board held still, moved to a new pose and held still, then moved a little and brought
 // back to that pose and held still again: exactly one capture per new pose, none while the board
-// moves, none for the repeated pose; the checkbox is off by default and nothing is captured then.
+// moves, none for the repeated pose; a board still over enough frames waits out the still time on
+// the panel's clock; the checkbox is off by default and nothing is captured then.
 // The decision alone (AutoCapture, Qt-free): the still window in detections and in seconds, new
 // coverage and a new pose.
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QTest>
 #include <gtest/gtest.h>
+
+#include <functional>
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/gui/main_window.h"
@@ -57,13 +61,15 @@ class IntrinsicsAutoCaptureTest : public test::IntrinsicsWindowTest {
   }
   // Opens the folder paused and steps through it, waiting for each frame's detection to be
   // judged; returns the number of views after each frame.
-  std::vector<size_t> Play(const fs::path& folder, size_t frames) {
+  // `before_step(i)`, when given, runs before frame i (i > 0) is stepped to.
+  std::vector<size_t> Play(const fs::path& folder, size_t frames, const std::function<void(size_t)>& before_step = {}) {
     std::vector<size_t> counts;
     EXPECT_TRUE(window_->OpenInput(QString::fromStdString(folder.string()), false, /*playing=*/false));
     EXPECT_TRUE(WaitFor([&] { return window_->live()->current() != nullptr; }));
     EXPECT_TRUE(window_->ShowPanel("intrinsics"));
     for (size_t i = 0; i < frames; ++i) {
       if (i > 0) {
+        if (before_step) before_step(i);
         window_->live()->Step(1);
         EXPECT_TRUE(WaitFor([&] { return window_->live()->current() && window_->live()->current()->frame.index == static_cast<int64_t>(i); }))
             << "frame " << i;
@@ -135,6 +141,37 @@ TEST_F(IntrinsicsAutoCaptureTest, CapturesOncePerNewPoseNoneWhileMovingNoneForTh
   // Undoable like any capture.
   panel_->undo_stack()->undo();
   EXPECT_EQ(controller()->views().size(), 1u);
+}
+
+// The still time, on the panel's own clock: a board held still over enough detections is not
+// taken before it has been still for still_seconds; the first detection after that takes it.
+TEST_F(IntrinsicsAutoCaptureTest, WaitsTheStillTimeOnItsClockBeforeCapturing) {
+  const std::vector<Step> steps = Sequence();
+  const fs::path folder = Render(std::vector<Step>(steps.begin(), steps.begin() + 5));  // still A
+  panel_->auto_capture()->click();
+  AutoCaptureOptions o = controller()->auto_capture_options();
+  o.still_detections = 2;
+  o.still_seconds = 3.0;  // far longer than stepping three frames takes
+  controller()->SetAutoCaptureOptions(o);
+  QElapsedTimer clock;
+  qint64 quick_ms = -1;
+  const std::vector<size_t> counts = Play(folder, 5, [&](size_t i) {
+    if (i == 1) clock.start();
+    if (i == 3) {
+      quick_ms = clock.elapsed();  // frames 1 and 2 stepped at once
+      QTest::qWait(3200);          // then held still past the still time
+    }
+  });
+  ASSERT_EQ(counts.size(), 5u);
+  ASSERT_LT(quick_ms, 2500) << "stepping two frames took longer than the still time leaves room for";
+  // Still over 2 detections from frame 1 on, but not for 3 s: nothing until frame 3, taken there.
+  EXPECT_EQ(counts[0], 0u);
+  EXPECT_EQ(counts[1], 0u);
+  EXPECT_EQ(counts[2], 0u);
+  EXPECT_EQ(counts[3], 1u);
+  EXPECT_EQ(counts[4], 1u) << "held where it was taken: no second capture";
+  ASSERT_EQ(controller()->views().size(), 1u);
+  EXPECT_EQ(controller()->views()[0]->frame_index, 3);
 }
 
 TEST_F(IntrinsicsAutoCaptureTest, OffByDefaultCapturesNothing) {
