@@ -1,6 +1,7 @@
 #include "calibration/intrinsic_calibration.h"
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -20,6 +21,13 @@ std::string Summarize(const std::vector<RejectedView>& rejected, size_t max = 5)
   if (rejected.size() > max) s += ", and " + std::to_string(rejected.size() - max) + " more";
   return s;
 }
+
+// A full rational fit that puts a pole inside the image is replaced by the k3 = k6 = 0 refit only
+// when that fits about as well: RMS within this share of the full fit's. (A wide lens seen in part:
+// before the ChArUco lens passes the full fit can have a pole just inside an image corner no view
+// reached, while k3 = k6 = 0 cannot follow the lens: on the 150 deg lens RMS 0.066 -> 0.27 px, and
+// the passes through that lens then diverged, 793 px off in a corner.)
+constexpr double kRefitTolerance = 0.1;
 
 // True when the model can undistort every pixel of the image border (and so, the radial map being
 // monotone, the whole image).
@@ -94,15 +102,50 @@ vision::Result<Solved> Solve(const FitInput& in, const IntrinsicOptions& options
     refit_settings.fix_k3_k6 = true;
     auto refit = FitIntrinsics(in, refit_settings, callbacks, mid, to);
     if (!refit && refit.error() == kCancelledMessage) return refit.failure();
-    if (refit && CoversImage(refit->params)) {
+    if (refit && CoversImage(refit->params) && refit->solver_rms_px <= (1.0 + kRefitTolerance) * out.fit.solver_rms_px) {
       out.fit = std::move(refit).value();
       out.settings = refit_settings;
       out.notes.push_back(
           "rational model refitted with k3 = k6 = 0: the full fit put a pole of the model inside the image "
           "(more views near the image corners help)");
+    } else {
+      std::ostringstream m;
+      m << std::fixed << std::setprecision(3) << "the rational fit cannot undistort the whole image border (a pole of the model "
+        << "near a corner no view reached); k3 = k6 = 0 does not fit these views as well";
+      if (refit) m << " (RMS " << refit->solver_rms_px << " px against " << out.fit.solver_rms_px << ")";
+      m << ": more views near the image corners help";
+      out.notes.push_back(m.str());
     }
   }
   return out;
+}
+
+// A corner located again through the calibrated lens lies this close to where the solution puts it
+// (its view's pose through that lens), px; farther, it was refined onto something else. (The
+// solution's residuals are a tenth of a pixel; its predictions where no corner was yet are good to
+// a fraction of a square.)
+constexpr double kMaxRelocatedOffPx = 3.0;
+
+// Drops the points of `view` farther than max_off_px from their projection through `lens` at the
+// pose (camera_from_board, Rodrigues and m).
+void KeepNearTheFit(BoardView& view, const BoardSpec& board, const vision::CameraModel& lens, const cv::Vec3d& rvec, const cv::Vec3d& tvec,
+                    double max_off_px) {
+  cv::Matx33d r;
+  cv::Rodrigues(rvec, r);
+  const std::vector<cv::Point3f> objects = board.ObjectPoints();
+  BoardView kept = view;
+  kept.corners.clear();
+  kept.ids.clear();
+  for (size_t k = 0; k < view.ids.size(); ++k) {
+    const cv::Vec3d o(objects[static_cast<size_t>(view.ids[k])].x, objects[static_cast<size_t>(view.ids[k])].y,
+                      objects[static_cast<size_t>(view.ids[k])].z);
+    const cv::Vec3d c = r * o + tvec;
+    const auto px = lens.Project(Eigen::Vector3d(c[0], c[1], c[2]));
+    if (!px || std::hypot(px->x() - view.corners[k].x, px->y() - view.corners[k].y) > max_off_px) continue;
+    kept.corners.push_back(view.corners[k]);
+    kept.ids.push_back(view.ids[k]);
+  }
+  view = std::move(kept);
 }
 
 size_t PointCount(const std::vector<BoardView>& views) {
@@ -219,7 +262,9 @@ vision::Result<IntrinsicCalibration> CalibrateIntrinsics(std::vector<BoardView> 
       for (size_t i = 0; i < used.size(); ++i) {
         if (callbacks.Cancelled()) return vision::Error{kCancelledMessage};
         ViewDetection d = DetectBoard(used_images[i], used[i].name, pattern, options.detection, size, &lens);
-        if (d.found() && PartialViewProblem(d.view, board).empty()) {
+        if (!d.found()) continue;
+        KeepNearTheFit(d.view, board, lens, solved->fit.rvecs[i], solved->fit.tvecs[i], kMaxRelocatedOffPx);
+        if (PartialViewProblem(d.view, board).empty()) {
           d.view.name = used[i].name;
           next[i] = std::move(d.view);
         }
@@ -230,6 +275,9 @@ vision::Result<IntrinsicCalibration> CalibrateIntrinsics(std::vector<BoardView> 
       const double from = solve_share * pass;
       auto again = Solve(InputOf(used, board), options, callbacks, from * 0.9, (from + solve_share) * 0.9);
       if (!again) return again.failure();
+      // A pass that fits worse than the one before (a corner located wrongly that the check above
+      // let through) is not taken: the previous corners and solution stand.
+      if (again->fit.solver_rms_px > (1.0 + kRefitTolerance) * solved->fit.solver_rms_px + 0.02) break;
       solved = std::move(again);
       notes = solved->notes;
       passes = pass;

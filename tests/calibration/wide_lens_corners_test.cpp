@@ -72,12 +72,9 @@ TEST(WideLensCornersTest, ChessboardAndChArUcoSeenInPartOverTheWholeImage) {
   BoardRenderOptions render;
   render.supersampling = 3;
   const BoardRenderer charuco_renderer(truth, charuco, render);
-  // The board's last row of inner corners on each border aim (overhang 0): with the board reaching
-  // a square past the aim (the planner's default, corners refined 8 px from the image edge) the
-  // rational fit diverged here (RMS 0.29 px, 794 px off in a corner; 4559 px without the passes
-  // through the lens).
-  PartialPoseOptions partial;
-  partial.overhang_squares = 0.0;
+  // The planner's defaults: at a border aim, 8 px inside the image's edge, lies the board's first
+  // or last row of inner corners (the board reaching a square past it).
+  const PartialPoseOptions partial;
   const Outcome a = Calibrate(truth, charuco, PlanPartialViewPoses(charuco_renderer, 30, 7, partial), charuco_renderer);
 
   std::printf("[150 deg] chessboard: %d views, rms %.3f px; over the whole image max %.3f px at (%.0f, %.0f), mean %.3f px, RMS %.3f px\n",
@@ -88,15 +85,17 @@ TEST(WideLensCornersTest, ChessboardAndChArUcoSeenInPartOverTheWholeImage) {
     EXPECT_LE(o->whole.mean_px, o->whole.rms_px + 1e-12);
     EXPECT_LE(o->whole.rms_px, o->whole.max_px + 1e-12);
   }
-  // Measured: chessboard 6.04 px in the top-right corner, mean 0.26 px; ChArUco 10.3 px there,
-  // mean 0.13 px. Neither reaches the aim of 0.5 px everywhere on this lens; the bounds sit above
-  // the measurement, against a fit that diverges.
+  // Measured: chessboard 6.04 px in the top-right corner, mean 0.26 px; ChArUco 1.30 px there,
+  // 0.58 px 3 px inside the corner, mean 0.10 px (docs/results.md has other seeds: 0.25-3.1 px).
+  // The aim of 0.5 px everywhere is not reached with either on this seed; the bounds sit above the
+  // measurement, against a fit that diverges (before the relocation checks: 793 px off).
   EXPECT_GE(c.views, 25);
   EXPECT_GE(a.views, 25);
   EXPECT_LT(c.rms_px, 0.1);
   EXPECT_LT(a.rms_px, 0.1);
   EXPECT_LT(c.whole.max_px, 10.0);
-  EXPECT_LT(a.whole.max_px, 15.0);
+  EXPECT_LT(a.whole.max_px, 2.5);
+  EXPECT_LT(a.whole.mean_px, 0.2);
 }
 
 }  // namespace
