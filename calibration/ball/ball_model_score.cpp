@@ -1,7 +1,5 @@
 #include "calibration/ball/ball_model_score.h"
 
-#include <random>
-
 #include "vision/evaluation/evaluator.h"
 #include "vision/pipeline/recording_runner.h"
 
@@ -15,13 +13,7 @@ vision::Result<BallModelScore> ScoreBallModel(const std::filesystem::path& recor
     return !callbacks.Cancelled();
   });
   if (!run) return run.failure();
-  // The evaluator reads detections from a file: a temporary one, removed again.
-  std::random_device rd;
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / ("sv-ball-score-" + std::to_string(rd()) + ".jsonl");
-  if (vision::Status s = vision::WriteDetectionsFile(file, run->detections); !s) return s.failure();
-  auto result = vision::Evaluate(recording, file);
-  std::error_code ec;
-  std::filesystem::remove(file, ec);
+  auto result = vision::Evaluate(recording, run->detections);
   if (!result) return result.failure();
   BallModelScore score;
   score.ball = result->overall[vision::Feature::kBall];

@@ -50,9 +50,14 @@ Result<std::vector<DetectionsLine>> ReadDetectionsJsonl(const std::filesystem::p
   return out;
 }
 
-Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
-                                  const std::filesystem::path& detections_file, const EvaluationOptions& options,
-                                  const EvaluationProgress& progress) {
+namespace {
+
+// The recording and its ground truth are read (and their errors reported) before the detections
+// (`read_lines`; `detections_name` names them in the errors of their lines).
+Result<EvaluationResult> EvaluateWith(const std::filesystem::path& recording_folder,
+                                      const std::function<Result<std::vector<DetectionsLine>>()>& read_lines,
+                                      const std::string& detections_name, const EvaluationOptions& options,
+                                      const EvaluationProgress& progress) {
   std::string why;
   SV_REQUIRE(options.Check(&why), why);
 
@@ -79,16 +84,17 @@ Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
       return Error{truth_path.string() + ": frame " + std::to_string(index) + " is not in metadata.jsonl"};
   }
 
-  auto lines = ReadDetectionsJsonl(detections_file);
+  auto lines = read_lines();
   if (!lines) return lines.failure();
+  const std::vector<DetectionsLine>& detection_lines = lines.value();
   std::map<int64_t, const DetectionsLine*> detections_of;
   auto line_error = [&](const DetectionsLine& l, const std::string& what) {
-    return Error{detections_file.string() + ":" + std::to_string(l.line) + ": frame " +
+    return Error{detections_name + ":" + std::to_string(l.line) + ": frame " +
                  std::to_string(l.detections.frame_index) + " " + what};
   };
   const std::string frame_range =
       std::to_string(truth_of.begin()->first) + ".." + std::to_string(truth_of.rbegin()->first);
-  for (const auto& l : lines.value()) {
+  for (const auto& l : detection_lines) {
     const int64_t frame = l.detections.frame_index;
     if (!truth_of.count(frame))
       return line_error(
@@ -102,7 +108,7 @@ Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
   }
 
   EvaluationResult result;
-  result.detection_lines = static_cast<int64_t>(lines->size());
+  result.detection_lines = static_cast<int64_t>(detection_lines.size());
   std::vector<std::string> seen = rec.header.lightings;
   std::map<std::string, FeatureScores> by_lighting;
   const Detections no_detections;
@@ -152,6 +158,27 @@ Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
   }
   for (const auto& name : OrderLightings(seen)) result.by_lighting.emplace_back(name, by_lighting[name]);
   return result;
+}
+
+}  // namespace
+
+Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder, const std::filesystem::path& detections_file,
+                                  const EvaluationOptions& options, const EvaluationProgress& progress) {
+  return EvaluateWith(
+      recording_folder, [&] { return ReadDetectionsJsonl(detections_file); }, detections_file.string(), options, progress);
+}
+
+Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder, const std::vector<Detections>& detections,
+                                  const EvaluationOptions& options, const EvaluationProgress& progress) {
+  return EvaluateWith(
+      recording_folder,
+      [&]() -> Result<std::vector<DetectionsLine>> {
+        std::vector<DetectionsLine> lines;
+        lines.reserve(detections.size());
+        for (size_t i = 0; i < detections.size(); ++i) lines.push_back({static_cast<int>(i + 1), detections[i]});
+        return lines;
+      },
+      "detections", options, progress);
 }
 
 }  // namespace sv::vision

@@ -53,6 +53,10 @@ using EvaluationProgress = std::function<bool(int64_t done, int64_t total)>;
 Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
                                   const std::filesystem::path& detections_file, const EvaluationOptions& options = {},
                                   const EvaluationProgress& progress = {});
+// The same for detections in memory (one per frame, as `detect` writes them; a bad one is named
+// "detections:N", N counting from 1).
+Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder, const std::vector<Detections>& detections,
+                                  const EvaluationOptions& options = {}, const EvaluationProgress& progress = {});
 
 // One parsed line of a detections file.
 struct DetectionsLine {

@@ -232,6 +232,30 @@ TEST_F(EvaluatorTest, BadDetectionFilesNameTheFileAndLine) {
   EXPECT_TRUE(vision::Evaluate(rec_, det_).ok());
 }
 
+// Detections in memory (the Samples panel's scoring) score as the same detections in a file, and
+// their errors name them by position.
+TEST_F(EvaluatorTest, DetectionsInMemoryScoreAsTheirFile) {
+  auto perfect = Perfect(frames_);
+  perfect[1] = test::EmptyDetections(frames_[1].truth.index);
+  test::WriteDetectionsFile(det_, perfect);
+  const auto from_file = EvaluateOk(rec_, det_);
+  const auto in_memory = vision::Evaluate(rec_, perfect);
+  ASSERT_TRUE(in_memory.ok()) << in_memory.error();
+  EXPECT_EQ(in_memory->detection_lines, from_file.detection_lines);
+  ASSERT_EQ(in_memory->frames.size(), from_file.frames.size());
+  for (const Feature f : vision::kAllFeatures) {
+    EXPECT_EQ(in_memory->overall[f].found, from_file.overall[f].found) << FeatureKey(f);
+    EXPECT_EQ(in_memory->overall[f].instances, from_file.overall[f].instances) << FeatureKey(f);
+    EXPECT_EQ(in_memory->overall[f].false_positives, from_file.overall[f].false_positives) << FeatureKey(f);
+  }
+  EXPECT_LT(in_memory->overall[Feature::kBall].SuccessRate(), 1.0);  // the emptied frame counts
+  auto twice = perfect;
+  twice.push_back(perfect[0]);
+  const auto bad = vision::Evaluate(rec_, twice);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("detections:5: frame 0 appears twice (first on line 1)"), std::string::npos) << bad.error();
+}
+
 TEST_F(EvaluatorTest, MissingOrWrongSizeFieldMaskIsNamedWhenNeeded) {
   test::WriteDetectionsFile(det_, {test::EmptyDetections(0)});
   std::filesystem::remove(rec_ / "labels/field/000000.png");
