@@ -3,6 +3,7 @@
 #include <opencv2/aruco/dictionary.hpp>
 #include <utility>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -77,26 +78,22 @@ std::vector<std::string> ArucoDictionaryNames() {
 }
 
 bool BoardSpec::Check(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
   const int min_side = kind == BoardKind::kCharuco ? 3 : 2;
   if (grid.width < min_side || grid.height < min_side)
-    return fail(std::string("board: a ") + ToString(kind) + " needs at least " + std::to_string(min_side) + "x" +
+    return vision::CheckFail(why, std::string("board: a ") + ToString(kind) + " needs at least " + std::to_string(min_side) + "x" +
                 std::to_string(min_side) + (kind == BoardKind::kCharuco ? " squares" : " points"));
-  if (grid.width > 100 || grid.height > 100) return fail("board: more than 100 points or squares per side");
-  if (!(square_size_m > 0.0 && square_size_m <= 1.0)) return fail("square_size_m: must be in (0, 1] m");
+  if (grid.width > 100 || grid.height > 100) return vision::CheckFail(why, "board: more than 100 points or squares per side");
+  if (!(square_size_m > 0.0 && square_size_m <= 1.0)) return vision::CheckFail(why, "square_size_m: must be in (0, 1] m");
   if (kind == BoardKind::kCharuco) {
     if (!(marker_size_m > 0.0 && marker_size_m < square_size_m))
-      return fail("marker_size_m: a ChArUco marker must be smaller than its square (0 < marker < square)");
-    if (!ArucoDictionaryId(dictionary)) return fail("dictionary: unknown ArUco dictionary '" + dictionary + "'");
+      return vision::CheckFail(why, "marker_size_m: a ChArUco marker must be smaller than its square (0 < marker < square)");
+    if (!ArucoDictionaryId(dictionary)) return vision::CheckFail(why, "dictionary: unknown ArUco dictionary '" + dictionary + "'");
     const int markers = (grid.width * grid.height) / 2;
     if (markers > DictionarySize(dictionary))
-      return fail("dictionary: " + dictionary + " holds " + std::to_string(DictionarySize(dictionary)) +
+      return vision::CheckFail(why, "dictionary: " + dictionary + " holds " + std::to_string(DictionarySize(dictionary)) +
                   " markers, the board needs " + std::to_string(markers));
   } else if (marker_size_m != 0.0) {
-    return fail("marker_size_m: only ChArUco boards have markers");
+    return vision::CheckFail(why, "marker_size_m: only ChArUco boards have markers");
   }
   return true;
 }

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "calibration/chessboard_detector.h"
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 #include "vision/io/image_file.h"
 
@@ -59,13 +60,9 @@ const char* ToString(ViewStatus status) {
 }
 
 bool DetectionOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!sector_based && !classic_fallback) return fail("sector_based/classic_fallback: enable at least one detector");
+  if (!sector_based && !classic_fallback) return vision::CheckFail(why, "sector_based/classic_fallback: enable at least one detector");
   if (max_subpix_half_window_px < 1 || max_subpix_half_window_px > 30)
-    return fail("max_subpix_half_window_px: must be in [1, 30]");
+    return vision::CheckFail(why, "max_subpix_half_window_px: must be in [1, 30]");
   return charuco.Check(why);
 }
 

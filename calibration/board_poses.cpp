@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -43,17 +44,13 @@ Eigen::Matrix3d Orientation(const Eigen::Vector3d& ray, double roll, double tilt
 }  // namespace
 
 bool PartialPoseOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(max_tilt_rad >= 0 && max_tilt_rad <= 1.2)) return fail("max_tilt_rad: must be in [0, 1.2]");
-  if (!(border_square_px >= 8 && border_square_px <= 400)) return fail("border_square_px: must be in [8, 400]");
-  if (!(inside_square_px >= 8 && inside_square_px <= 400)) return fail("inside_square_px: must be in [8, 400]");
-  if (!(overhang_squares >= 0 && overhang_squares <= 10)) return fail("overhang_squares: must be in [0, 10]");
-  if (!(inset_px >= 0 && inset_px <= 100)) return fail("inset_px: must be in [0, 100]");
-  if (min_visible_points < 4 || min_visible_points > 10000) return fail("min_visible_points: must be in [4, 10000]");
-  if (!(margin_px >= 0 && margin_px <= 100)) return fail("margin_px: must be in [0, 100]");
+  if (!(max_tilt_rad >= 0 && max_tilt_rad <= 1.2)) return vision::CheckFail(why, "max_tilt_rad: must be in [0, 1.2]");
+  if (!(border_square_px >= 8 && border_square_px <= 400)) return vision::CheckFail(why, "border_square_px: must be in [8, 400]");
+  if (!(inside_square_px >= 8 && inside_square_px <= 400)) return vision::CheckFail(why, "inside_square_px: must be in [8, 400]");
+  if (!(overhang_squares >= 0 && overhang_squares <= 10)) return vision::CheckFail(why, "overhang_squares: must be in [0, 10]");
+  if (!(inset_px >= 0 && inset_px <= 100)) return vision::CheckFail(why, "inset_px: must be in [0, 100]");
+  if (min_visible_points < 4 || min_visible_points > 10000) return vision::CheckFail(why, "min_visible_points: must be in [4, 10000]");
+  if (!(margin_px >= 0 && margin_px <= 100)) return vision::CheckFail(why, "margin_px: must be in [0, 100]");
   return true;
 }
 

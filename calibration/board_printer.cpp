@@ -8,6 +8,7 @@
 
 #include "calibration/board_pattern.h"
 #include "vision/core/atomic_file.h"
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -40,12 +41,8 @@ std::string Millimetres(double m) {
 }  // namespace
 
 bool PrintOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (dpi < 50 || dpi > 1200) return fail("dpi: must be in [50, 1200]");
-  if (!(margin_mm >= 0.0 && margin_mm <= 200.0)) return fail("margin_mm: must be in [0, 200]");
+  if (dpi < 50 || dpi > 1200) return vision::CheckFail(why, "dpi: must be in [50, 1200]");
+  if (!(margin_mm >= 0.0 && margin_mm <= 200.0)) return vision::CheckFail(why, "margin_mm: must be in [0, 200]");
   return true;
 }
 

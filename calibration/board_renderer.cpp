@@ -5,22 +5,19 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
 
 bool BoardRenderOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (supersampling < 1 || supersampling > 8) return fail("supersampling: must be in [1, 8]");
-  if (!(black >= 0 && black <= 255)) return fail("black: must be in [0, 255]");
-  if (!(white >= 0 && white <= 255 && white > black)) return fail("white: must be in [0, 255] and above black");
-  if (!(background >= 0 && background <= 255)) return fail("background: must be in [0, 255]");
-  if (!(border_squares >= 0 && border_squares <= 10)) return fail("border_squares: must be in [0, 10]");
-  if (!(blur_sigma_px >= 0 && blur_sigma_px <= 5)) return fail("blur_sigma_px: must be in [0, 5]");
-  if (!(noise_sigma >= 0 && noise_sigma <= 50)) return fail("noise_sigma: must be in [0, 50]");
+  if (supersampling < 1 || supersampling > 8) return vision::CheckFail(why, "supersampling: must be in [1, 8]");
+  if (!(black >= 0 && black <= 255)) return vision::CheckFail(why, "black: must be in [0, 255]");
+  if (!(white >= 0 && white <= 255 && white > black)) return vision::CheckFail(why, "white: must be in [0, 255] and above black");
+  if (!(background >= 0 && background <= 255)) return vision::CheckFail(why, "background: must be in [0, 255]");
+  if (!(border_squares >= 0 && border_squares <= 10)) return vision::CheckFail(why, "border_squares: must be in [0, 10]");
+  if (!(blur_sigma_px >= 0 && blur_sigma_px <= 5)) return vision::CheckFail(why, "blur_sigma_px: must be in [0, 5]");
+  if (!(noise_sigma >= 0 && noise_sigma <= 50)) return vision::CheckFail(why, "noise_sigma: must be in [0, 50]");
   return true;
 }
 

@@ -7,6 +7,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -77,13 +78,9 @@ std::optional<cv::Point2d> RefineSaddle(const cv::Mat& grey_f, cv::Point2d p, co
 }
 
 bool CharucoOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (min_corners < 4 || min_corners > 10000) return fail("min_corners: must be in [4, 10000]");
+  if (min_corners < 4 || min_corners > 10000) return vision::CheckFail(why, "min_corners: must be in [4, 10000]");
   if (max_subpix_half_window_px < 2 || max_subpix_half_window_px > 30)
-    return fail("max_subpix_half_window_px: must be in [2, 30]");
+    return vision::CheckFail(why, "max_subpix_half_window_px: must be in [2, 30]");
   return true;
 }
 

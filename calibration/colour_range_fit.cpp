@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -99,13 +100,9 @@ int Width(const HsvRange& r) {
 }  // namespace
 
 bool HsvFitOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(low_percentile >= 0 && low_percentile < 50)) return fail("low_percentile: must be in [0, 50)");
-  if (!(high_percentile > 50 && high_percentile <= 100)) return fail("high_percentile: must be in (50, 100]");
-  if (margin < 0 || margin > 50) return fail("margin: must be in [0, 50]");
+  if (!(low_percentile >= 0 && low_percentile < 50)) return vision::CheckFail(why, "low_percentile: must be in [0, 50)");
+  if (!(high_percentile > 50 && high_percentile <= 100)) return vision::CheckFail(why, "high_percentile: must be in (50, 100]");
+  if (margin < 0 || margin > 50) return vision::CheckFail(why, "margin: must be in [0, 50]");
   return true;
 }
 

@@ -5,17 +5,14 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
 
 bool CoverageOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (grid_columns < 1 || grid_columns > 64) return fail("grid_columns: must be in [1, 64]");
-  if (grid_rows < 1 || grid_rows > 64) return fail("grid_rows: must be in [1, 64]");
+  if (grid_columns < 1 || grid_columns > 64) return vision::CheckFail(why, "grid_columns: must be in [1, 64]");
+  if (grid_rows < 1 || grid_rows > 64) return vision::CheckFail(why, "grid_rows: must be in [1, 64]");
   return true;
 }
 

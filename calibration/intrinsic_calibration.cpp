@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -157,23 +158,19 @@ size_t PointCount(const std::vector<BoardView>& views) {
 }  // namespace
 
 bool IntrinsicOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
   if (!board.Check(why)) return false;
   if (fix_aspect_ratio && model == IntrinsicModel::kFisheye)
-    return fail("fix_aspect_ratio: not supported by the fisheye model (cv::fisheye has no such flag)");
+    return vision::CheckFail(why, "fix_aspect_ratio: not supported by the fisheye model (cv::fisheye has no such flag)");
   if (zero_tangential && model == IntrinsicModel::kFisheye)
-    return fail("zero_tangential: the fisheye model has no tangential coefficients");
-  if (!(aspect_ratio >= 0.2 && aspect_ratio <= 5.0)) return fail("aspect_ratio: must be in [0.2, 5]");
-  if (min_views < 1 || min_views > 10000) return fail("min_views: must be in [1, 10000]");
-  if (max_iterations < 1 || max_iterations > 10000) return fail("max_iterations: must be in [1, 10000]");
-  if (lens_passes < 0 || lens_passes > 10) return fail("lens_passes: must be in [0, 10]");
+    return vision::CheckFail(why, "zero_tangential: the fisheye model has no tangential coefficients");
+  if (!(aspect_ratio >= 0.2 && aspect_ratio <= 5.0)) return vision::CheckFail(why, "aspect_ratio: must be in [0.2, 5]");
+  if (min_views < 1 || min_views > 10000) return vision::CheckFail(why, "min_views: must be in [1, 10000]");
+  if (max_iterations < 1 || max_iterations > 10000) return vision::CheckFail(why, "max_iterations: must be in [1, 10000]");
+  if (lens_passes < 0 || lens_passes > 10) return vision::CheckFail(why, "lens_passes: must be in [0, 10]");
   if (!(undetermined_effect_px > 0.0 && undetermined_effect_px <= 1000.0))
-    return fail("undetermined_effect_px: must be in (0, 1000]");
+    return vision::CheckFail(why, "undetermined_effect_px: must be in (0, 1000]");
   if (!(simpler_model_tolerance >= 0.0 && simpler_model_tolerance <= 10.0))
-    return fail("simpler_model_tolerance: must be in [0, 10]");
+    return vision::CheckFail(why, "simpler_model_tolerance: must be in [0, 10]");
   if (!detection.Check(why)) return false;
   if (!coverage.Check(why)) return false;
   if (!uncertainty.Check(why)) return false;

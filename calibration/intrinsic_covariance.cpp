@@ -8,6 +8,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "vision/camera/distortion.h"
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -92,12 +93,8 @@ IntrinsicCovariance ComputeCovariance(const IntrinsicFit& fit, const FitSettings
 }
 
 bool UncertaintyOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (step_px < 2 || step_px > 256) return fail("step_px: must be in [2, 256]");
-  if (!(distance_m >= 0.0 && distance_m <= 1e4)) return fail("distance_m: must be in [0, 1e4] m (0: at infinity)");
+  if (step_px < 2 || step_px > 256) return vision::CheckFail(why, "step_px: must be in [2, 256]");
+  if (!(distance_m >= 0.0 && distance_m <= 1e4)) return vision::CheckFail(why, "distance_m: must be in [0, 1e4] m (0: at infinity)");
   return true;
 }
 

@@ -14,6 +14,7 @@
 
 #include "calibration/ceres_job_callback.h"
 #include "calibration/kinematic_residual.h"
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -304,24 +305,21 @@ const char* ToString(SolverTermination t) {
 }
 
 bool KinematicOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!initial.translation_m.allFinite() || !initial.rotation_rad.allFinite()) return fail("initial: must be finite");
-  if (!(huber_px > 0.0 && huber_px <= 1000.0)) return fail("huber_px: must be in (0, 1000]");
-  if (min_samples < 4 || min_samples > 100000) return fail("min_samples: must be in [4, 100000]");
-  if (max_iterations < 1 || max_iterations > 10000000) return fail("max_iterations: must be in [1, 1e7]");
-  if (!(initial_step_m > 0.0 && initial_step_m <= 0.5)) return fail("initial_step_m: must be in (0, 0.5]");
-  if (!(initial_step_rad > 0.0 && initial_step_rad <= 0.5)) return fail("initial_step_rad: must be in (0, 0.5]");
-  if (!(min_step_m > 0.0 && min_step_m <= initial_step_m)) return fail("min_step_m: must be in (0, initial_step_m]");
+  if (!initial.translation_m.allFinite() || !initial.rotation_rad.allFinite()) return vision::CheckFail(why, "initial: must be finite");
+  if (!(huber_px > 0.0 && huber_px <= 1000.0)) return vision::CheckFail(why, "huber_px: must be in (0, 1000]");
+  if (min_samples < 4 || min_samples > 100000) return vision::CheckFail(why, "min_samples: must be in [4, 100000]");
+  if (max_iterations < 1 || max_iterations > 10000000) return vision::CheckFail(why, "max_iterations: must be in [1, 1e7]");
+  if (!(initial_step_m > 0.0 && initial_step_m <= 0.5)) return vision::CheckFail(why, "initial_step_m: must be in (0, 0.5]");
+  if (!(initial_step_rad > 0.0 && initial_step_rad <= 0.5)) return vision::CheckFail(why, "initial_step_rad: must be in (0, 0.5]");
+  if (!(min_step_m > 0.0 && min_step_m <= initial_step_m)) return vision::CheckFail(why, "min_step_m: must be in (0, initial_step_m]");
   if (!(min_step_rad > 0.0 && min_step_rad <= initial_step_rad))
-    return fail("min_step_rad: must be in (0, initial_step_rad]");
-  if (!(initial_focal_scale >= 0.5 && initial_focal_scale <= 2.0)) return fail("initial_focal_scale: must be in [0.5, 2]");
-  if (!(initial_step_scale > 0.0 && initial_step_scale <= 0.5)) return fail("initial_step_scale: must be in (0, 0.5]");
+    return vision::CheckFail(why, "min_step_rad: must be in (0, initial_step_rad]");
+  if (!(initial_focal_scale >= 0.5 && initial_focal_scale <= 2.0))
+    return vision::CheckFail(why, "initial_focal_scale: must be in [0.5, 2]");
+  if (!(initial_step_scale > 0.0 && initial_step_scale <= 0.5)) return vision::CheckFail(why, "initial_step_scale: must be in (0, 0.5]");
   if (!(min_step_scale > 0.0 && min_step_scale <= initial_step_scale))
-    return fail("min_step_scale: must be in (0, initial_step_scale]");
-  if (free_count() == 0) return fail("free: at least one parameter must be free");
+    return vision::CheckFail(why, "min_step_scale: must be in (0, initial_step_scale]");
+  if (free_count() == 0) return vision::CheckFail(why, "free: at least one parameter must be free");
   return true;
 }
 

@@ -14,6 +14,7 @@
 
 #include "calibration/ceres_job_callback.h"
 #include "calibration/kinematic_residual.h"
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -100,22 +101,18 @@ vision::KinematicOffset ToOffset(const std::array<double, kNumOffsetParameters>&
 }  // namespace
 
 bool LineCalibrationOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
   if (!field.Check(why)) return false;
-  if (!initial.translation_m.allFinite() || !initial.rotation_rad.allFinite()) return fail("initial: must be finite");
-  if (gates_m.empty() || gates_m.size() > 20) return fail("gates_m: 1 to 20 rounds");
+  if (!initial.translation_m.allFinite() || !initial.rotation_rad.allFinite()) return vision::CheckFail(why, "initial: must be finite");
+  if (gates_m.empty() || gates_m.size() > 20) return vision::CheckFail(why, "gates_m: 1 to 20 rounds");
   for (double g : gates_m)
-    if (!(g > 0.0 && g <= 10.0)) return fail("gates_m: each must be in (0, 10] m");
-  if (!(max_angle_rad > 0.0 && max_angle_rad <= M_PI / 2)) return fail("max_angle_rad: must be in (0, pi/2]");
-  if (!(max_range_m > 0.0 && max_range_m <= 50.0)) return fail("max_range_m: must be in (0, 50]");
-  if (!(min_segment_px >= 0.0 && min_segment_px <= 1000.0)) return fail("min_segment_px: must be in [0, 1000]");
-  if (!(huber_px > 0.0 && huber_px <= 1000.0)) return fail("huber_px: must be in (0, 1000]");
-  if (max_iterations < 1 || max_iterations > 10000) return fail("max_iterations: must be in [1, 10000]");
+    if (!(g > 0.0 && g <= 10.0)) return vision::CheckFail(why, "gates_m: each must be in (0, 10] m");
+  if (!(max_angle_rad > 0.0 && max_angle_rad <= M_PI / 2)) return vision::CheckFail(why, "max_angle_rad: must be in (0, pi/2]");
+  if (!(max_range_m > 0.0 && max_range_m <= 50.0)) return vision::CheckFail(why, "max_range_m: must be in (0, 50]");
+  if (!(min_segment_px >= 0.0 && min_segment_px <= 1000.0)) return vision::CheckFail(why, "min_segment_px: must be in [0, 1000]");
+  if (!(huber_px > 0.0 && huber_px <= 1000.0)) return vision::CheckFail(why, "huber_px: must be in (0, 1000]");
+  if (max_iterations < 1 || max_iterations > 10000) return vision::CheckFail(why, "max_iterations: must be in [1, 10000]");
   if (min_matched_segments < 3 || min_matched_segments > 1000000)
-    return fail("min_matched_segments: must be in [3, 1e6]");
+    return vision::CheckFail(why, "min_matched_segments: must be in [3, 1e6]");
   return true;
 }
 

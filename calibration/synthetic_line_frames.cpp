@@ -5,6 +5,7 @@
 #include <random>
 
 #include "calibration/synthetic_samples.h"
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -18,19 +19,15 @@ std::vector<vision::FieldPose> SyntheticLineOptions::DefaultRobotPoses() {
 }
 
 bool SyntheticLineOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
   if (!field.Check(why)) return false;
-  if (robot_poses.empty()) return fail("robot_poses: at least one");
-  if (!(head_yaw_max_rad >= 0 && head_yaw_max_rad <= M_PI)) return fail("head_yaw_max_rad: must be in [0, pi]");
+  if (robot_poses.empty()) return vision::CheckFail(why, "robot_poses: at least one");
+  if (!(head_yaw_max_rad >= 0 && head_yaw_max_rad <= M_PI)) return vision::CheckFail(why, "head_yaw_max_rad: must be in [0, pi]");
   if (!(head_pitch_min_rad >= -M_PI / 2 && head_pitch_max_rad <= M_PI / 2 && head_pitch_min_rad <= head_pitch_max_rad))
-    return fail("head_pitch_min_rad/head_pitch_max_rad: must be ordered within [-pi/2, pi/2]");
-  if (!(chunk_px >= 5 && chunk_px <= 1000)) return fail("chunk_px: must be in [5, 1000]");
-  if (!(endpoint_noise_px >= 0 && endpoint_noise_px <= 20)) return fail("endpoint_noise_px: must be in [0, 20]");
-  if (!(outlier_fraction >= 0 && outlier_fraction <= 5)) return fail("outlier_fraction: must be in [0, 5]");
-  if (!(max_range_m > 0 && max_range_m <= 50)) return fail("max_range_m: must be in (0, 50]");
+    return vision::CheckFail(why, "head_pitch_min_rad/head_pitch_max_rad: must be ordered within [-pi/2, pi/2]");
+  if (!(chunk_px >= 5 && chunk_px <= 1000)) return vision::CheckFail(why, "chunk_px: must be in [5, 1000]");
+  if (!(endpoint_noise_px >= 0 && endpoint_noise_px <= 20)) return vision::CheckFail(why, "endpoint_noise_px: must be in [0, 20]");
+  if (!(outlier_fraction >= 0 && outlier_fraction <= 5)) return vision::CheckFail(why, "outlier_fraction: must be in [0, 5]");
+  if (!(max_range_m > 0 && max_range_m <= 50)) return vision::CheckFail(why, "max_range_m: must be in (0, 50]");
   return true;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -16,21 +17,17 @@ vision::KinematicOffset SyntheticSampleOptions::DefaultTrueOffset() {
 }
 
 bool SyntheticSampleOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (count < 1 || count > 100000) return fail("count: must be in [1, 100000]");
-  if (head_poses < 1 || head_poses > count) return fail("head_poses: must be in [1, count]");
-  if (!(pixel_noise_px >= 0 && pixel_noise_px <= 50)) return fail("pixel_noise_px: must be in [0, 50]");
-  if (outliers < 0 || outliers > count) return fail("outliers: must be in [0, count]");
-  if (!(outlier_px >= 0 && outlier_px <= 1000)) return fail("outlier_px: must be in [0, 1000]");
-  if (!(head_yaw_max_rad >= 0 && head_yaw_max_rad <= M_PI)) return fail("head_yaw_max_rad: must be in [0, pi]");
+  if (count < 1 || count > 100000) return vision::CheckFail(why, "count: must be in [1, 100000]");
+  if (head_poses < 1 || head_poses > count) return vision::CheckFail(why, "head_poses: must be in [1, count]");
+  if (!(pixel_noise_px >= 0 && pixel_noise_px <= 50)) return vision::CheckFail(why, "pixel_noise_px: must be in [0, 50]");
+  if (outliers < 0 || outliers > count) return vision::CheckFail(why, "outliers: must be in [0, count]");
+  if (!(outlier_px >= 0 && outlier_px <= 1000)) return vision::CheckFail(why, "outlier_px: must be in [0, 1000]");
+  if (!(head_yaw_max_rad >= 0 && head_yaw_max_rad <= M_PI)) return vision::CheckFail(why, "head_yaw_max_rad: must be in [0, pi]");
   if (!(head_pitch_min_rad >= -M_PI / 2 && head_pitch_max_rad <= M_PI / 2 && head_pitch_min_rad <= head_pitch_max_rad))
-    return fail("head_pitch_min_rad/head_pitch_max_rad: must be ordered within [-pi/2, pi/2]");
-  if (!(torso_tilt_max_rad >= 0 && torso_tilt_max_rad <= 0.5)) return fail("torso_tilt_max_rad: must be in [0, 0.5]");
-  if (!(min_range_m >= 0 && max_range_m > min_range_m)) return fail("min_range_m/max_range_m: need 0 <= min < max");
-  if (!(margin_px >= 0 && margin_px <= 100)) return fail("margin_px: must be in [0, 100]");
+    return vision::CheckFail(why, "head_pitch_min_rad/head_pitch_max_rad: must be ordered within [-pi/2, pi/2]");
+  if (!(torso_tilt_max_rad >= 0 && torso_tilt_max_rad <= 0.5)) return vision::CheckFail(why, "torso_tilt_max_rad: must be in [0, 0.5]");
+  if (!(min_range_m >= 0 && max_range_m > min_range_m)) return vision::CheckFail(why, "min_range_m/max_range_m: need 0 <= min < max");
+  if (!(margin_px >= 0 && margin_px <= 100)) return vision::CheckFail(why, "margin_px: must be in [0, 100]");
   return true;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "vision/core/check_fail.h"
 #include "vision/io/recording.h"
 #include "vision/pipeline/pipeline_stages.h"
 #include "vision/synth/ground_truth.h"
@@ -21,16 +22,13 @@ cv::Rect SquareAround(const Eigen::Vector2d& c, double r) {
 }  // namespace
 
 bool HarvestOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (every < 1 || every > 1000) return fail("every: must be in [1, 1000]");
-  if (!(min_visible >= 0 && min_visible <= 1)) return fail("min_visible: must be in [0, 1]");
-  if (!(min_radius_px >= 1 && min_radius_px <= 500)) return fail("min_radius_px: must be in [1, 500]");
-  if (max_positives < 0 || max_negatives < 0) return fail("max_positives, max_negatives: must be >= 0");
-  if (!(clearance >= 1 && clearance <= 10)) return fail("clearance: must be in [1, 10]");
-  if (!(match_distance >= 0 && match_distance <= 1 && match_radius >= 0 && match_radius <= 1)) return fail("match_distance, match_radius: must be in [0, 1]");
+  if (every < 1 || every > 1000) return vision::CheckFail(why, "every: must be in [1, 1000]");
+  if (!(min_visible >= 0 && min_visible <= 1)) return vision::CheckFail(why, "min_visible: must be in [0, 1]");
+  if (!(min_radius_px >= 1 && min_radius_px <= 500)) return vision::CheckFail(why, "min_radius_px: must be in [1, 500]");
+  if (max_positives < 0 || max_negatives < 0) return vision::CheckFail(why, "max_positives, max_negatives: must be >= 0");
+  if (!(clearance >= 1 && clearance <= 10)) return vision::CheckFail(why, "clearance: must be in [1, 10]");
+  if (!(match_distance >= 0 && match_distance <= 1 && match_radius >= 0 && match_radius <= 1))
+    return vision::CheckFail(why, "match_distance, match_radius: must be in [0, 1]");
   return true;
 }
 

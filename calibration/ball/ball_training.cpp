@@ -8,6 +8,7 @@
 #include <set>
 
 #include "calibration/ball/ball_augmentation.h"
+#include "vision/core/check_fail.h"
 
 namespace sv::calibration {
 namespace {
@@ -103,20 +104,16 @@ std::vector<HsvHistograms> Prototypes(const std::vector<HsvHistograms>& samples,
 }  // namespace
 
 bool BallTrainingOptions::Check(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
   std::string w;
-  if (!layout.Check(&w)) return fail("layout." + w);
-  if (layout.context > SampleSet::kCropContext) return fail("layout.context: at most the sample crops' 1.5");
-  if (!cascade.Check(&w)) return fail("cascade." + w);
-  if (!colour_bins.Check(&w)) return fail("colour." + w);
-  if (!(colour_disc_fraction > 0 && colour_disc_fraction <= 1)) return fail("colour_disc_fraction: must be in (0, 1]");
-  if (colour_prototypes < 1 || colour_prototypes > 64) return fail("colour_prototypes: must be in [1, 64]");
-  if (!(colour_quantile > 0 && colour_quantile <= 1)) return fail("colour_quantile: must be in (0, 1]");
-  if (!(colour_margin >= 0 && colour_margin <= 1)) return fail("colour_margin: must be in [0, 1]");
-  if (!(test_fraction >= 0 && test_fraction <= 0.9)) return fail("test_fraction: must be in [0, 0.9]");
+  if (!layout.Check(&w)) return vision::CheckFail(why, "layout." + w);
+  if (layout.context > SampleSet::kCropContext) return vision::CheckFail(why, "layout.context: at most the sample crops' 1.5");
+  if (!cascade.Check(&w)) return vision::CheckFail(why, "cascade." + w);
+  if (!colour_bins.Check(&w)) return vision::CheckFail(why, "colour." + w);
+  if (!(colour_disc_fraction > 0 && colour_disc_fraction <= 1)) return vision::CheckFail(why, "colour_disc_fraction: must be in (0, 1]");
+  if (colour_prototypes < 1 || colour_prototypes > 64) return vision::CheckFail(why, "colour_prototypes: must be in [1, 64]");
+  if (!(colour_quantile > 0 && colour_quantile <= 1)) return vision::CheckFail(why, "colour_quantile: must be in (0, 1]");
+  if (!(colour_margin >= 0 && colour_margin <= 1)) return vision::CheckFail(why, "colour_margin: must be in [0, 1]");
+  if (!(test_fraction >= 0 && test_fraction <= 0.9)) return vision::CheckFail(why, "test_fraction: must be in [0, 0.9]");
   return true;
 }
 
@@ -182,7 +179,8 @@ BallTrainingResult TrainBallCascade(const SampleSet& set, const BallTrainingOpti
       if (!held_out && o.augment_negatives) {
         const std::vector<AugmentedCrop> versions = AugmentBall(crop.value());
         for (size_t k = 1; k < versions.size(); ++k) {
-          const std::vector<float> y = vision::HogFeatures(vision::WindowFromCrop(versions[k].crop, SampleSet::kCropContext, o.layout), o.layout);
+          const std::vector<float> y = vision::HogFeatures(
+              vision::WindowFromCrop(versions[k].crop, SampleSet::kCropContext, o.layout), o.layout);
           train_neg.push_back(cv::Mat(1, features, CV_32F, const_cast<float*>(y.data())));
           train_neg_colour.push_back(h);
         }

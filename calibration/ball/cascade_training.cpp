@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::calibration {
@@ -60,15 +61,11 @@ cv::Mat RowsWhere(const cv::Mat& rows, const std::vector<bool>& keep) {
 }  // namespace
 
 bool CascadeTrainingOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (weak_classifiers < 1 || weak_classifiers > 1000) return fail("weak_classifiers: must be in [1, 1000]");
-  if (max_stages < 1 || max_stages > 100) return fail("max_stages: must be in [1, 100]");
-  if (!(min_hit_rate > 0 && min_hit_rate <= 1)) return fail("min_hit_rate: must be in (0, 1]");
-  if (!(max_false_alarm_rate > 0 && max_false_alarm_rate <= 1)) return fail("max_false_alarm_rate: must be in (0, 1]");
-  if (min_negatives < 1 || min_negatives > 1000000) return fail("min_negatives: must be in [1, 1000000]");
+  if (weak_classifiers < 1 || weak_classifiers > 1000) return vision::CheckFail(why, "weak_classifiers: must be in [1, 1000]");
+  if (max_stages < 1 || max_stages > 100) return vision::CheckFail(why, "max_stages: must be in [1, 100]");
+  if (!(min_hit_rate > 0 && min_hit_rate <= 1)) return vision::CheckFail(why, "min_hit_rate: must be in (0, 1]");
+  if (!(max_false_alarm_rate > 0 && max_false_alarm_rate <= 1)) return vision::CheckFail(why, "max_false_alarm_rate: must be in (0, 1]");
+  if (min_negatives < 1 || min_negatives > 1000000) return vision::CheckFail(why, "min_negatives: must be in [1, 1000000]");
   return true;
 }
 

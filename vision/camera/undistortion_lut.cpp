@@ -5,6 +5,8 @@
 #include <limits>
 #include <opencv2/core/utility.hpp>
 
+#include "vision/core/check_fail.h"
+
 namespace sv::vision {
 
 UndistortionLut::UndistortionLut(const CameraModel& camera)
@@ -41,11 +43,10 @@ cv::Mat UndistortionLut::ValidMask() const {
 }
 
 bool DistortionLut::Options::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (!(cell_px > 0.0 && cell_px <= 8.0)) return fail("cell_px: must be in (0, 8]");
-  if (margin_cells < 0 || margin_cells > 64) return fail("margin_cells: must be in [0, 64]");
-  if (!(max_off_axis_deg > 0.0 && max_off_axis_deg <= 89.0)) return fail("max_off_axis_deg: must be in (0, 89]");
-  if (max_bytes < (size_t{1} << 20) || max_bytes > (size_t{1} << 30)) return fail("max_bytes: must be in [1 MiB, 1 GiB]");
+  if (!(cell_px > 0.0 && cell_px <= 8.0)) return CheckFail(why, "cell_px: must be in (0, 8]");
+  if (margin_cells < 0 || margin_cells > 64) return CheckFail(why, "margin_cells: must be in [0, 64]");
+  if (!(max_off_axis_deg > 0.0 && max_off_axis_deg <= 89.0)) return CheckFail(why, "max_off_axis_deg: must be in (0, 89]");
+  if (max_bytes < (size_t{1} << 20) || max_bytes > (size_t{1} << 30)) return CheckFail(why, "max_bytes: must be in [1 MiB, 1 GiB]");
   return true;
 }
 

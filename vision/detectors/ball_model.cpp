@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "vision/core/atomic_file.h"
+#include "vision/core/check_fail.h"
 #include "vision/core/resources.h"
 #include "vision/core/whole_number.h"
 #include "vision/core/yaml_io.h"
@@ -102,7 +103,8 @@ Result<BallModel> FromRoot(const cv::FileNode& root, const std::string& name) {
     stage.positive_median = static_cast<float>(r.Number(s, "positive_median", where));
     const std::vector<float> flat = r.Floats(s, "stumps", where);
     if (!r.why.empty()) break;
-    if (flat.empty() || flat.size() % 4 != 0) return Error{name + ": " + where + "stumps: expected 4 numbers per stump (feature, threshold, left, right)"};
+    if (flat.empty() || flat.size() % 4 != 0)
+      return Error{name + ": " + where + "stumps: expected 4 numbers per stump (feature, threshold, left, right)"};
     for (size_t i = 0; i < flat.size(); i += 4) {
       if (!IsWholeNumberIn(flat[i], 0, kMaxInt)) return Error{name + ": " + where + "stumps: a feature index is not a non-negative integer"};
       stage.stumps.push_back({static_cast<int>(flat[i]), flat[i + 1], flat[i + 2], flat[i + 3]});
@@ -125,36 +127,33 @@ void WriteFloats(cv::FileStorage& fs, const char* key, const std::vector<float>&
 }  // namespace
 
 bool BallModel::Check(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
   std::string w;
-  if (!layout.Check(&w)) return fail("hog." + w);
+  if (!layout.Check(&w)) return CheckFail(why, "hog." + w);
   const int features = layout.FeatureCount();
   for (size_t k = 0; k < cascade.stages.size(); ++k) {
     const CascadeStage& s = cascade.stages[k];
     const std::string where = "stages[" + std::to_string(k) + "].";
-    if (s.stumps.empty()) return fail(where + "stumps: a stage needs at least one stump");
-    if (!Finite(s.threshold) || !Finite(s.positive_median)) return fail(where + "threshold: not finite");
+    if (s.stumps.empty()) return CheckFail(why, where + "stumps: a stage needs at least one stump");
+    if (!Finite(s.threshold) || !Finite(s.positive_median)) return CheckFail(why, where + "threshold: not finite");
     for (const Stump& t : s.stumps) {
       if (t.feature < 0 || t.feature >= features)
-        return fail(where + "stumps: feature " + std::to_string(t.feature) + " outside the " + std::to_string(features) + " HOG features");
-      if (!Finite(t.threshold) || !Finite(t.left) || !Finite(t.right)) return fail(where + "stumps: a value is not finite");
+        return CheckFail(why, where + "stumps: feature " + std::to_string(t.feature) + " outside the " +
+                                  std::to_string(features) + " HOG features");
+      if (!Finite(t.threshold) || !Finite(t.left) || !Finite(t.right)) return CheckFail(why, where + "stumps: a value is not finite");
     }
   }
-  if (!colour.bins.Check(&w)) return fail("colour." + w);
-  if (!(colour.disc_fraction > 0 && colour.disc_fraction <= 1)) return fail("colour.disc_fraction: must be in (0, 1]");
-  if (!(colour.max_distance >= 0 && colour.max_distance <= 1)) return fail("colour.max_distance: must be in [0, 1]");
+  if (!colour.bins.Check(&w)) return CheckFail(why, "colour." + w);
+  if (!(colour.disc_fraction > 0 && colour.disc_fraction <= 1)) return CheckFail(why, "colour.disc_fraction: must be in (0, 1]");
+  if (!(colour.max_distance >= 0 && colour.max_distance <= 1)) return CheckFail(why, "colour.max_distance: must be in [0, 1]");
   for (size_t k = 0; k < colour.prototypes.size(); ++k) {
     const HsvHistograms& p = colour.prototypes[k];
     const std::string where = "colour.prototypes[" + std::to_string(k) + "]";
     if (p.h.size() != static_cast<size_t>(colour.bins.hue_length()) || p.s.size() != static_cast<size_t>(colour.bins.s) ||
         p.v.size() != static_cast<size_t>(colour.bins.v))
-      return fail(where + ": the histograms' lengths differ from h_bins (+1 with grey_s), s_bins, v_bins");
+      return CheckFail(why, where + ": the histograms' lengths differ from h_bins (+1 with grey_s), s_bins, v_bins");
     for (const auto* h : {&p.h, &p.s, &p.v})
       for (float x : *h)
-        if (!Finite(x) || x < 0) return fail(where + ": a histogram value is negative or not finite");
+        if (!Finite(x) || x < 0) return CheckFail(why, where + ": a histogram value is negative or not finite");
   }
   return true;
 }
@@ -181,9 +180,12 @@ std::string FormatBallModel(const BallModel& m) {
   cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   fs << "format" << kBallModelFormat << "version" << kBallModelVersion;
   fs << "description" << m.description;
-  fs << "hog" << "{" << "window_px" << m.layout.window_px << "cell_px" << m.layout.cell_px << "block_px" << m.layout.block_px
-     << "block_stride_px" << m.layout.block_stride_px << "bins" << m.layout.bins << "signed_gradient" << (m.layout.signed_gradient ? 1 : 0) << "energy_cell_px" << m.layout.energy_cell_px
-     << "context" << m.layout.context << "}";
+  fs << "hog"
+     << "{"
+     << "window_px" << m.layout.window_px << "cell_px" << m.layout.cell_px << "block_px" << m.layout.block_px
+     << "block_stride_px" << m.layout.block_stride_px << "bins" << m.layout.bins << "signed_gradient"
+     << (m.layout.signed_gradient ? 1 : 0) << "energy_cell_px" << m.layout.energy_cell_px << "context"
+     << m.layout.context << "}";
   fs << "colour" << "{" << "h_bins" << m.colour.bins.h << "s_bins" << m.colour.bins.s << "v_bins" << m.colour.bins.v << "grey_s" << m.colour.bins.grey_s
      << "disc_fraction" << m.colour.disc_fraction << "max_distance" << m.colour.max_distance;
   fs << "prototypes" << "[";

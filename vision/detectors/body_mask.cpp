@@ -4,12 +4,13 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/core/check_fail.h"
+
 namespace sv::vision {
 
 bool BodyMaskOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (!(min_m.array() < max_m.array()).all()) return fail("min_m/max_m: every coordinate of min_m must be below max_m's");
-  if (dilate_px < 0 || dilate_px > 50) return fail("dilate_px: must be in [0, 50]");
+  if (!(min_m.array() < max_m.array()).all()) return CheckFail(why, "min_m/max_m: every coordinate of min_m must be below max_m's");
+  if (dilate_px < 0 || dilate_px > 50) return CheckFail(why, "dilate_px: must be in [0, 50]");
   return true;
 }
 

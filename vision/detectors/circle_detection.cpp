@@ -3,18 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::vision {
 
 bool CircleFitOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (!(radius_m > 0)) return fail("radius_m: must be > 0");
-  if (!(radius_tolerance_m > 0 && radius_tolerance_m < radius_m)) return fail("radius_tolerance_m: must be in (0, radius_m)");
-  if (min_points < 1) return fail("min_points: must be >= 1");
-  if (!(max_spread_m > 0)) return fail("max_spread_m: must be > 0");
-  if (max_candidates < 1 || max_candidates > 100) return fail("max_candidates: must be in [1, 100]");
-  if (max_segments < 3 || max_segments > 100000) return fail("max_segments: must be in [3, 100000]");
+  if (!(radius_m > 0)) return CheckFail(why, "radius_m: must be > 0");
+  if (!(radius_tolerance_m > 0 && radius_tolerance_m < radius_m)) return CheckFail(why, "radius_tolerance_m: must be in (0, radius_m)");
+  if (min_points < 1) return CheckFail(why, "min_points: must be >= 1");
+  if (!(max_spread_m > 0)) return CheckFail(why, "max_spread_m: must be > 0");
+  if (max_candidates < 1 || max_candidates > 100) return CheckFail(why, "max_candidates: must be in [1, 100]");
+  if (max_segments < 3 || max_segments > 100000) return CheckFail(why, "max_segments: must be in [3, 100000]");
   return true;
 }
 

@@ -3,18 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vision/core/check_fail.h"
+
 namespace sv::vision {
 
 bool CircleEvidenceOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (samples < 8 || samples > 720) return fail("samples: must be in [8, 720]");
-  if (min_in_view < 1) return fail("min_in_view: must be >= 1");
-  if (!(min_on_line >= 0 && min_on_line <= 1)) return fail("min_on_line: must be in [0, 1]");
-  if (white_contrast < 0 || white_contrast > 255) return fail("white_contrast: must be in [0, 255]");
-  if (search_px < 0 || search_px > 10) return fail("search_px: must be in [0, 10]");
-  if (!(grass_offset_m > 0 && grass_offset_m <= 1)) return fail("grass_offset_m: must be in (0, 1]");
-  if (!(grass_min_px >= 1 && grass_min_px <= 50)) return fail("grass_min_px: must be in [1, 50]");
-  if (!(max_distance_m > 0)) return fail("max_distance_m: must be > 0");
+  if (samples < 8 || samples > 720) return CheckFail(why, "samples: must be in [8, 720]");
+  if (min_in_view < 1) return CheckFail(why, "min_in_view: must be >= 1");
+  if (!(min_on_line >= 0 && min_on_line <= 1)) return CheckFail(why, "min_on_line: must be in [0, 1]");
+  if (white_contrast < 0 || white_contrast > 255) return CheckFail(why, "white_contrast: must be in [0, 255]");
+  if (search_px < 0 || search_px > 10) return CheckFail(why, "search_px: must be in [0, 10]");
+  if (!(grass_offset_m > 0 && grass_offset_m <= 1)) return CheckFail(why, "grass_offset_m: must be in (0, 1]");
+  if (!(grass_min_px >= 1 && grass_min_px <= 50)) return CheckFail(why, "grass_min_px: must be in [1, 50]");
+  if (!(max_distance_m > 0)) return CheckFail(why, "max_distance_m: must be > 0");
   return true;
 }
 

@@ -4,21 +4,21 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/core/check_fail.h"
 #include "vision/detectors/connected_components.h"
 #include "vision/detectors/polygon_clip.h"
 
 namespace sv::vision {
 
 bool FieldBoundaryOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (scale < 1 || scale > 4) return fail("scale: must be in [1, 4]");
-  if (min_region_area_px < 1) return fail("min_region_area_px: must be >= 1");
-  if (max_regions < 1) return fail("max_regions: must be >= 1");
-  if (!(contour_epsilon_px >= 0)) return fail("contour_epsilon_px: must be >= 0");
-  if (edge_points < 0 || edge_points > 100) return fail("edge_points: must be in [0, 100]");
-  if (open_px < 0 || open_px > 15) return fail("open_px: must be in [0, 15]");
-  if (close_px < 0 || close_px > 15) return fail("close_px: must be in [0, 15]");
-  if (!(min_region_fraction >= 0 && min_region_fraction <= 1)) return fail("min_region_fraction: must be in [0, 1]");
+  if (scale < 1 || scale > 4) return CheckFail(why, "scale: must be in [1, 4]");
+  if (min_region_area_px < 1) return CheckFail(why, "min_region_area_px: must be >= 1");
+  if (max_regions < 1) return CheckFail(why, "max_regions: must be >= 1");
+  if (!(contour_epsilon_px >= 0)) return CheckFail(why, "contour_epsilon_px: must be >= 0");
+  if (edge_points < 0 || edge_points > 100) return CheckFail(why, "edge_points: must be in [0, 100]");
+  if (open_px < 0 || open_px > 15) return CheckFail(why, "open_px: must be in [0, 15]");
+  if (close_px < 0 || close_px > 15) return CheckFail(why, "close_px: must be in [0, 15]");
+  if (!(min_region_fraction >= 0 && min_region_fraction <= 1)) return CheckFail(why, "min_region_fraction: must be in [0, 1]");
   return true;
 }
 

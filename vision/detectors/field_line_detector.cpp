@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/core/check_fail.h"
 #include "vision/detectors/option_range_check.h"
 #include "vision/detectors/paper_probabilities.h"
 #include "vision/detectors/probabilistic_hough.h"
@@ -13,20 +14,16 @@
 namespace sv::vision {
 
 bool FieldLineOptions::Check(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
   OptionRangeCheck range;
   VisitFieldLineOptions(*this, range);
-  if (!range.ok()) return fail(range.why());
-  if (blur_px > 1 && blur_px % 2 == 0) return fail("blur_px: must be 0, 1 or odd up to 9");
-  if (!(canny_low <= canny_high)) return fail("canny_low: must be <= canny_high");
-  if (min_v_w > check_points) return fail("min_v_w: must be <= check_points");
-  if (min_v_g > 2 * check_points) return fail("min_v_g: must be <= 2 * check_points");
-  if (min_v_e > 2 * check_points) return fail("min_v_e: must be <= 2 * check_points");
+  if (!range.ok()) return CheckFail(why, range.why());
+  if (blur_px > 1 && blur_px % 2 == 0) return CheckFail(why, "blur_px: must be 0, 1 or odd up to 9");
+  if (!(canny_low <= canny_high)) return CheckFail(why, "canny_low: must be <= canny_high");
+  if (min_v_w > check_points) return CheckFail(why, "min_v_w: must be <= check_points");
+  if (min_v_g > 2 * check_points) return CheckFail(why, "min_v_g: must be <= 2 * check_points");
+  if (min_v_e > 2 * check_points) return CheckFail(why, "min_v_e: must be <= 2 * check_points");
   std::string w;
-  if (!merge.Check(&w)) return fail("merge." + w);
+  if (!merge.Check(&w)) return CheckFail(why, "merge." + w);
   return true;
 }
 

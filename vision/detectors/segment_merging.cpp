@@ -4,14 +4,14 @@
 #include <cmath>
 #include <string>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::vision {
 
 bool MergeOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (!(max_distance > 0)) return fail("max_distance: must be > 0");
-  if (!(max_angle_deg > 0 && max_angle_deg <= 90)) return fail("max_angle_deg: must be in (0, 90]");
+  if (!(max_distance > 0)) return CheckFail(why, "max_distance: must be > 0");
+  if (!(max_angle_deg > 0 && max_angle_deg <= 90)) return CheckFail(why, "max_angle_deg: must be in (0, 90]");
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 #include "vision/evaluation/matching.h"
 #include "vision/pipeline/pipelines_by_size.h"
@@ -13,18 +14,14 @@
 namespace sv::vision {
 
 bool RealScoreOptions::Check(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
   if (!std::isfinite(boundary_min_iou) || boundary_min_iou < 0 || boundary_min_iou > 1)
-    return fail("boundary_min_iou: must be in [0, 1]");
+    return CheckFail(why, "boundary_min_iou: must be in [0, 1]");
   if (!std::isfinite(boundary_false_iou) || boundary_false_iou < 0 || boundary_false_iou > boundary_min_iou)
-    return fail("boundary_false_iou: must be in [0, boundary_min_iou]");
+    return CheckFail(why, "boundary_false_iou: must be in [0, boundary_min_iou]");
   if (!std::isfinite(on_field_tolerance_px) || on_field_tolerance_px < 0 || on_field_tolerance_px > 100)
-    return fail("on_field_tolerance_px: must be in [0, 100]");
+    return CheckFail(why, "on_field_tolerance_px: must be in [0, 100]");
   std::string lines_why;
-  if (!lines.Check(&lines_why)) return fail("lines." + lines_why);
+  if (!lines.Check(&lines_why)) return CheckFail(why, "lines." + lines_why);
   return true;
 }
 

@@ -1,18 +1,21 @@
 #include "vision/geometry/field_model.h"
 
+#include "vision/core/check_fail.h"
+
 namespace sv::vision {
 
 bool FieldDimensions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (!(length_m > 1 && length_m <= 30)) return fail("length_m: must be in (1, 30]");
-  if (!(width_m > 1 && width_m <= 20)) return fail("width_m: must be in (1, 20]");
-  if (!(line_width_m > 0 && line_width_m <= 0.2)) return fail("line_width_m: must be in (0, 0.2]");
-  if (!(centre_circle_diameter_m > 0 && centre_circle_diameter_m < width_m)) return fail("centre_circle_diameter_m: must be in (0, width_m)");
-  if (!(goal_width_m > 0 && goal_width_m < width_m)) return fail("goal_width_m: must be in (0, width_m)");
-  if (!(goal_area_width_m > 0 && goal_area_width_m <= width_m)) return fail("goal_area_width_m: must be in (0, width_m]");
-  if (!(goal_area_length_m > 0 && goal_area_length_m < length_m / 2)) return fail("goal_area_length_m: must be in (0, length_m/2)");
-  if (!(goal_height_m > 0 && goal_height_m <= 3)) return fail("goal_height_m: must be in (0, 3]");
-  if (!(border_strip_m >= 0 && border_strip_m <= 5)) return fail("border_strip_m: must be in [0, 5]");
+  if (!(length_m > 1 && length_m <= 30)) return CheckFail(why, "length_m: must be in (1, 30]");
+  if (!(width_m > 1 && width_m <= 20)) return CheckFail(why, "width_m: must be in (1, 20]");
+  if (!(line_width_m > 0 && line_width_m <= 0.2)) return CheckFail(why, "line_width_m: must be in (0, 0.2]");
+  if (!(centre_circle_diameter_m > 0 && centre_circle_diameter_m < width_m))
+    return CheckFail(why, "centre_circle_diameter_m: must be in (0, width_m)");
+  if (!(goal_width_m > 0 && goal_width_m < width_m)) return CheckFail(why, "goal_width_m: must be in (0, width_m)");
+  if (!(goal_area_width_m > 0 && goal_area_width_m <= width_m))
+    return CheckFail(why, "goal_area_width_m: must be in (0, width_m]");
+  if (!(goal_area_length_m > 0 && goal_area_length_m < length_m / 2)) return CheckFail(why, "goal_area_length_m: must be in (0, length_m/2)");
+  if (!(goal_height_m > 0 && goal_height_m <= 3)) return CheckFail(why, "goal_height_m: must be in (0, 3]");
+  if (!(border_strip_m >= 0 && border_strip_m <= 5)) return CheckFail(why, "border_strip_m: must be in [0, 5]");
   return true;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "vision/core/check_fail.h"
+
 namespace sv::vision {
 
 Eigen::Isometry3d KinematicOffset::Transform() const {
@@ -12,13 +14,12 @@ Eigen::Isometry3d KinematicOffset::Transform() const {
 }
 
 bool RobotDescription::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (!(torso_height_m > 0.0 && torso_height_m <= 2.0)) return fail("torso_height_m: must be in (0, 2]");
+  if (!(torso_height_m > 0.0 && torso_height_m <= 2.0)) return CheckFail(why, "torso_height_m: must be in (0, 2]");
   if (!neck_in_torso_m.allFinite() || !head_pitch_in_neck_m.allFinite() || !camera_in_head_m.allFinite())
-    return fail("neck_in_torso_m/head_pitch_in_neck_m/camera_in_head_m: must be finite");
-  if (!(std::abs(camera_mount_pitch_rad) <= M_PI / 2)) return fail("camera_mount_pitch_rad: must be in [-pi/2, pi/2]");
-  if (!(head_yaw_limit_rad > 0.0 && head_yaw_limit_rad <= M_PI)) return fail("head_yaw_limit_rad: must be in (0, pi]");
-  if (!(head_pitch_min_rad < head_pitch_max_rad)) return fail("head_pitch_min_rad: must be below head_pitch_max_rad");
+    return CheckFail(why, "neck_in_torso_m/head_pitch_in_neck_m/camera_in_head_m: must be finite");
+  if (!(std::abs(camera_mount_pitch_rad) <= M_PI / 2)) return CheckFail(why, "camera_mount_pitch_rad: must be in [-pi/2, pi/2]");
+  if (!(head_yaw_limit_rad > 0.0 && head_yaw_limit_rad <= M_PI)) return CheckFail(why, "head_yaw_limit_rad: must be in (0, pi]");
+  if (!(head_pitch_min_rad < head_pitch_max_rad)) return CheckFail(why, "head_pitch_min_rad: must be below head_pitch_max_rad");
   return true;
 }
 

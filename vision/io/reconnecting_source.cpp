@@ -2,15 +2,16 @@
 
 #include <algorithm>
 
+#include "vision/core/check_fail.h"
+
 namespace sv::vision {
 
 bool ReconnectPolicy::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
   using std::chrono::milliseconds;
-  if (initial_delay < milliseconds(0) || initial_delay > milliseconds(60000)) return fail("initial_delay: must be in [0, 60 s]");
-  if (max_delay < initial_delay || max_delay > milliseconds(60000)) return fail("max_delay: must be in [initial_delay, 60 s]");
-  if (!(factor >= 1.0 && factor <= 10.0)) return fail("factor: must be in [1, 10]");
-  if (max_attempts < 0) return fail("max_attempts: must be >= 0");
+  if (initial_delay < milliseconds(0) || initial_delay > milliseconds(60000)) return CheckFail(why, "initial_delay: must be in [0, 60 s]");
+  if (max_delay < initial_delay || max_delay > milliseconds(60000)) return CheckFail(why, "max_delay: must be in [initial_delay, 60 s]");
+  if (!(factor >= 1.0 && factor <= 10.0)) return CheckFail(why, "factor: must be in [1, 10]");
+  if (max_attempts < 0) return CheckFail(why, "max_attempts: must be >= 0");
   return true;
 }
 

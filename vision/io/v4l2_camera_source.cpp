@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cstdlib>
 
+#include "vision/core/check_fail.h"
+
 namespace sv::vision {
 
 std::string V4l2DevicePath(const std::string& device) {
@@ -15,13 +17,12 @@ std::string V4l2DevicePath(const std::string& device) {
 }
 
 bool V4l2CameraOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (device.empty()) return fail("device: empty (give an index like 0 or a path like /dev/video0)");
-  if (width < 16 || width > 4096) return fail("width: must be in [16, 4096]");
-  if (height < 16 || height > 4096) return fail("height: must be in [16, 4096]");
-  if (!(fps > 0.0 && fps <= 240.0)) return fail("fps: must be in (0, 240]");
-  if (!fourcc.empty() && fourcc.size() != 4) return fail("fourcc: must be 4 characters (e.g. MJPG, YUYV) or empty");
-  if (read_timeout_s < 1 || read_timeout_s > 30) return fail("read_timeout_s: must be in [1, 30]");
+  if (device.empty()) return CheckFail(why, "device: empty (give an index like 0 or a path like /dev/video0)");
+  if (width < 16 || width > 4096) return CheckFail(why, "width: must be in [16, 4096]");
+  if (height < 16 || height > 4096) return CheckFail(why, "height: must be in [16, 4096]");
+  if (!(fps > 0.0 && fps <= 240.0)) return CheckFail(why, "fps: must be in (0, 240]");
+  if (!fourcc.empty() && fourcc.size() != 4) return CheckFail(why, "fourcc: must be 4 characters (e.g. MJPG, YUYV) or empty");
+  if (read_timeout_s < 1 || read_timeout_s > 30) return CheckFail(why, "read_timeout_s: must be in [1, 30]");
   return true;
 }
 

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::vision {
@@ -44,20 +45,16 @@ int HogLayout::FeatureCount() const {
 }
 
 bool HogLayout::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (window_px < 8 || window_px > 128) return fail("window_px: must be in [8, 128]");
-  if (cell_px < 2 || cell_px > window_px || window_px % cell_px != 0) return fail("cell_px: must divide window_px, at least 2");
+  if (window_px < 8 || window_px > 128) return CheckFail(why, "window_px: must be in [8, 128]");
+  if (cell_px < 2 || cell_px > window_px || window_px % cell_px != 0) return CheckFail(why, "cell_px: must divide window_px, at least 2");
   if (block_px < cell_px || block_px > window_px || block_px % cell_px != 0)
-    return fail("block_px: must be a multiple of cell_px, at most window_px");
+    return CheckFail(why, "block_px: must be a multiple of cell_px, at most window_px");
   if (block_stride_px < cell_px || block_stride_px % cell_px != 0 || (window_px - block_px) % block_stride_px != 0)
-    return fail("block_stride_px: must be a multiple of cell_px that tiles window_px - block_px");
-  if (bins < 2 || bins > 36) return fail("bins: must be in [2, 36]");
-  if (!(context >= 1.0 && context <= 1.5)) return fail("context: must be in [1, 1.5]");
+    return CheckFail(why, "block_stride_px: must be a multiple of cell_px that tiles window_px - block_px");
+  if (bins < 2 || bins > 36) return CheckFail(why, "bins: must be in [2, 36]");
+  if (!(context >= 1.0 && context <= 1.5)) return CheckFail(why, "context: must be in [1, 1.5]");
   if (energy_cell_px < 0 || (energy_cell_px > 0 && (energy_cell_px < 2 || window_px % energy_cell_px != 0)))
-    return fail("energy_cell_px: must be 0 or at least 2 and divide window_px");
+    return CheckFail(why, "energy_cell_px: must be 0 or at least 2 and divide window_px");
   return true;
 }
 

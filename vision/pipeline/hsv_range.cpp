@@ -4,13 +4,14 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/core/check_fail.h"
+
 namespace sv::vision {
 
 bool HsvRange::Check(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
-  if (h_min < 0 || h_min > 179 || h_max < 0 || h_max > 179) return fail("h_min/h_max: must be in [0, 179]");
-  if (s_min < 0 || s_max > 255 || s_min > s_max) return fail("s_min/s_max: must satisfy 0 <= s_min <= s_max <= 255");
-  if (v_min < 0 || v_max > 255 || v_min > v_max) return fail("v_min/v_max: must satisfy 0 <= v_min <= v_max <= 255");
+  if (h_min < 0 || h_min > 179 || h_max < 0 || h_max > 179) return CheckFail(why, "h_min/h_max: must be in [0, 179]");
+  if (s_min < 0 || s_max > 255 || s_min > s_max) return CheckFail(why, "s_min/s_max: must satisfy 0 <= s_min <= s_max <= 255");
+  if (v_min < 0 || v_max > 255 || v_min > v_max) return CheckFail(why, "v_min/v_max: must satisfy 0 <= v_min <= v_max <= 255");
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "vision/core/atomic_file.h"
+#include "vision/core/check_fail.h"
 #include "vision/core/yaml_io.h"
 #include "vision/pipeline/pipeline_config_keys.h"
 
@@ -75,7 +76,8 @@ class WriteVisitor {
     s_ << indent_ << key << ": " << FormatReal(v) << "   # " << comment << " [" << FormatReal(lo) << ", " << FormatReal(hi) << "]\n";
   }
   void Vec3(const std::string& key, const Eigen::Vector3d& v, const char* comment) {
-    s_ << indent_ << key << ": [" << FormatReal(v.x()) << ", " << FormatReal(v.y()) << ", " << FormatReal(v.z()) << "]   # " << comment << "\n";
+    s_ << indent_ << key << ": [" << FormatReal(v.x()) << ", " << FormatReal(v.y()) << ", " << FormatReal(v.z())
+       << "]   # " << comment << "\n";
   }
 
  private:
@@ -103,12 +105,8 @@ bool RelativeBlackOptions::Check(std::string* why) const {
 }
 
 bool RelativeWhiteOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(factor >= 1 && factor <= 5)) return fail("factor: must be in [1, 5]");
-  if (v_floor < 0 || v_floor > 255) return fail("v_floor: must be in [0, 255]");
+  if (!(factor >= 1 && factor <= 5)) return CheckFail(why, "factor: must be in [1, 5]");
+  if (v_floor < 0 || v_floor > 255) return CheckFail(why, "v_floor: must be in [0, 255]");
   return true;
 }
 

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 #include "vision/synth/rng.h"
 #include "vision/synth/scene.h"
@@ -62,19 +63,15 @@ Eigen::Vector3f GrassAlbedo(int r, int g, int b, const FieldRaster::Options& o) 
 }  // namespace
 
 bool FieldRaster::Options::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(texel_m > 0.002 && texel_m <= 0.1)) return fail("texel_m: must be in (0.002, 0.1]");
-  if (!(paint_mix >= 0 && paint_mix <= 1)) return fail("paint_mix: must be in [0, 1]");
-  if (!(stripe_width_m > 0)) return fail("stripe_width_m: must be positive");
-  if (!(stripe_contrast >= 0 && stripe_contrast <= 0.5)) return fail("stripe_contrast: must be in [0, 0.5]");
-  if (!(fine_noise >= 0 && fine_noise <= 0.5)) return fail("fine_noise: must be in [0, 0.5]");
-  if (!(paint_wear >= 0 && paint_wear <= 1)) return fail("paint_wear: must be in [0, 1]");
-  if (!(grass_hue_shift_deg >= -60 && grass_hue_shift_deg <= 60)) return fail("grass_hue_shift_deg: must be in [-60, 60]");
-  if (!(grass_saturation >= 0 && grass_saturation <= 2)) return fail("grass_saturation: must be in [0, 2]");
-  if (!(grass_value >= 0.2 && grass_value <= 2)) return fail("grass_value: must be in [0.2, 2]");
+  if (!(texel_m > 0.002 && texel_m <= 0.1)) return CheckFail(why, "texel_m: must be in (0.002, 0.1]");
+  if (!(paint_mix >= 0 && paint_mix <= 1)) return CheckFail(why, "paint_mix: must be in [0, 1]");
+  if (!(stripe_width_m > 0)) return CheckFail(why, "stripe_width_m: must be positive");
+  if (!(stripe_contrast >= 0 && stripe_contrast <= 0.5)) return CheckFail(why, "stripe_contrast: must be in [0, 0.5]");
+  if (!(fine_noise >= 0 && fine_noise <= 0.5)) return CheckFail(why, "fine_noise: must be in [0, 0.5]");
+  if (!(paint_wear >= 0 && paint_wear <= 1)) return CheckFail(why, "paint_wear: must be in [0, 1]");
+  if (!(grass_hue_shift_deg >= -60 && grass_hue_shift_deg <= 60)) return CheckFail(why, "grass_hue_shift_deg: must be in [-60, 60]");
+  if (!(grass_saturation >= 0 && grass_saturation <= 2)) return CheckFail(why, "grass_saturation: must be in [0, 2]");
+  if (!(grass_value >= 0.2 && grass_value <= 2)) return CheckFail(why, "grass_value: must be in [0.2, 2]");
   return true;
 }
 

@@ -3,27 +3,25 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vision/core/check_fail.h"
+
 namespace sv::vision {
 
 bool Illumination::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(exposure >= 0)) return fail("exposure: must be >= 0");
-  if (!(white_balance.minCoeff() >= 0)) return fail("white_balance: must be >= 0");
-  if (!(ambient >= 0)) return fail("ambient: must be >= 0");
-  if (!(directional >= 0)) return fail("directional: must be >= 0");
-  if (!(std::abs(to_light.norm() - 1.0f) < 1e-3f)) return fail("to_light: must be a unit vector");
-  if (!(gradient_min > 0 && gradient_max > gradient_min)) return fail("gradient_min: must be in (0, gradient_max)");
-  if (!gradient.allFinite()) return fail("gradient: must be finite");
-  if (spot && !(std::abs(spot_axis.norm() - 1.0f) < 1e-3f)) return fail("spot_axis: must be a unit vector");
-  if (!(spot_intensity >= 0)) return fail("spot_intensity: must be >= 0");
-  if (spot && !(spot_cos_inner > spot_cos_outer)) return fail("spot_cos_inner: must be above spot_cos_outer");
-  if (!(contact_shadow >= 0 && contact_shadow <= 1)) return fail("contact_shadow: must be in [0, 1]");
-  if (!(noise_sigma >= 0 && noise_shot >= 0)) return fail("noise_sigma/noise_shot: must be >= 0");
-  if (!(vignetting >= 0 && vignetting < 1)) return fail("vignetting: must be in [0, 1)");
-  if (!(motion_blur_px >= 0 && motion_blur_px <= 64)) return fail("motion_blur_px: must be in [0, 64]");
+  if (!(exposure >= 0)) return CheckFail(why, "exposure: must be >= 0");
+  if (!(white_balance.minCoeff() >= 0)) return CheckFail(why, "white_balance: must be >= 0");
+  if (!(ambient >= 0)) return CheckFail(why, "ambient: must be >= 0");
+  if (!(directional >= 0)) return CheckFail(why, "directional: must be >= 0");
+  if (!(std::abs(to_light.norm() - 1.0f) < 1e-3f)) return CheckFail(why, "to_light: must be a unit vector");
+  if (!(gradient_min > 0 && gradient_max > gradient_min)) return CheckFail(why, "gradient_min: must be in (0, gradient_max)");
+  if (!gradient.allFinite()) return CheckFail(why, "gradient: must be finite");
+  if (spot && !(std::abs(spot_axis.norm() - 1.0f) < 1e-3f)) return CheckFail(why, "spot_axis: must be a unit vector");
+  if (!(spot_intensity >= 0)) return CheckFail(why, "spot_intensity: must be >= 0");
+  if (spot && !(spot_cos_inner > spot_cos_outer)) return CheckFail(why, "spot_cos_inner: must be above spot_cos_outer");
+  if (!(contact_shadow >= 0 && contact_shadow <= 1)) return CheckFail(why, "contact_shadow: must be in [0, 1]");
+  if (!(noise_sigma >= 0 && noise_shot >= 0)) return CheckFail(why, "noise_sigma/noise_shot: must be >= 0");
+  if (!(vignetting >= 0 && vignetting < 1)) return CheckFail(why, "vignetting: must be in [0, 1)");
+  if (!(motion_blur_px >= 0 && motion_blur_px <= 64)) return CheckFail(why, "motion_blur_px: must be in [0, 64]");
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 #include "vision/synth/frame_objects.h"
 #include "vision/synth/post_effects.h"
@@ -409,12 +410,8 @@ void ShadePixel(const FrameContext& f, const RayRows& rows, int u, int v, const 
 }  // namespace
 
 bool RendererOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(tile_px >= 4 && tile_px <= 128)) return fail("tile_px: must be in [4, 128]");
-  if (!(lens_blur_sigma_px >= 0 && lens_blur_sigma_px <= 3)) return fail("lens_blur_sigma_px: must be in [0, 3]");
+  if (!(tile_px >= 4 && tile_px <= 128)) return CheckFail(why, "tile_px: must be in [4, 128]");
+  if (!(lens_blur_sigma_px >= 0 && lens_blur_sigma_px <= 3)) return CheckFail(why, "lens_blur_sigma_px: must be in [0, 3]");
   return field_raster.Check(why);
 }
 

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vision/core/atomic_file.h"
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 #include "vision/geometry/projection.h"
 
@@ -21,18 +22,14 @@ struct FileCloser {
 }  // namespace
 
 bool SynthOptions::Check(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (out.empty()) return fail("out: the recording folder is required");
-  if (!(frames >= 1 && frames <= 1000000)) return fail("frames: must be in [1, 1000000]");
-  if (seed > kMaxSynthSeed) return fail("seed: must be in [0, 2^53 - 1]");
-  if (!(png_compression >= 0 && png_compression <= 9)) return fail("png_compression: must be in [0, 9]");
+  if (out.empty()) return CheckFail(why, "out: the recording folder is required");
+  if (!(frames >= 1 && frames <= 1000000)) return CheckFail(why, "frames: must be in [1, 1000000]");
+  if (seed > kMaxSynthSeed) return CheckFail(why, "seed: must be in [0, 2^53 - 1]");
+  if (!(png_compression >= 0 && png_compression <= 9)) return CheckFail(why, "png_compression: must be in [0, 9]");
   std::string w;
-  if (!robot.description.Check(&w)) return fail("robot." + w);
-  if (!renderer.Check(&w)) return fail("renderer." + w);
-  if (!truth.Check(&w)) return fail("truth." + w);
+  if (!robot.description.Check(&w)) return CheckFail(why, "robot." + w);
+  if (!renderer.Check(&w)) return CheckFail(why, "renderer." + w);
+  if (!truth.Check(&w)) return CheckFail(why, "truth." + w);
   SynthSequenceOptions seq;
   seq.frames = frames;
   seq.lightings = lightings;

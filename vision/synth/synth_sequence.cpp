@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::vision {
@@ -178,21 +179,17 @@ Scene GenerateScene(const FieldDimensions& field, Rng& rng, const FieldPose& rob
 }
 
 bool SynthSequenceOptions::Check(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(frames >= 1 && frames <= 1000000)) return fail("frames: must be in [1, 1000000]");
-  if (lightings.empty() || lightings.size() > 4) return fail("lightings: give 1 to 4 conditions");
+  if (!(frames >= 1 && frames <= 1000000)) return CheckFail(why, "frames: must be in [1, 1000000]");
+  if (lightings.empty() || lightings.size() > 4) return CheckFail(why, "lightings: give 1 to 4 conditions");
   for (size_t i = 0; i < lightings.size(); ++i)
     for (size_t j = i + 1; j < lightings.size(); ++j)
       if (lightings[i] == lightings[j])
-        return fail(std::string("lightings: ") + ToString(lightings[i]) + " given twice");
-  if (!(frame_step_s > 0 && frame_step_s <= 10)) return fail("frame_step_s: must be in (0, 10]");
-  if (!(segment_frames >= 1 && segment_frames <= 10000)) return fail("segment_frames: must be in [1, 10000]");
+        return CheckFail(why, std::string("lightings: ") + ToString(lightings[i]) + " given twice");
+  if (!(frame_step_s > 0 && frame_step_s <= 10)) return CheckFail(why, "frame_step_s: must be in (0, 10]");
+  if (!(segment_frames >= 1 && segment_frames <= 10000)) return CheckFail(why, "segment_frames: must be in [1, 10000]");
   std::string w;
-  if (!field.Check(&w)) return fail("field." + w);
-  if (!robot.Check(&w)) return fail("robot." + w);
+  if (!field.Check(&w)) return CheckFail(why, "field." + w);
+  if (!robot.Check(&w)) return CheckFail(why, "robot." + w);
   return true;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::vision {
@@ -63,21 +64,17 @@ Eigen::Vector3d Ground(const Eigen::Vector2d& p) { return {p.x(), p.y(), 0.0}; }
 }  // namespace
 
 bool TruthOptions::Check(std::string* why) const {
-  auto fail = [&](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
   auto unit = [](double v) { return v >= 0.0 && v <= 1.0; };
-  if (!unit(field_min_area_fraction)) return fail("field_min_area_fraction: must be in [0, 1]");
-  if (!unit(ball_min_visible_fraction)) return fail("ball_min_visible_fraction: must be in [0, 1]");
-  if (!(ball_max_distance_m > 0)) return fail("ball_max_distance_m: must be positive");
-  if (!(line_max_distance_m > 0)) return fail("line_max_distance_m: must be positive");
-  if (!(line_min_length_m >= 0)) return fail("line_min_length_m: must be >= 0");
-  if (!(line_step_m > 0 && line_step_m <= 0.5)) return fail("line_step_m: must be in (0, 0.5]");
-  if (!unit(circle_min_visible_fraction)) return fail("circle_min_visible_fraction: must be in [0, 1]");
-  if (!(circle_samples >= 8 && circle_samples <= 100000)) return fail("circle_samples: must be in [8, 100000]");
-  if (!(goal_post_max_distance_m > 0)) return fail("goal_post_max_distance_m: must be positive");
-  if (!(goal_post_margin_px >= 0)) return fail("goal_post_margin_px: must be >= 0");
+  if (!unit(field_min_area_fraction)) return CheckFail(why, "field_min_area_fraction: must be in [0, 1]");
+  if (!unit(ball_min_visible_fraction)) return CheckFail(why, "ball_min_visible_fraction: must be in [0, 1]");
+  if (!(ball_max_distance_m > 0)) return CheckFail(why, "ball_max_distance_m: must be positive");
+  if (!(line_max_distance_m > 0)) return CheckFail(why, "line_max_distance_m: must be positive");
+  if (!(line_min_length_m >= 0)) return CheckFail(why, "line_min_length_m: must be >= 0");
+  if (!(line_step_m > 0 && line_step_m <= 0.5)) return CheckFail(why, "line_step_m: must be in (0, 0.5]");
+  if (!unit(circle_min_visible_fraction)) return CheckFail(why, "circle_min_visible_fraction: must be in [0, 1]");
+  if (!(circle_samples >= 8 && circle_samples <= 100000)) return CheckFail(why, "circle_samples: must be in [8, 100000]");
+  if (!(goal_post_max_distance_m > 0)) return CheckFail(why, "goal_post_max_distance_m: must be positive");
+  if (!(goal_post_margin_px >= 0)) return CheckFail(why, "goal_post_margin_px: must be >= 0");
   return true;
 }
 

@@ -4,20 +4,17 @@
 #include <cmath>
 #include <map>
 
+#include "vision/core/check_fail.h"
 #include "vision/core/error.h"
 
 namespace sv::widgets {
 
 bool AutoCaptureOptions::Check(std::string* why) const {
-  auto fail = [&](const char* w) {
-    if (why) *why = w;
-    return false;
-  };
-  if (!(still_rms_px > 0.0 && still_rms_px <= 100.0)) return fail("still_rms_px: must be in (0, 100]");
-  if (still_detections < 2 || still_detections > 1000) return fail("still_detections: must be in [2, 1000]");
-  if (!(still_seconds >= 0.0 && still_seconds <= 60.0)) return fail("still_seconds: must be in [0, 60]");
-  if (!(min_pose_change >= 0.0 && min_pose_change <= 4.0)) return fail("min_pose_change: must be in [0, 4]");
-  if (min_new_cells < 1 || min_new_cells > 4096) return fail("min_new_cells: must be in [1, 4096]");
+  if (!(still_rms_px > 0.0 && still_rms_px <= 100.0)) return vision::CheckFail(why, "still_rms_px: must be in (0, 100]");
+  if (still_detections < 2 || still_detections > 1000) return vision::CheckFail(why, "still_detections: must be in [2, 1000]");
+  if (!(still_seconds >= 0.0 && still_seconds <= 60.0)) return vision::CheckFail(why, "still_seconds: must be in [0, 60]");
+  if (!(min_pose_change >= 0.0 && min_pose_change <= 4.0)) return vision::CheckFail(why, "min_pose_change: must be in [0, 4]");
+  if (min_new_cells < 1 || min_new_cells > 4096) return vision::CheckFail(why, "min_new_cells: must be in [1, 4096]");
   return true;
 }
 
