@@ -5,7 +5,9 @@
 # lenses and robots), harvests every second frame's balls (positives) and its ball
 # candidates that are no ball (negatives), adds the nine augmented versions of each positive, and
 # trains the cascade with 60 weak classifiers (train-ball's default is the paper's 20; the shipped model has
-# more data and stumps than the 400/700 of the paper's set: docs/results.md, "Ball").
+# more data and stumps than the 400/700 of the paper's set: docs/results.md, "Ball") and stages that
+# pass at most half of their negatives (the model was chosen and reported with that; train-ball's
+# default is now 0.2).
 # Usage: scripts/train_ball_model.sh [WORK_DIR [MODEL]]   (SV_CLI: the soccer-vision-cli to use)
 # The recordings used for reporting the ball's figures are other seeds (docs/results.md).
 set -euo pipefail
@@ -26,4 +28,4 @@ for seed in 1001 1002 1003 1004 1005 1006; do
   "$cli" samples harvest "$work/t$seed" --out "$work/set" --every 2 --quiet
 done
 "$cli" samples augment "$work/set"
-"$cli" train-ball "$work/set" --out "$model" --weak 60
+"$cli" train-ball "$work/set" --out "$model" --weak 60 --max-false-alarm 0.5

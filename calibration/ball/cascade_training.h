@@ -25,7 +25,10 @@ struct CascadeTrainingOptions {
   int weak_classifiers = 20;          // over all stages (the paper: 20); [1, 1000]
   int max_stages = 10;                // [1, 100]
   double min_hit_rate = 0.995;        // per stage, of its training positives; (0, 1]
-  double max_false_alarm_rate = 0.5;  // per stage, of its training negatives; (0, 1]
+  // Per stage, of its training negatives; (0, 1]. With the paper's 20 stumps in all, a few strong
+  // stages do better than Viola-Jones' many stages of 0.5: chosen on a paper-size set of seeds
+  // 1004-1006 (docs/results.md, "Ball").
+  double max_false_alarm_rate = 0.2;
   int min_negatives = 10;             // fewer negatives left: no more stages; [1, 1e6]
   bool Check(std::string* why = nullptr) const;
 };

@@ -19,7 +19,7 @@ int RunTrainBall(const Argv& argv, std::ostream& out, std::ostream& err) {
                 {"--weak", "N", "weak classifiers over all stages (default 20, as in the paper)"},
                 {"--stages", "N", "at most N stages (default 10)"},
                 {"--min-hit-rate", "R", "each stage passes at least this share of its positives (default 0.995)"},
-                {"--max-false-alarm", "R", "each stage passes at most this share of its negatives (default 0.5)"},
+                {"--max-false-alarm", "R", "each stage passes at most this share of its negatives (default 0.2)"},
                 {"--test-fraction", "F", "held out for the test rates, by original (default 0.2)"},
                 {"--seed", "S", "of the held-out draw (default 1)"},
                 {"--window", "PX", "HOG window side (default 32)"},
