@@ -90,6 +90,9 @@ Result<CameraFile> ParseCameraFile(const std::string& text, const std::string& n
   } else {
     r.Fail("distortion_model", "expected rational, plumb_bob or fisheye (ROS: rational_polynomial, plumb_bob, equidistant), got '" + model + "'");
   }
+  // OpenCV's 4 pinhole coefficients are k1 k2 p1 p2 with k3 = 0: kept as plumb_bob's 5, so that
+  // every export (ROS's plumb_bob always has 5) reads back as the same camera.
+  if (p.model == DistortionModel::kRational && p.distortion.size() == 4) p.distortion.push_back(0.0);
 
   CalibrationRecord rec;
   if (ros) {

@@ -108,6 +108,25 @@ TEST(CameraFileTest, RosExportReadsBack) {
   EXPECT_NE(text.find("distortion_model: rational_polynomial"), std::string::npos);
 }
 
+// OpenCV's 4 pinhole coefficients (k1 k2 p1 p2) read as plumb_bob's 5 with k3 = 0, so that the
+// OpenCV file and the ROS export (5 for plumb_bob) read back as one camera (camera_file_fuzzer
+// found a 4-coefficient file whose ROS export read back as another).
+TEST(CameraFileTest, FourPinholeCoefficientsReadAsFiveWithZeroK3) {
+  ScratchDir dir;
+  WriteText(dir / "four.yaml",
+            "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n   rows: 3\n"
+            "   cols: 3\n   dt: d\n   data: [ 316.8, 0, 321.4, 0, 316.2, 238.3, 0, 0, 1 ]\n"
+            "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 4\n   dt: d\n"
+            "   data: [ 0.5, 0.9, 0.15, 0.0035 ]\n");
+  auto four = ReadCameraFile(dir / "four.yaml");
+  ASSERT_TRUE(four.ok()) << four.error();
+  EXPECT_EQ(four->camera.parameters().distortion, (std::vector<double>{0.5, 0.9, 0.15, 0.0035, 0.0}));
+  ASSERT_TRUE(WriteRosCameraInfo(dir / "ros.yaml", four->camera, "head").ok());
+  auto ros = ReadCameraFile(dir / "ros.yaml");
+  ASSERT_TRUE(ros.ok()) << ros.error();
+  EXPECT_EQ(FormatOpenCvCameraFile(ros->camera), FormatOpenCvCameraFile(four->camera));
+}
+
 TEST(CameraFileTest, FisheyeModelRoundTrips) {
   ScratchDir dir;
   CameraParameters p = DefaultWideAngleCamera().parameters();
