@@ -112,7 +112,7 @@ vision::Result<Solved> Solve(const FitInput& in, const IntrinsicOptions& options
     } else {
       std::ostringstream m;
       m << std::fixed << std::setprecision(3) << "the rational fit cannot undistort the whole image border (a pole of the model "
-        << "near a corner no view reached); k3 = k6 = 0 does not fit these views as well";
+        << "near a corner no view reached), and the k3 = k6 = 0 refit did not do as well";
       if (refit) m << " (RMS " << refit->solver_rms_px << " px against " << out.fit.solver_rms_px << ")";
       m << ": more views near the image corners help";
       out.notes.push_back(m.str());
@@ -127,26 +127,28 @@ vision::Result<Solved> Solve(const FitInput& in, const IntrinsicOptions& options
 // a fraction of a square.)
 constexpr double kMaxRelocatedOffPx = 3.0;
 
+// A lens pass whose solve's RMS rises above the previous one's by more than this share (plus
+// 0.02 px) is not taken: a corner located wrongly got past the check above.
+constexpr double kMaxPassRmsRise = 0.1;
+
 // Drops the points of `view` farther than max_off_px from their projection through `lens` at the
-// pose (camera_from_board, Rodrigues and m).
-void KeepNearTheFit(BoardView& view, const BoardSpec& board, const vision::CameraModel& lens, const cv::Vec3d& rvec, const cv::Vec3d& tvec,
-                    double max_off_px) {
+// pose (camera_from_board, Rodrigues and m); `objects` are the board's points (ObjectPoints()).
+void KeepNearTheFit(BoardView& view, const std::vector<cv::Point3f>& objects, const vision::CameraModel& lens,
+                    const cv::Vec3d& rvec, const cv::Vec3d& tvec, double max_off_px) {
   cv::Matx33d r;
   cv::Rodrigues(rvec, r);
-  const std::vector<cv::Point3f> objects = board.ObjectPoints();
-  BoardView kept = view;
-  kept.corners.clear();
-  kept.ids.clear();
+  size_t kept = 0;
   for (size_t k = 0; k < view.ids.size(); ++k) {
-    const cv::Vec3d o(objects[static_cast<size_t>(view.ids[k])].x, objects[static_cast<size_t>(view.ids[k])].y,
-                      objects[static_cast<size_t>(view.ids[k])].z);
-    const cv::Vec3d c = r * o + tvec;
+    const cv::Point3f& o = objects[static_cast<size_t>(view.ids[k])];
+    const cv::Vec3d c = r * cv::Vec3d(o.x, o.y, o.z) + tvec;
     const auto px = lens.Project(Eigen::Vector3d(c[0], c[1], c[2]));
     if (!px || std::hypot(px->x() - view.corners[k].x, px->y() - view.corners[k].y) > max_off_px) continue;
-    kept.corners.push_back(view.corners[k]);
-    kept.ids.push_back(view.ids[k]);
+    view.corners[kept] = view.corners[k];
+    view.ids[kept] = view.ids[k];
+    ++kept;
   }
-  view = std::move(kept);
+  view.corners.resize(kept);
+  view.ids.resize(kept);
 }
 
 size_t PointCount(const std::vector<BoardView>& views) {
@@ -255,12 +257,13 @@ vision::Result<IntrinsicCalibration> CalibrateIntrinsics(std::vector<BoardView> 
     for (int pass = 1; pass <= options.lens_passes; ++pass) {
       const size_t before = PointCount(used);
       const vision::CameraModel lens(solved->fit.params);
+      const std::vector<cv::Point3f> objects = board.ObjectPoints();
       std::vector<BoardView> next = used;
       for (size_t i = 0; i < used.size(); ++i) {
         if (callbacks.Cancelled()) return vision::Error{kCancelledMessage};
         ViewDetection d = DetectBoard(used_images[i], used[i].name, pattern, options.detection, size, &lens);
         if (!d.found()) continue;
-        KeepNearTheFit(d.view, board, lens, solved->fit.rvecs[i], solved->fit.tvecs[i], kMaxRelocatedOffPx);
+        KeepNearTheFit(d.view, objects, lens, solved->fit.rvecs[i], solved->fit.tvecs[i], kMaxRelocatedOffPx);
         if (PartialViewProblem(d.view, board).empty()) {
           d.view.name = used[i].name;
           next[i] = std::move(d.view);
@@ -272,9 +275,8 @@ vision::Result<IntrinsicCalibration> CalibrateIntrinsics(std::vector<BoardView> 
       const double from = solve_share * pass;
       auto again = Solve(InputOf(used, board), options, callbacks, from * 0.9, (from + solve_share) * 0.9);
       if (!again) return again.failure();
-      // A pass that fits worse than the one before (a corner located wrongly that the check above
-      // let through) is not taken: the previous corners and solution stand.
-      if (again->fit.solver_rms_px > (1.0 + kRefitTolerance) * solved->fit.solver_rms_px + 0.02) break;
+      // A pass that fits worse than the one before is not taken: the previous corners and solution stand.
+      if (again->fit.solver_rms_px > (1.0 + kMaxPassRmsRise) * solved->fit.solver_rms_px + 0.02) break;
       solved = std::move(again);
       notes = solved->notes;
       passes = pass;
