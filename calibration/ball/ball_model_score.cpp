@@ -13,12 +13,13 @@ vision::Result<BallModelScore> ScoreBallModel(const std::filesystem::path& recor
     return !callbacks.Cancelled();
   });
   if (!run) return run.failure();
-  auto result = vision::Evaluate(recording, run->detections);
+  const int frames = static_cast<int>(run->detections.size());
+  auto result = vision::Evaluate(recording, std::move(run->detections));
   if (!result) return result.failure();
   BallModelScore score;
   score.ball = result->overall[vision::Feature::kBall];
   score.robots = result->overall[vision::Feature::kRobots];
-  score.frames = static_cast<int>(run->detections.size());
+  score.frames = frames;
   return score;
 }
 

@@ -168,14 +168,14 @@ Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
       recording_folder, [&] { return ReadDetectionsJsonl(detections_file); }, detections_file.string(), options, progress);
 }
 
-Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder, const std::vector<Detections>& detections,
+Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder, std::vector<Detections> detections,
                                   const EvaluationOptions& options, const EvaluationProgress& progress) {
   return EvaluateWith(
       recording_folder,
       [&]() -> Result<std::vector<DetectionsLine>> {
         std::vector<DetectionsLine> lines;
         lines.reserve(detections.size());
-        for (size_t i = 0; i < detections.size(); ++i) lines.push_back({static_cast<int>(i + 1), detections[i]});
+        for (size_t i = 0; i < detections.size(); ++i) lines.push_back({static_cast<int>(i + 1), std::move(detections[i])});
         return lines;
       },
       "detections", options, progress);

@@ -54,8 +54,8 @@ Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder,
                                   const std::filesystem::path& detections_file, const EvaluationOptions& options = {},
                                   const EvaluationProgress& progress = {});
 // The same for detections in memory (one per frame, as `detect` writes them; a bad one is named
-// "detections:N", N counting from 1).
-Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder, const std::vector<Detections>& detections,
+// "detections:N", N counting from 1); move them in to spare a copy.
+Result<EvaluationResult> Evaluate(const std::filesystem::path& recording_folder, std::vector<Detections> detections,
                                   const EvaluationOptions& options = {}, const EvaluationProgress& progress = {});
 
 // One parsed line of a detections file.
