@@ -80,7 +80,7 @@ int RunDemo(const Argv& argv, std::ostream& out, std::ostream& err) {
   const fs::path detections = dir / "detections.jsonl";
   if (vision::Status s = vision::WriteDetectionsFile(detections, run->detections); !s) throw fail(s.error());
   const auto t2 = Clock::now();
-  auto result = vision::Evaluate(dir, detections);
+  auto result = vision::Evaluate(dir, run->detections);  // the detections just written, not read back
   if (!result) throw fail(result.error());
   if (staged) staged->Commit();
 
