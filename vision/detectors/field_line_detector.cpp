@@ -187,6 +187,7 @@ FieldLineResult DetectFieldLines(const FrameContext& ctx, const FieldLineOptions
   // The channel the checks and Canny read (V, or W with saturation_weight): blurred inside the
   // box (the context's V plane is shared: never blur it in place), unblurred elsewhere.
   const cv::Mat channel = LineChannel(ctx, o, roi);
+  out.channel = channel;
   cv::Mat value = channel;
   if (o.blur_px > 1) {
     value = channel.clone();

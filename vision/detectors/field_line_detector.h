@@ -113,6 +113,7 @@ struct FieldLineResult {
   std::vector<LineCandidate> accepted;   // segments that passed the checks
   int hough_segments = 0;                // before the checks
   bool image_space = false;              // no pose: lines carry image coordinates only (a_m, b_m zero)
+  cv::Mat channel;                       // the channel read (LineChannel), unblurred; empty without a field
 };
 
 // Reads ctx.planes[1] and [2] (S, V), ctx.grass_median_s and _v, ctx.green_mask, ctx.white_mask, ctx.field_mask, ctx.projection.

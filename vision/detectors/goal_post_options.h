@@ -101,6 +101,10 @@ struct GoalPostPosedRuleOptions {
   double line_through_min_t = 6;
   double line_through_length_m = 0.5;
   double line_through_min_angle_deg = 30;
+  // Beyond the paper: both base tests read the field-line stage's channel (ctx.line_channel, V
+  // plus the weighted drop in S: FieldLineOptions::saturation_weight) instead of V, so that a goal
+  // line barely brighter than the grass but far paler counts; off, or without that channel: V.
+  bool base_line_on_line_channel = true;
   // Beyond the paper: the share of grass or white 2..5 px under the base, at least (a white robot's
   // body ends on its grey legs). [0, 1]; 0 = off
   double min_field_under_base = 0.5;
@@ -249,6 +253,7 @@ void VisitGoalPostOptions(G& g, V& v) {
   v.Real("line_through_min_t", p.line_through_min_t, 0, 1000, "or a straight line through the base this sure (t statistic; 0: off)");
   v.Real("line_through_length_m", p.line_through_length_m, 0.01, 2, "that line looked for this far on each side of the post, m");
   v.Real("line_through_min_angle_deg", p.line_through_min_angle_deg, 0, 89.9, "that line at least this far from the line of sight, deg");
+  v.Bool("base_line_on_line_channel", p.base_line_on_line_channel, "both base-line tests read the line stage's channel, not V (beyond the paper)");
   v.Real("hough_threshold", c.hough_threshold, 1, 1000, "HoughLinesP accumulator votes (at 1/scale)");
   v.Real("hough_min_length_px", c.hough_min_length_px, 1, 2000, "shortest Hough segment, full-resolution px");
   v.Real("hough_max_gap_px", c.hough_max_gap_px, 0, 100, "largest gap bridged within a segment, px");

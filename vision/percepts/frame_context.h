@@ -43,8 +43,10 @@ struct FrameContext {
   cv::Mat ball_mask;
   std::vector<BallDetection> balls;
 
-  // Set by the field-line stage (posed frames): the merged lines on the ground, ego metres.
+  // Set by the field-line stage (posed frames): the merged lines on the ground, ego metres, and the
+  // channel it read, unblurred (FieldLineOptions::saturation_weight: V, or W where paint is pale).
   std::vector<Segment2> field_lines_m;
+  cv::Mat line_channel;
 };
 
 }  // namespace sv::vision

@@ -52,8 +52,10 @@ void BallStage(StageState& s, const PipelineConfig& config) {
 // On the ground with a pose; without one in image space (field_line_detector.h).
 void LinesStage(StageState& s, const PipelineConfig& config) {
   s.lines = DetectFieldLines(s.ctx, config.field_lines, s.line_edges);
-  if (!s.lines.image_space)
+  if (!s.lines.image_space) {
     for (const LineDetection& l : s.lines.lines) s.ctx.field_lines_m.push_back({l.a_m, l.b_m});
+    s.ctx.line_channel = s.lines.channel;
+  }
   s.out.lines = s.lines.Reported(config.field_lines);
 }
 

@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tests/support/raycast_scene.h"
+#include "vision/detectors/field_line_detector.h"
 #include "vision/detectors/goal_posts/base.h"
 #include "vision/geometry/kinematics.h"
 #include "vision/pipeline/pipeline.h"
@@ -23,6 +24,7 @@ class GoalPostDetectorTest : public ::testing::Test {
     kWallBehind,  // a white wall behind most of the post at (3.05, 2.3), standing on the floor 6 m away
     kFaintLine,   // the goal line barely brighter than the grass (as in poor light)
     kDimLine,     // the goal line 12 levels over the grass (the rendered poor light's at 5 m: 10-15)
+    kPaleLine,    // the goal line 10 levels over the grass in V but far paler (S 10 against 182)
     kNoGoalLine,  // plain grass under the posts
     kRadialLine,  // no goal line; a line from under the camera runs to the left post's base
     kPillarBehind,  // a white pillar 1.5 m behind the left post, in line with it, 2.5 m high
@@ -46,6 +48,7 @@ class GoalPostDetectorTest : public ::testing::Test {
     if (extra == Extra::kWallBehind) boxes.push_back({{6.0, 3.9, 0.0}, {6.1, 5.4, 2.5}, white});
     if (extra == Extra::kPillarBehind) boxes.push_back({{4.5, -0.52, 0.0}, {4.65, -0.37, 2.5}, white});
     const cv::Vec3b goal_line = extra == Extra::kFaintLine ? cv::Vec3b(48, 148, 58)
+                                : extra == Extra::kPaleLine ? cv::Vec3b(144, 150, 144)
                                 : extra == Extra::kDimLine ? cv::Vec3b(52, 152, 62)
                                                            : cv::Vec3b(200, 215, 200);
     const cv::Vec3b hall_floor = extra == Extra::kDimCrossbar ? cv::Vec3b(50, 50, 50) : cv::Vec3b(120, 120, 120);
@@ -67,6 +70,15 @@ class GoalPostDetectorTest : public ::testing::Test {
     PrepareField(scene_->ctx(), PipelineConfig{});
     scene_->ctx().field_lines_m = found_lines;
     return DetectGoalPosts(scene_->ctx(), o);
+  }
+
+  // With the field-line stage's channel in the context, as the pipeline leaves it.
+  GoalPostResult DetectWithLineChannel(const GoalPostOptions& o) {
+    scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
+    FrameContext& ctx = scene_->ctx();
+    PrepareField(ctx, PipelineConfig{});
+    ctx.line_channel = LineChannel(ctx, FieldLineOptions{}, cv::Rect(0, 0, bgr_.cols, bgr_.rows));
+    return DetectGoalPosts(ctx, o);
   }
 
   Projection proj_;
@@ -202,6 +214,27 @@ TEST_F(FaintLineTest, AFaintGoalLineCountsWhereTheFieldLineStageFoundIt) {
   GoalPostOptions off = ring;
   off.posed_rules.base_on_found_line_m = 0;
   EXPECT_TRUE(Detect(off, goal_line).posts.empty());
+}
+
+class PaleLineTest : public GoalPostDetectorTest {
+ protected:
+  PaleLineTest() : GoalPostDetectorTest(Extra::kPaleLine) {}
+};
+
+TEST_F(PaleLineTest, AGoalLinePalerThanTheGrassCountsOnTheLineStagesChannel) {
+  // 10 V levels over the grass: too little for the ring in V (base_line_contrast 12); the line
+  // stage's channel adds S's drop. The line-through-base test is off (noiseless, it sees 10 levels).
+  GoalPostOptions ring;
+  ring.posed_rules.line_through_min_t = 0;
+  const GoalPostResult in_v = Detect(ring);  // no channel in the context: V
+  EXPECT_TRUE(in_v.posts.empty());
+  EXPECT_TRUE(std::any_of(in_v.rejected.begin(), in_v.rejected.end(), [](const GoalPostResult::Rejection& j) {
+    return j.reason == "no field line at the base (a net frame?)";
+  }));
+  EXPECT_EQ(DetectWithLineChannel(ring).posts.size(), 2u);
+  GoalPostOptions off = ring;
+  off.posed_rules.base_line_on_line_channel = false;
+  EXPECT_TRUE(DetectWithLineChannel(off).posts.empty());
 }
 
 // Sensor noise as in the rendered poor light (sigma 6 levels per channel, fixed seed).

@@ -46,9 +46,14 @@ double BarFraction(const cv::Mat& value, const Camera& cam, const Eigen::Vector2
 }
 
 
+const cv::Mat& BaseLineChannel(const FrameContext& ctx, const GoalPostOptions& o) {
+  return o.posed_rules.base_line_on_line_channel && !ctx.line_channel.empty() ? ctx.line_channel : ctx.planes[2];
+}
+
 int LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px,
                 const Eigen::Vector2d& top_px, double width_px, const GoalPostOptions& o) {
   const Segment2 axis{base_px, top_px};
+  const cv::Mat& brightness = BaseLineChannel(ctx, o);
   // Far away the ring shrinks to a few pixels: keep it at least 6 px across the ground's image.
   const double m_per_px = o.post_diameter_m / std::max(width_px, 1e-6);
   const double radius = std::max(o.posed_rules.base_line_radius_m, 6.0 * m_per_px);
@@ -61,7 +66,7 @@ int LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eig
     const cv::Point p(cvRound(px->x()), cvRound(px->y()));
     if (ctx.green_mask.at<uint8_t>(p) == 0 && ctx.white_mask.at<uint8_t>(p) == 0) continue;  // not field (a foot, a shadow)
     if (!ctx.field_mask.empty() && ctx.field_mask.at<uint8_t>(p) == 0) continue;  // beyond the field's boundary (the hall's floor)
-    values.push_back(ctx.planes[2].at<uint8_t>(p));
+    values.push_back(brightness.at<uint8_t>(p));
   }
   if (values.size() < 8) return -1;
   std::vector<int> sorted = values;
@@ -75,7 +80,7 @@ double LineThroughBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, c
                        const GoalPostOptions& o, double enough) {
   const Projection& proj = ctx.projection;
   const auto& model = proj.camera().model();
-  const cv::Mat& value = ctx.planes[2];
+  const cv::Mat& value = BaseLineChannel(ctx, o);
   // The ground's local image Jacobian at the base gives each direction's image direction and scale.
   constexpr double kStep = 0.05;
   const auto p0 = proj.EgoToPixel({base_m.x(), base_m.y(), 0.0});

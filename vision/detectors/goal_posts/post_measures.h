@@ -43,6 +43,9 @@ double PostWidthPx(const Projection& proj, const Eigen::Vector2d& base_m, double
 double BarFraction(const cv::Mat& value, const Camera& cam, const Eigen::Vector2d& base_px, const Eigen::Vector2d& top_px,
                    double width_px, int contrast);
 
+// What both base tests read: ctx.line_channel where base_line_on_line_channel and it exists, else V.
+const cv::Mat& BaseLineChannel(const FrameContext& ctx, const GoalPostOptions& o);
+
 // How clearly a painted line crosses the ground ring around a post's base: the second brightest
 // ring point's V over the ring's median (the line crosses the ring twice, beside the post); -1 when
 // too little of the ring is field.

@@ -136,6 +136,7 @@ goal_posts:
    line_through_min_t: 6.0   # or a straight line through the base this sure (t statistic; 0: off) [0.0, 1000.0]
    line_through_length_m: 0.5   # that line looked for this far on each side of the post, m [0.01, 2.0]
    line_through_min_angle_deg: 30.0   # that line at least this far from the line of sight, deg [0.0, 89.9]
+   base_line_on_line_channel: 1   # both base-line tests read the line stage's channel, not V (beyond the paper) (1: on, 0: off)
    hough_threshold: 12.0   # HoughLinesP accumulator votes (at 1/scale) [1.0, 1000.0]
    hough_min_length_px: 14.0   # shortest Hough segment, full-resolution px [1.0, 2000.0]
    hough_max_gap_px: 4.0   # largest gap bridged within a segment, px [0.0, 100.0]
