@@ -57,6 +57,7 @@ goal_posts:
    on_robot_margin_px: -1
 obstacles:
    touching_feet_px: -1
+   position_from_nearest_feet: 0
    open_px: 0
    darkness_ratio: 1.0
    surround_min_px: 1

@@ -50,16 +50,29 @@ std::vector<ObstacleDetection> FeetToRobots(const std::vector<Foot>& feet, bool 
     }
     ObstacleDetection ob;
     cv::Rect box = feet[i].box;
-    Eigen::Vector2d ground = Eigen::Vector2d::Zero(), px = Eigen::Vector2d::Zero();
     int area = 0;
     for (size_t k : group) {
-      ground += feet[k].ground;
-      px += feet[k].px;
       box |= feet[k].box;
       area += feet[k].area;
     }
-    ob.ego_m = ground / static_cast<double>(group.size());
-    ob.foot_px = px / static_cast<double>(group.size());
+    // Where it stands: the mean of its feet (with a pose and position_from_nearest_feet, of those
+    // near its nearest one).
+    double nearest = 0.0;
+    const bool from_nearest = posed && o.grouping.position_from_nearest_feet;
+    if (from_nearest) {
+      nearest = feet[group.front()].ground.norm();
+      for (size_t k : group) nearest = std::min(nearest, feet[k].ground.norm());
+    }
+    Eigen::Vector2d ground = Eigen::Vector2d::Zero(), px = Eigen::Vector2d::Zero();
+    int standing = 0;
+    for (size_t k : group) {
+      if (from_nearest && feet[k].ground.norm() > nearest + o.grouping.cluster_distance_m) continue;
+      ground += feet[k].ground;
+      px += feet[k].px;
+      ++standing;
+    }
+    ob.ego_m = ground / static_cast<double>(standing);
+    ob.foot_px = px / static_cast<double>(standing);
     // Without the ground, feet joined in the image may stand far apart in depth: the lowest one.
     if (!posed)
       for (size_t k : group)

@@ -70,6 +70,8 @@ ball:
    close_px: 3   # closing of the ball's colour mask against speckle in dim light, px (0: off) [0, 15]
    colour_check: 1   # candidates' HSV histograms must be close to the ball's (Bhattacharyya) (1: on, 0: off)
    max_colour_distance: 0.0   # largest mean Bhattacharyya distance (0: the model's learned one) [0.0, 1.0]
+   partial_arc_fraction: 0.6   # candidates covering less of their circle need more of the cascade (beyond the paper; 0: off) [0.0, 1.0]
+   partial_min_probability: 0.7   # ...and are reported from this probability on [0.5, 1.0]
    cascade: 1   # the HOG/AdaBoost cascade classifies the candidates (1: on, 0: off)
    min_probability: 0.6   # balls the cascade accepts are reported from this probability on (0.5: its thresholds) [0.5, 1.0]
 # Canny on V, Hough segments, the V_W/V_G/V_E checks, Algorithms 2 and 3
@@ -203,6 +205,7 @@ obstacles:
    max_distance_m: 7.0   # farthest obstacle distance, m [0.01, 50.0]
    cluster_distance_m: 0.3   # feet closer than this are one robot, m [0.0, 5.0]
    touching_feet_px: 2   # components whose boxes come this close in the image are one robot, px (-1: off) [-1, 50]
+   position_from_nearest_feet: 1   # a robot stands at its nearest feet, not at all its dark parts (beyond the paper) (1: on, 0: off)
    open_px: 3   # opening kernel against speckle in the black mask (0: off) [0, 15]
    darkness_ratio: 0.35   # a component's mean V over the surrounding green's, at most [0.01, 1.0]
    surround_min_px: 30   # green pixels needed around a component [1, 1000000]

@@ -90,6 +90,29 @@ TEST(FeetToRobotsTest, TheProbabilityIsTheBlackAreaOverFourTimesTheMinimum) {
   EXPECT_TRUE(rejected.empty());
 }
 
+TEST(FeetToRobotsTest, ADarkBodyJoinedByItsBoxStandsWhereItsNearestFeetStand) {
+  // Two feet 1.0 m ahead (0.14 m apart), and the robot's dark arm hanging beside them, its box
+  // touching the first's (columns 91..98 and rows 200..299 against 100..109 and 300..307: within
+  // 2 px), its lowest point on the ground 2.2 m away (seen against the far field). All three are
+  // one robot.
+  ObstacleOptions o;
+  const std::vector<Foot> feet = {MakeFoot({100, 300, 10, 8}, {1.0, 0.07}), MakeFoot({115, 300, 10, 8}, {1.0, -0.07}),
+                                  MakeFoot({91, 200, 8, 100}, {2.2, 0.1})};
+  std::vector<ObstacleResult::Rejection> rejected;
+  std::vector<ObstacleDetection> robots = FeetToRobots(feet, true, o, rejected);
+  ASSERT_EQ(robots.size(), 1u);
+  // Only the feet within cluster_distance_m (0.3) of the nearest one (1.0 m) place it...
+  EXPECT_NEAR((robots[0].ego_m - Eigen::Vector2d(1.0, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((robots[0].foot_px - Eigen::Vector2d(112.5, 307)).norm(), 0.0, 1e-12);
+  // ...its box holds all three.
+  EXPECT_EQ(robots[0].box_px, Eigen::Vector4d(91, 200, 34, 108));
+  // Off (all parts' mean): 1.4 m away, 0.4 m behind its feet.
+  o.grouping.position_from_nearest_feet = false;
+  robots = FeetToRobots(feet, true, o, rejected);
+  ASSERT_EQ(robots.size(), 1u);
+  EXPECT_NEAR(robots[0].ego_m.x(), 1.4, 1e-12);
+}
+
 TEST(FeetToRobotsTest, ALonePostLikeFootIsAPostAndTwoPostLikeLegsAreARobot) {
   ObstacleOptions o;
   std::vector<ObstacleResult::Rejection> rejected;
