@@ -54,6 +54,11 @@ struct ObstacleGroundRuleOptions {
   double min_distance_m = 0.2;       // the paper's "predefined distance interval"; [0, 50]
   double max_distance_m = 7.0;       // [0.01, 50], > min_distance_m (the paper detects robots to 2 m; far feet are small but black)
   double max_width_m = 0.7;          // wider on the ground than a robot's feet (with a far pixel's spread): not a robot; [0.01, 10]
+  // Beyond the paper: that width is the component's widest span over the rows up to feet_height_m
+  // above its foot's ground point (at least 3 rows), not its box's, so that a dark robot joined to
+  // its own body, arms and all, is measured at its feet; a flat dark patch on the grass lies
+  // entirely below that height and keeps its whole width. [0, 1] m; 0 = the box.
+  double feet_height_m = 0.15;
   // Beyond the paper: a robot stands on its feet. Five points straight above the foot's ground
   // point, at standing_low_m..standing_high_m, are projected into the image; when fewer than
   // min_standing_fraction of those inside it show a body (a row span as wide as the component,
@@ -120,6 +125,7 @@ void VisitObstacleOptions(O& o, V& v) {
   v.Int("surround_min_px", i.surround_min_px, 1, 1000000, "green pixels needed around a component");
   v.Real("max_white_surround", i.max_white_surround, 0.01, 1, "components ringed by more white than this are patterns, not feet");
   v.Real("max_width_m", g.max_width_m, 0.01, 10, "components wider on the ground than this are not robots, m");
+  v.Real("feet_height_m", g.feet_height_m, 0, 1, "...measured over its rows up to this high above its foot, m (beyond the paper; 0: its box)");
   v.Real("min_green_below", i.min_green_below, 0, 1, "share of green 2..6 px under a component's lowest row (feet stand on grass)");
   v.Real("post_min_height_m", k.post_min_height_m, 0, 5, "a component this tall (at its foot's distance)... (0: off)");
   v.Real("post_max_width_m", k.post_max_width_m, 0, 1, "...and at most this wide on the ground is a goal post in its own shade, m (0: off)");

@@ -382,6 +382,31 @@ TEST(ObstacleWidth, AStripWiderThanARobotsFeetIsNoRobot) {
   EXPECT_EQ(DetectIn(bgr, proj, ground, o).obstacles.size(), 2u);
 }
 
+// A dark robot 1.5 m ahead, black from its feet to its shoulders, its arms spread (the torso 1 m
+// across): one component whose box is far wider than feet, yet over its lowest 0.15 m only its
+// feet and legs. Measured there it is a robot, standing at its feet; measured by its box it is not.
+TEST(ObstacleWidth, ADarkRobotJoinedToItsWideBodyIsMeasuredAtItsFeet) {
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
+  const cv::Vec3b black(35, 35, 35);
+  const std::vector<test::SceneBox> robot = {
+      {{1.45, 0.20, 0.0}, {1.59, 0.28, 0.05}, black}, {{1.45, 0.32, 0.0}, {1.59, 0.40, 0.05}, black},  // feet
+      {{1.49, 0.21, 0.05}, {1.56, 0.27, 0.55}, black}, {{1.49, 0.33, 0.05}, {1.56, 0.39, 0.55}, black},  // legs
+      {{1.50, -0.20, 0.50}, {1.58, 0.80, 0.85}, black},  // torso and spread arms
+  };
+  const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, robot, PlainField, kLitHall);
+  ObstacleOptions o;
+  o.ground_rules.min_standing_fraction = 0;  // the width rule alone (its body is as black as its feet)
+  const ObstacleResult r = DetectIn(bgr, proj, PlainField, o);
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_NEAR(r.obstacles[0].ego_m.x(), 1.45, 0.1);
+  EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  o.ground_rules.feet_height_m = 0;  // its box's width
+  const ObstacleResult by_box = DetectIn(bgr, proj, PlainField, o);
+  EXPECT_TRUE(by_box.obstacles.empty());
+  EXPECT_TRUE(std::any_of(by_box.rejected.begin(), by_box.rejected.end(),
+                          [](const ObstacleResult::Rejection& j) { return j.reason == "wider than a robot's feet"; }));
+}
+
 // A goal post in its own shade (dark grey, 1.2 m high, 0.1 m across as a round post's silhouette:
 // a bar 0.05 m deep, so the box's corners do not widen it) 1.5 m ahead to the right, beside the
 // robot of the tests above: a lone dark bar as thin as a post and far taller than a foot is no robot.

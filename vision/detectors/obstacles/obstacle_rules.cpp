@@ -1,6 +1,7 @@
 #include "vision/detectors/obstacles/obstacle_rules.h"
 
 #include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -203,14 +204,21 @@ bool NotABallsPatch(Candidate& c, const In& in) {
   return !(diameter > 0) || !PatchOfABall(in.ctx, in.white_mask, c.foot_box, diameter);
 }
 
-// As wide on the ground as a robot's feet at most (the foot box's ends on its lowest row).
+// As wide on the ground as a robot's feet at most: the foot box's ends on its lowest row give the
+// metres per pixel, its widest span up to feet_height_m the width.
 bool NotWiderThanFeet(Candidate& c, const In& in) {
   const double reach = in.options.ground_rules.max_distance_m + 5.0;
   const auto left = in.ctx.projection.PixelToGround({c.foot_box.x, c.foot_row + in.roi.y}, reach);
   const auto right = in.ctx.projection.PixelToGround({c.foot_box.x + c.foot_box.width - 1, c.foot_row + in.roi.y}, reach);
   if (!left || !right) return false;
   c.width_m = (*left - *right).norm();
-  return !(c.width_m > in.options.ground_rules.max_width_m);
+  const double feet_height = in.options.ground_rules.feet_height_m;
+  if (!(feet_height > 0)) return !(c.width_m > in.options.ground_rules.max_width_m);
+  const auto ankle = in.ctx.projection.EgoToPixel({c.ground.x(), c.ground.y(), feet_height});
+  const int foot_v = c.foot_row + in.roi.y;
+  const int rows = std::clamp(ankle ? foot_v - static_cast<int>(std::floor(ankle->y())) : c.foot_box.height, 3, std::max(3, c.foot_box.height));
+  const int span = WidestLowSpan(in.labels, c.label, in.roi.tl(), c.foot_box, rows);
+  return !(c.width_m / std::max(1, c.foot_box.width - 1) * std::max(0, span - 1) > in.options.ground_rules.max_width_m);
 }
 
 // Tall and thin (always passes; the grouping judges it): as wide as its widest span over its

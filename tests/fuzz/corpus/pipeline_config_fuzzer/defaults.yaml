@@ -211,6 +211,7 @@ obstacles:
    surround_min_px: 30   # green pixels needed around a component [1, 1000000]
    max_white_surround: 0.5   # components ringed by more white than this are patterns, not feet [0.01, 1.0]
    max_width_m: 0.7   # components wider on the ground than this are not robots, m [0.01, 10.0]
+   feet_height_m: 0.15   # ...measured over its rows up to this high above its foot, m (beyond the paper; 0: its box) [0.0, 1.0]
    min_green_below: 0.3   # share of green 2..6 px under a component's lowest row (feet stand on grass) [0.0, 1.0]
    post_min_height_m: 0.35   # a component this tall (at its foot's distance)... (0: off) [0.0, 5.0]
    post_max_width_m: 0.13   # ...and at most this wide on the ground is a goal post in its own shade, m (0: off) [0.0, 1.0]

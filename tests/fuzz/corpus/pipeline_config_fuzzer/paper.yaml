@@ -63,6 +63,7 @@ obstacles:
    surround_min_px: 1
    max_white_surround: 1.0
    max_width_m: 10.0
+   feet_height_m: 0.0
    min_green_below: 0.0
    post_min_height_m: 0.0
    shadow_ratio: 0.0
