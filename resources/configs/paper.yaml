@@ -25,6 +25,7 @@ field_lines:
    blur_px: 0
    field_erode_px: 0
    min_normal_px: 1.0
+   normal_half_length_m: 0.06
    min_report_length_m: 0.001
    saturation_weight: 0
    white_saturation_drop: 0

@@ -30,7 +30,9 @@ struct FieldLineOptions {
   double hough_max_gap_px = 4;
   int field_erode_px = 5;            // the field boundary's own edge is not a line: erode the field mask
   int check_points = 10;             // equally spaced points per segment (the paper's ten)
-  double normal_half_length_m = 0.06;  // each normal's length on the ground ("about 5 cm")
+  // Each normal's length on the ground: the paper's "about 5 cm" reaches past a line 5 cm wide;
+  // longer, it also reaches past wider and blurred ones (docs/pipeline.md).
+  double normal_half_length_m = 0.08;
   // ...but at least this long in the image: far away 5 cm shrink to a pixel or two and the normal's
   // ends would sit on the line's own blurred edge.
   double min_normal_px = 4.0;
@@ -82,7 +84,7 @@ void VisitFieldLineOptions(L& l, V& v) {
   v.Real("hough_max_gap_px", l.hough_max_gap_px, 0, 100, "largest gap bridged within a segment, px");
   v.Int("field_erode_px", l.field_erode_px, 0, 50, "erosion of the field mask so its own edge is not a line, px");
   v.Int("check_points", l.check_points, 2, 50, "equally spaced check points per segment (the paper's ten)");
-  v.Real("normal_half_length_m", l.normal_half_length_m, 0.001, 0.5, "length of each normal on the ground (about 5 cm), m");
+  v.Real("normal_half_length_m", l.normal_half_length_m, 0.001, 0.5, "length of each normal on the ground (the paper: about 5 cm), m");
   v.Real("min_normal_px", l.min_normal_px, 1, 50, "...but at least this long in the image, px");
   v.Int("white_contrast", l.white_contrast, 0, 255, "white check: V of the brightest normal pixel over the normal's ends");
   v.Int("white_saturation_drop", l.white_saturation_drop, 0, 255, "white check: ...and S this far below both ends' (beyond the paper; 0: off)");

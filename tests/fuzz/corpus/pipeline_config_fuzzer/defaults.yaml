@@ -86,7 +86,7 @@ field_lines:
    hough_max_gap_px: 4.0   # largest gap bridged within a segment, px [0.0, 100.0]
    field_erode_px: 5   # erosion of the field mask so its own edge is not a line, px [0, 50]
    check_points: 10   # equally spaced check points per segment (the paper's ten) [2, 50]
-   normal_half_length_m: 0.06   # length of each normal on the ground (about 5 cm), m [0.001, 0.5]
+   normal_half_length_m: 0.08   # length of each normal on the ground (the paper: about 5 cm), m [0.001, 0.5]
    min_normal_px: 4.0   # ...but at least this long in the image, px [1.0, 50.0]
    white_contrast: 10   # white check: V of the brightest normal pixel over the normal's ends [0, 255]
    white_saturation_drop: 30   # white check: ...and S this far below both ends' (beyond the paper; 0: off) [0, 255]
