@@ -57,7 +57,8 @@ struct ObstacleGroundRuleOptions {
   // Beyond the paper: that width is the component's widest span over the rows up to feet_height_m
   // above its foot's ground point (at least 3 rows), not its box's, so that a dark robot joined to
   // its own body, arms and all, is measured at its feet; a flat dark patch on the grass lies
-  // entirely below that height and keeps its whole width. [0, 1] m; 0 = the box.
+  // entirely below that height and keeps its whole width. Not in a dark hall (dark_hall_share),
+  // where the unlit floor and shadows join feet into ragged components. [0, 1] m; 0 = the box.
   double feet_height_m = 0.15;
   // Beyond the paper: a robot stands on its feet. Five points straight above the foot's ground
   // point, at standing_low_m..standing_high_m, are projected into the image; when fewer than

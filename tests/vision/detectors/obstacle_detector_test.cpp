@@ -384,7 +384,8 @@ TEST(ObstacleWidth, AStripWiderThanARobotsFeetIsNoRobot) {
 
 // A dark robot 1.5 m ahead, black from its feet to its shoulders, its arms spread (the torso 1 m
 // across): one component whose box is far wider than feet, yet over its lowest 0.15 m only its
-// feet and legs. Measured there it is a robot, standing at its feet; measured by its box it is not.
+// feet and legs. Measured there it is a robot, standing at its feet; measured by its box (always in a
+// dark hall) it is not.
 TEST(ObstacleWidth, ADarkRobotJoinedToItsWideBodyIsMeasuredAtItsFeet) {
   const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
   const cv::Vec3b black(35, 35, 35);
@@ -400,11 +401,15 @@ TEST(ObstacleWidth, ADarkRobotJoinedToItsWideBodyIsMeasuredAtItsFeet) {
   ASSERT_EQ(r.obstacles.size(), 1u);
   EXPECT_NEAR(r.obstacles[0].ego_m.x(), 1.45, 0.1);
   EXPECT_NEAR(r.obstacles[0].ego_m.y(), 0.30, 0.1);
+  const auto too_wide = [](const ObstacleResult& x) {
+    return x.obstacles.empty() && std::any_of(x.rejected.begin(), x.rejected.end(), [](const ObstacleResult::Rejection& j) {
+             return j.reason == "wider than a robot's feet";
+           });
+  };
+  // In a dark hall (the unlit floor and shadows join feet into ragged components) its box counts.
+  EXPECT_TRUE(too_wide(DetectIn(test::RayCastScene(proj, {640, 480}, robot, PlainField, kDarkHall), proj, PlainField, o)));
   o.ground_rules.feet_height_m = 0;  // its box's width
-  const ObstacleResult by_box = DetectIn(bgr, proj, PlainField, o);
-  EXPECT_TRUE(by_box.obstacles.empty());
-  EXPECT_TRUE(std::any_of(by_box.rejected.begin(), by_box.rejected.end(),
-                          [](const ObstacleResult::Rejection& j) { return j.reason == "wider than a robot's feet"; }));
+  EXPECT_TRUE(too_wide(DetectIn(bgr, proj, PlainField, o)));
 }
 
 // A goal post in its own shade (dark grey, 1.2 m high, 0.1 m across as a round post's silhouette:

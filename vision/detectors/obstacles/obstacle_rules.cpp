@@ -213,7 +213,9 @@ bool NotWiderThanFeet(Candidate& c, const In& in) {
   if (!left || !right) return false;
   c.width_m = (*left - *right).norm();
   const double feet_height = in.options.ground_rules.feet_height_m;
-  if (!(feet_height > 0)) return !(c.width_m > in.options.ground_rules.max_width_m);
+  // In a dark hall the unlit floor and cast shadows join feet into wide, ragged components whose
+  // lowest rows are narrow: the box there.
+  if (!(feet_height > 0) || in.shadow_ratio > 0) return !(c.width_m > in.options.ground_rules.max_width_m);
   const auto ankle = in.ctx.projection.EgoToPixel({c.ground.x(), c.ground.y(), feet_height});
   const int foot_v = c.foot_row + in.roi.y;
   const int rows = std::clamp(ankle ? foot_v - static_cast<int>(std::floor(ankle->y())) : c.foot_box.height, 3, std::max(3, c.foot_box.height));
