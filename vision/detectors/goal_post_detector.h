@@ -67,7 +67,8 @@ Eigen::Vector2d WalkToPostBase(const cv::Mat& white, const cv::Mat& value, const
 std::optional<Eigen::Vector2d> EndAtGrass(const cv::Mat& green, const Eigen::Vector2d& top, const Eigen::Vector2d& base, int run,
                                           int half_width);
 
-// Reads ctx.white_relative_mask (ctx.white_mask when it is empty), ctx.planes, ctx.field_mask, ctx.projection.
+// Reads ctx.white_relative_mask (ctx.white_mask when it is empty), ctx.planes, ctx.field_mask, ctx.projection,
+// and what the field-line stage left: ctx.field_lines_m and ctx.line_channel (the base tests).
 GoalPostResult DetectGoalPosts(const FrameContext& ctx, const GoalPostOptions& options);
 
 // After the obstacle stage (posed frames only): drops the posts that stand on a robot (see

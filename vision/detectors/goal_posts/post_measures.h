@@ -47,18 +47,19 @@ double BarFraction(const cv::Mat& value, const Camera& cam, const Eigen::Vector2
 const cv::Mat& BaseLineChannel(const FrameContext& ctx, const GoalPostOptions& o);
 
 // How clearly a painted line crosses the ground ring around a post's base: the second brightest
-// ring point's V over the ring's median (the line crosses the ring twice, beside the post); -1 when
+// ring point's value (BaseLineChannel) over the ring's median (the line crosses the ring twice, beside the post); -1 when
 // too little of the ring is field.
 int LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px,
                 const Eigen::Vector2d& top_px, double width_px, const GoalPostOptions& o);
 
 // How surely a straight painted line runs through a post's base, across the line of sight: the
 // largest t statistic, over directions at least line_through_min_angle_deg from the line of sight
-// and offsets of up to 5 cm, of "V on the line minus V 0.12 m to either side" (the smaller of the
-// two, per sample) along line_through_length_m on each side of the post. A far goal line is one
-// pixel high and a few levels over noisy grass: single pixels on a ring rarely show it, up to 64
-// along it do. Samples off the field (a foot, the net's floor) and on the post are skipped; 0 when
-// fewer than 8 remain. Returns as soon as a line reaches `enough`.
+// and offsets of up to 5 cm, of "the value on the line minus the value 0.12 m to either side"
+// (BaseLineChannel; the smaller of the two, per sample) along line_through_length_m on each side
+// of the post. A far goal line is one pixel high and a few levels over noisy grass: single pixels
+// on a ring rarely show it, up to 64 along it do. Samples off the field (a foot, the net's floor)
+// and on the post are skipped; 0 when fewer than 8 remain. Returns as soon as a line reaches
+// `enough`.
 double LineThroughBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px, double width_px,
                        const GoalPostOptions& o, double enough);
 
