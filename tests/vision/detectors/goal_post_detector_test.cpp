@@ -66,19 +66,23 @@ class GoalPostDetectorTest : public ::testing::Test {
 
   // `found_lines`: what the field-line stage would have left in the context (ego metres).
   GoalPostResult Detect(const GoalPostOptions& o, const std::vector<Segment2>& found_lines = {}) {
-    scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
-    PrepareField(scene_->ctx(), PipelineConfig{});
-    scene_->ctx().field_lines_m = found_lines;
-    return DetectGoalPosts(scene_->ctx(), o);
+    FrameContext& ctx = FieldPrepared();
+    ctx.field_lines_m = found_lines;
+    return DetectGoalPosts(ctx, o);
   }
 
   // With the field-line stage's channel in the context, as the pipeline leaves it.
   GoalPostResult DetectWithLineChannel(const GoalPostOptions& o) {
-    scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
-    FrameContext& ctx = scene_->ctx();
-    PrepareField(ctx, PipelineConfig{});
+    FrameContext& ctx = FieldPrepared();
     ctx.line_channel = LineChannel(ctx, FieldLineOptions{}, cv::Rect(0, 0, bgr_.cols, bgr_.rows));
     return DetectGoalPosts(ctx, o);
+  }
+
+  // A new context of the scene with the field boundary's outputs in it.
+  FrameContext& FieldPrepared() {
+    scene_ = std::make_unique<test::SceneFrame>(bgr_, proj_);
+    PrepareField(scene_->ctx(), PipelineConfig{});
+    return scene_->ctx();
   }
 
   Projection proj_;
@@ -190,6 +194,10 @@ TEST_F(WallBehindTest, APostWhoseUpperPartMeetsAWhiteWallIsFoundWhole) {
   EXPECT_FALSE(found(Detect(o)));
 }
 
+bool RejectedFor(const GoalPostResult& r, const std::string& reason) {
+  return std::any_of(r.rejected.begin(), r.rejected.end(), [&](const GoalPostResult::Rejection& j) { return j.reason == reason; });
+}
+
 class FaintLineTest : public GoalPostDetectorTest {
  protected:
   FaintLineTest() : GoalPostDetectorTest(Extra::kFaintLine) {}
@@ -202,9 +210,7 @@ TEST_F(FaintLineTest, AFaintGoalLineCountsWhereTheFieldLineStageFoundIt) {
   ring.posed_rules.line_through_min_t = 0;
   const GoalPostResult alone = Detect(ring);
   EXPECT_TRUE(alone.posts.empty());
-  EXPECT_TRUE(std::any_of(alone.rejected.begin(), alone.rejected.end(), [](const GoalPostResult::Rejection& j) {
-    return j.reason == "no field line at the base (a net frame?)";
-  }));
+  EXPECT_TRUE(RejectedFor(alone, "no field line at the base (a net frame?)"));
   // The goal line as the field-line stage reports it, interrupted by the posts: both found.
   const std::vector<Segment2> goal_line = {{{3.0, -2.0}, {3.0, -0.4}}, {{3.0, -0.2}, {3.0, 2.2}}, {{3.0, 2.4}, {3.0, 4.0}}};
   EXPECT_EQ(Detect(ring, goal_line).posts.size(), 2u);
@@ -228,9 +234,7 @@ TEST_F(PaleLineTest, AGoalLinePalerThanTheGrassCountsOnTheLineStagesChannel) {
   ring.posed_rules.line_through_min_t = 0;
   const GoalPostResult in_v = Detect(ring);  // no channel in the context: V
   EXPECT_TRUE(in_v.posts.empty());
-  EXPECT_TRUE(std::any_of(in_v.rejected.begin(), in_v.rejected.end(), [](const GoalPostResult::Rejection& j) {
-    return j.reason == "no field line at the base (a net frame?)";
-  }));
+  EXPECT_TRUE(RejectedFor(in_v, "no field line at the base (a net frame?)"));
   EXPECT_EQ(DetectWithLineChannel(ring).posts.size(), 2u);
   GoalPostOptions off = ring;
   off.posed_rules.base_line_on_line_channel = false;
@@ -251,10 +255,6 @@ void AddNoise(cv::Mat& bgr) {
 const GoalPostDetection* PostAt(const GoalPostResult& r, const Eigen::Vector2d& base) {
   const auto it = std::find_if(r.posts.begin(), r.posts.end(), [&](const GoalPostDetection& p) { return (p.base_m - base).norm() < 0.3; });
   return it == r.posts.end() ? nullptr : &*it;
-}
-
-bool RejectedFor(const GoalPostResult& r, const std::string& reason) {
-  return std::any_of(r.rejected.begin(), r.rejected.end(), [&](const GoalPostResult::Rejection& j) { return j.reason == reason; });
 }
 
 const Eigen::Vector2d kLeftPost(3.05, -0.3);
