@@ -47,8 +47,8 @@ double BarFraction(const cv::Mat& value, const Camera& cam, const Eigen::Vector2
 const cv::Mat& BaseLineChannel(const FrameContext& ctx, const GoalPostOptions& o);
 
 // How clearly a painted line crosses the ground ring around a post's base: the second brightest
-// ring point's value (BaseLineChannel) over the ring's median (the line crosses the ring twice, beside the post); -1 when
-// too little of the ring is field.
+// ring point's value (BaseLineChannel) over the ring's median (the line crosses the ring twice,
+// beside the post); -1 when too little of the ring is field.
 int LineAtBase(const FrameContext& ctx, const Eigen::Vector2d& base_m, const Eigen::Vector2d& base_px,
                 const Eigen::Vector2d& top_px, double width_px, const GoalPostOptions& o);
 

@@ -204,6 +204,13 @@ bool NotABallsPatch(Candidate& c, const In& in) {
   return !(diameter > 0) || !PatchOfABall(in.ctx, in.white_mask, c.foot_box, diameter);
 }
 
+// The widest span of the component over its lowest `rows` rows of foot box, on the ground (m), at
+// the metres per pixel of the box's ends on its lowest row (c.width_m across c.foot_box).
+double LowSpanWidthM(const Candidate& c, const In& in, int rows) {
+  const int span = WidestLowSpan(in.labels, c.label, in.roi.tl(), c.foot_box, rows);
+  return c.width_m / std::max(1, c.foot_box.width - 1) * std::max(0, span - 1);
+}
+
 // As wide on the ground as a robot's feet at most: the foot box's ends on its lowest row give the
 // metres per pixel, its widest span up to feet_height_m the width.
 bool NotWiderThanFeet(Candidate& c, const In& in) {
@@ -219,8 +226,7 @@ bool NotWiderThanFeet(Candidate& c, const In& in) {
   const auto ankle = in.ctx.projection.EgoToPixel({c.ground.x(), c.ground.y(), feet_height});
   const int foot_v = c.foot_row + in.roi.y;
   const int rows = std::clamp(ankle ? foot_v - static_cast<int>(std::floor(ankle->y())) : c.foot_box.height, 3, std::max(3, c.foot_box.height));
-  const int span = WidestLowSpan(in.labels, c.label, in.roi.tl(), c.foot_box, rows);
-  return !(c.width_m / std::max(1, c.foot_box.width - 1) * std::max(0, span - 1) > in.options.ground_rules.max_width_m);
+  return !(LowSpanWidthM(c, in, rows) > in.options.ground_rules.max_width_m);
 }
 
 // Tall and thin (always passes; the grouping judges it): as wide as its widest span over its
@@ -230,8 +236,7 @@ bool MeasurePostLike(Candidate& c, const In& in) {
   const ObstacleGroupingOptions& k = in.options.grouping;
   c.post_like = false;
   if (k.post_min_height_m > 0 && k.post_max_width_m > 0) {
-    const int span = WidestLowSpan(in.labels, c.label, in.roi.tl(), c.foot_box, std::max(3, c.foot_box.height / 6));
-    const double width_m = c.width_m / std::max(1, c.foot_box.width - 1) * std::max(0, span - 1);
+    const double width_m = LowSpanWidthM(c, in, std::max(3, c.foot_box.height / 6));
     const auto height = in.ctx.projection.HeightAbove(c.ground, {c.px.x(), static_cast<double>(c.foot_box.y)});
     c.post_like = width_m <= k.post_max_width_m && height && *height >= k.post_min_height_m;
   }
