@@ -91,5 +91,43 @@ TEST_F(ImageViewTest, ShapesArePaintedOverTheImage) {
   EXPECT_LT(off.red(), 50);
 }
 
+// The image and its shapes are composed once; repaints that change neither (the rest of the window
+// repainting, the same shapes set again by a refresh) reuse the composition, and a change of
+// shapes, highlight or zoom composes again.
+TEST_F(ImageViewTest, RepaintsReuseTheCompositionUntilTheImageShapesOrViewChange) {
+  vision::OverlayShape s;
+  s.kind = vision::OverlayShape::Kind::kSegment;
+  s.layer = vision::OverlayLayer::kLines;
+  s.index = 0;
+  s.points = {Eigen::Vector2d(100, 100), Eigen::Vector2d(500, 100)};
+  s.bgr = cv::Scalar(0, 0, 255);
+  s.thickness = 3;
+  view_.SetShapes({s});
+  view_.grab();
+  const int composed = view_.compositions();
+  view_.grab();
+  view_.SetShapes({s});  // the same shapes again
+  view_.grab();
+  EXPECT_EQ(view_.compositions(), composed);
+
+  s.points[1] = Eigen::Vector2d(500, 300);
+  view_.SetShapes({s});
+  const QImage moved = view_.grab().toImage();
+  EXPECT_EQ(view_.compositions(), composed + 1);
+  EXPECT_GT(moved.pixelColor(view_.ToWidget(QPointF(300, 200)).toPoint()).red(), 200) << "the moved segment is painted";
+  view_.SetHighlight(std::make_pair(vision::OverlayLayer::kLines, 0));
+  view_.grab();
+  EXPECT_EQ(view_.compositions(), composed + 2);
+  view_.ActualSize();
+  view_.grab();
+  EXPECT_EQ(view_.compositions(), composed + 3);
+  QImage other(640, 480, QImage::Format_RGB888);
+  other.fill(Qt::darkBlue);
+  view_.SetImage(other);
+  const QImage blue = view_.grab().toImage();
+  EXPECT_EQ(view_.compositions(), composed + 4);
+  EXPECT_GT(blue.pixelColor(view_.ToWidget(QPointF(300, 400)).toPoint()).blue(), 100) << "the new image is shown";
+}
+
 }  // namespace
 }  // namespace sv::widgets

@@ -67,14 +67,14 @@ class KinematicsPanelTest : public ::testing::Test {
   // magnifier at it, and a click on the diagram a few cm from the feature (which it snaps to).
   void Click(const Eigen::Vector2d& pixel, const vision::FieldFeature& feature) {
     const size_t rows = controller()->correspondences().size();
-    QTest::mouseClick(window_->view(), Qt::LeftButton, {}, window_->view()->ToWidget(QPointF(pixel.x(), pixel.y())).toPoint());
+    test::UserClick(window_->view(), window_->view()->ToWidget(QPointF(pixel.x(), pixel.y())).toPoint());
     ASSERT_TRUE(controller()->pending().has_value()) << panel_->message()->text().toStdString();
     EXPECT_LT((controller()->pending()->pixel - pixel).norm(), 1.5 / std::min(1.0, window_->view()->scale()));
     widgets::Magnifier* m = panel_->magnifier();
-    QTest::mouseClick(m, Qt::LeftButton, {}, m->ToWidget(pixel).toPoint());
+    test::UserClick(m, m->ToWidget(pixel).toPoint());
     EXPECT_LT((controller()->pending()->pixel - pixel).norm(), 1.0 / m->zoom()) << "the magnifier's finer click";
     widgets::FieldDiagram* d = panel_->diagram();
-    QTest::mouseClick(d, Qt::LeftButton, {}, d->ToWidget(feature.position_m + Eigen::Vector2d(0.06, -0.05)).toPoint());
+    test::UserClick(d, d->ToWidget(feature.position_m + Eigen::Vector2d(0.06, -0.05)).toPoint());
     ASSERT_EQ(controller()->correspondences().size(), rows + 1) << panel_->message()->text().toStdString();
     const widgets::Correspondence& c = controller()->correspondences()[rows];
     ASSERT_TRUE(c.feature.has_value()) << "snapped";
@@ -88,7 +88,7 @@ class KinematicsPanelTest : public ::testing::Test {
   bool Solve(int method, int loss) {
     panel_->method()->setCurrentIndex(method);
     panel_->loss()->setCurrentIndex(loss);
-    QTest::mouseClick(panel_->solve_button(), Qt::LeftButton);
+    test::UserClick(panel_->solve_button(), panel_->solve_button()->rect().center());
     if (!WaitFor([&] { return !controller()->busy(); }, 120000)) return false;
     return controller()->result() && controller()->result()->clicks;
   }

@@ -83,6 +83,13 @@ StallProbe::StallProbe() {
   });
 }
 
+void UserClick(QWidget* widget, QPoint pos, Qt::MouseButton button, Qt::KeyboardModifiers modifiers) {
+  QTest::mousePress(widget, button, modifiers, pos);
+  QCoreApplication::processEvents();
+  QTest::mouseRelease(widget, button, modifiers, pos);
+  QCoreApplication::processEvents();
+}
+
 void StallProbe::Start() {
   longest_ms_ = 0;
   ticks_ = 0;

@@ -6,9 +6,12 @@
 #include <QMessageBox>
 #include <QObject>
 #include <QString>
+#include <QPoint>
 #include <QTimer>
 #include <filesystem>
 #include <functional>
+
+class QWidget;
 
 namespace sv::test {
 
@@ -19,6 +22,11 @@ const std::filesystem::path& DemoRecording();
 
 // Processes events until `done` holds or `timeout_ms` passes; returns whether it held.
 bool WaitFor(const std::function<bool()>& done, int timeout_ms = 10000);
+
+// A mouse click as a window system delivers one: the press and the release are separate events,
+// and the event loop runs after each (posted events, paints). QTest::mouseClick delivers both at
+// once without the loop, so a test's clicks in a row would pile their work into one stall.
+void UserClick(QWidget* widget, QPoint pos, Qt::MouseButton button = Qt::LeftButton, Qt::KeyboardModifiers modifiers = {});
 
 // EXPECT_LE for a stall of the UI thread against the GUI's limit. Asserted in the normal build only:
 // a sanitizer build runs several times slower (TSan, ASan), so its timings say nothing about the

@@ -54,6 +54,7 @@ struct OverlayShape {
   cv::Scalar bgr;
   int thickness = 1;
   std::string text;
+  bool operator==(const OverlayShape&) const = default;
 };
 
 // The shapes of every layer the options show, in drawing order.

@@ -27,6 +27,7 @@ ImageView::ImageView(QWidget* parent) : QWidget(parent) {
 }
 
 void ImageView::SetImage(QImage image) {
+  if (!image_.isNull() && image.cacheKey() == image_.cacheKey()) return;
   const bool size_changed = image.size() != image_.size();
   image_ = std::move(image);
   if (size_changed && fit_) ApplyFit();
@@ -34,12 +35,16 @@ void ImageView::SetImage(QImage image) {
 }
 
 void ImageView::SetShapes(std::vector<vision::OverlayShape> shapes) {
+  if (shapes == shapes_) return;
   shapes_ = std::move(shapes);
+  ++shapes_generation_;
   update();
 }
 
 void ImageView::SetHighlight(std::optional<std::pair<vision::OverlayLayer, int>> highlight) {
+  if (highlight == highlight_) return;
   highlight_ = highlight;
+  ++shapes_generation_;
   update();
 }
 
@@ -99,15 +104,41 @@ void ImageView::resizeEvent(QResizeEvent*) {
 
 void ImageView::paintEvent(QPaintEvent*) {
   QPainter painter(this);
-  painter.fillRect(rect(), QColor(40, 40, 40));
   if (image_.isNull()) {
+    painter.fillRect(rect(), QColor(40, 40, 40));
     painter.setPen(Qt::lightGray);
     painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, placeholder_.isEmpty() ? tr("No image") : placeholder_);
     return;
   }
+  // The image with its shapes is composed once per image, shapes, highlight and view, so the many
+  // repaints that change none of them (a button or a label elsewhere in the window, the cursor)
+  // cost one copy instead of scaling the image and stroking every shape again.
+  const ComposedKey key{image_.cacheKey(), shapes_generation_, scale_, offset_, size(), devicePixelRatioF()};
+  if (composed_.isNull() || !(composed_key_ == key)) {
+    Compose();
+    composed_key_ = key;
+  }
+  painter.drawImage(QPointF(0, 0), composed_);
+  if (drag_ == Drag::kPick && dragged_) {
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(Qt::white, 1, Qt::DashLine));
+    painter.setBrush(QColor(255, 255, 255, 40));
+    painter.drawRect(QRectF(press_pos_, last_pos_).normalized());
+  }
+}
+
+void ImageView::Compose() const {
+  ++compositions_;
+  const qreal dpr = devicePixelRatioF();
+  if (composed_.size() != size() * dpr) {
+    composed_ = QImage(size() * dpr, QImage::Format_RGB32);
+    composed_.setDevicePixelRatio(dpr);
+  }
+  QPainter painter(&composed_);
+  painter.setFont(font());  // labels in the widget's font, as if painted on it
+  painter.fillRect(rect(), QColor(40, 40, 40));
   // Pixels stay crisp squares when enlarged (so single pixels can be picked); smooth when reduced.
-  // The copy drawn is made once per image and zoom, in the window's own 32-bit format, so the
-  // repaints for the overlay or the cursor (many) neither scale nor convert it again.
+  // The copy drawn is made once per image and zoom, in the window's own 32-bit format.
   const QRectF target(offset_, QSizeF(image_.width() * scale_, image_.height() * scale_));
   const double drawn_scale = std::min(scale_, 1.0);
   if (drawn_.isNull() || drawn_key_ != image_.cacheKey() || drawn_scale_ != drawn_scale) {
@@ -121,11 +152,6 @@ void ImageView::paintEvent(QPaintEvent*) {
   painter.drawImage(target, drawn_);
   painter.setRenderHint(QPainter::Antialiasing);
   PaintShapes(painter);
-  if (drag_ == Drag::kPick && dragged_) {
-    painter.setPen(QPen(Qt::white, 1, Qt::DashLine));
-    painter.setBrush(QColor(255, 255, 255, 40));
-    painter.drawRect(QRectF(press_pos_, last_pos_).normalized());
-  }
 }
 
 void ImageView::PaintShapes(QPainter& painter) const {

@@ -9,6 +9,7 @@
 #include <QPointF>
 #include <QRectF>
 #include <QWidget>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -38,6 +39,9 @@ class ImageView : public QWidget {
   void ZoomBy(double factor, QPointF widget_anchor);
   bool fit() const { return fit_; }
   double scale() const { return scale_; }  // widget px per image px
+  // How often the image and its shapes were composed for painting (a repaint that changes neither
+  // reuses the last composition).
+  int compositions() const { return compositions_; }
 
   // Widget position <-> image pixel (nullopt outside the image).
   std::optional<QPointF> ToImage(const QPointF& widget_pos) const;
@@ -62,12 +66,27 @@ class ImageView : public QWidget {
  private:
   void ApplyFit();
   void PaintShapes(class QPainter& painter) const;
+  void Compose() const;  // composed_ from the image, the shapes and the view
 
   QImage image_;
   mutable QImage drawn_;  // image_ as painted: reduced to scale_ (when below 1) and in RGB32
   mutable qint64 drawn_key_ = 0;
   mutable double drawn_scale_ = 0.0;
+  // What composed_ shows: the image, the shapes (with the highlight), the view and the widget.
+  struct ComposedKey {
+    qint64 image = 0;
+    uint64_t shapes = 0;
+    double scale = 0.0;
+    QPointF offset;
+    QSize size;
+    qreal dpr = 0.0;
+    bool operator==(const ComposedKey&) const = default;
+  };
+  mutable QImage composed_;
+  mutable ComposedKey composed_key_;
+  mutable int compositions_ = 0;
   std::vector<vision::OverlayShape> shapes_;
+  uint64_t shapes_generation_ = 0;  // counts changes of shapes_ and highlight_
   std::optional<std::pair<vision::OverlayLayer, int>> highlight_;
   QString placeholder_;
   Interaction interaction_ = Interaction::kPan;

@@ -97,30 +97,22 @@ cv::Mat DisplayController::ClassMask(const LiveFrame& f, const std::string& c) c
   return {};
 }
 
-void DisplayController::Refresh() {
-  const std::shared_ptr<const LiveFrame> f = live_->current();
-  if (!f || f->frame.bgr.empty()) {
-    composed_ = QImage();
-    view_->SetImage(composed_);
-    view_->SetShapes({});
-    return;
-  }
+cv::Mat DisplayController::ComposeImage(const LiveFrame& f, QString& missing) {
   cv::Mat base;
-  QString missing;
   switch (mode_) {
     case ViewMode::kCamera:
-    case ViewMode::kUndistorted: base = f->frame.bgr; break;
-    case ViewMode::kGreenMask: base = f->trace.green_mask; break;
-    case ViewMode::kWhiteMask: base = f->trace.white_mask; break;
-    case ViewMode::kBlackMask: base = f->trace.black_mask; break;
+    case ViewMode::kUndistorted: base = f.frame.bgr; break;
+    case ViewMode::kGreenMask: base = f.trace.green_mask; break;
+    case ViewMode::kWhiteMask: base = f.trace.white_mask; break;
+    case ViewMode::kBlackMask: base = f.trace.black_mask; break;
     case ViewMode::kEdges:
-      base = f->trace.line_edges;
+      base = f.trace.line_edges;
       if (base.empty()) missing = tr("No edge image: the line stage runs only on frames with a camera pose.");
       break;
   }
   if (base.empty()) {
-    if (missing.isEmpty()) missing = f->refused.empty() ? tr("Nothing to show for this frame.") : QString::fromStdString(f->refused);
-    base = cv::Mat(f->frame.bgr.size(), CV_8UC3, cv::Scalar::all(0));
+    if (missing.isEmpty()) missing = f.refused.empty() ? tr("Nothing to show for this frame.") : QString::fromStdString(f.refused);
+    base = cv::Mat(f.frame.bgr.size(), CV_8UC3, cv::Scalar::all(0));
   }
   cv::Mat shown;
   if (base.channels() == 1) cv::cvtColor(base, shown, cv::COLOR_GRAY2BGR);
@@ -128,10 +120,10 @@ void DisplayController::Refresh() {
 
   // The Colours panel's mask over the image, and what its last change did.
   if (mask_overlay_) {
-    const cv::Mat mask = ClassMask(*f, mask_overlay_->colour_class);
+    const cv::Mat mask = ClassMask(f, mask_overlay_->colour_class);
     if (!mask.empty() && mask.size() == shown.size()) {
-      const std::string key = f->frame.name + "#" + std::to_string(f->frame.index) + "/" + mask_overlay_->colour_class;
-      if (key == last_mask_key_ && f->config_serial != last_serial_ && !last_mask_.empty()) {
+      const std::string key = f.frame.name + "#" + std::to_string(f.frame.index) + "/" + mask_overlay_->colour_class;
+      if (key == last_mask_key_ && f.config_serial != last_serial_ && !last_mask_.empty()) {
         cv::bitwise_and(mask, ~last_mask_, added_mask_);
         cv::bitwise_and(last_mask_, ~mask, removed_mask_);
         added_ = cv::countNonZero(added_mask_);
@@ -143,7 +135,7 @@ void DisplayController::Refresh() {
       }
       last_mask_ = mask.clone();
       last_mask_key_ = key;
-      last_serial_ = f->config_serial;
+      last_serial_ = f.config_serial;
       const double a = std::clamp(mask_overlay_->opacity, 0.0, 1.0);
       cv::Mat tint(shown.size(), CV_8UC3, Tint(mask_overlay_->colour_class));
       cv::Mat blended;
@@ -156,6 +148,25 @@ void DisplayController::Refresh() {
     }
   }
 
+  return shown;
+}
+
+void DisplayController::Refresh() {
+  const std::shared_ptr<const LiveFrame> f = live_->current();
+  if (!f || f->frame.bgr.empty()) {
+    composed_ = QImage();
+    view_->SetImage(composed_);
+    view_->SetShapes({});
+    return;
+  }
+  // The image is made again only for another frame or view mode, or under the Colours panel's
+  // mask (which follows the config); a change of shapes alone (an overlay provider's, a toggled
+  // layer) keeps it, so the view neither converts nor rescales the same picture again.
+  const bool same_image = !composed_.isNull() && !mask_overlay_ && shown_frame_.lock() == f && shown_mode_ == mode_;
+  QString missing = same_image ? shown_missing_ : QString();
+  cv::Mat shown;
+  if (!same_image) shown = ComposeImage(*f, missing);
+
   std::vector<vision::OverlayShape> shapes;
   if (f->camera) shapes = vision::BuildOverlay(f->detections, vision::Projection(*f->camera, f->frame.ego_from_camera), [&] {
     vision::OverlayOptions o = overlay_;
@@ -167,8 +178,8 @@ void DisplayController::Refresh() {
     shapes.insert(shapes.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   }
   if (mode_ == ViewMode::kUndistorted) {
-    if (const vision::UndistortedView* u = Undistortion(*f); u && u->size() == shown.size()) {
-      shown = u->Apply(shown);
+    if (const vision::UndistortedView* u = Undistortion(*f); u && u->size() == (same_image ? cv::Size(composed_.width(), composed_.height()) : shown.size())) {
+      if (!same_image) shown = u->Apply(shown);
       for (vision::OverlayShape& s : shapes) {
         std::vector<Eigen::Vector2d> mapped;
         for (const auto& p : s.points)
@@ -177,7 +188,12 @@ void DisplayController::Refresh() {
       }
     }
   }
-  composed_ = ToQImage(shown);
+  if (!same_image) {
+    composed_ = ToQImage(shown);
+    shown_frame_ = f;
+    shown_mode_ = mode_;
+    shown_missing_ = missing;
+  }
   view_->SetPlaceholder(missing);
   view_->SetImage(composed_);
   view_->SetShapes(std::move(shapes));

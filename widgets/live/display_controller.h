@@ -87,6 +87,9 @@ class DisplayController : public QObject {
 
  private:
   const vision::UndistortedView* Undistortion(const LiveFrame& f);
+  // The frame's picture in the current mode, under the Colours panel's mask; `missing` says why
+  // there is nothing to show when so.
+  cv::Mat ComposeImage(const LiveFrame& f, QString& missing);
 
   LiveController* live_;
   ImageView* view_;
@@ -104,6 +107,10 @@ class DisplayController : public QObject {
   cv::Mat added_mask_, removed_mask_;
   int added_ = 0, removed_ = 0;
   QImage composed_;
+  // Which frame and mode composed_ shows (with the text for a frame that has nothing to show).
+  std::weak_ptr<const LiveFrame> shown_frame_;
+  ViewMode shown_mode_ = ViewMode::kCamera;
+  QString shown_missing_;
 };
 
 }  // namespace sv::widgets
