@@ -39,7 +39,7 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
   const int n = ConnectedComponentsWithBoxes(black, labels, stats);
   const FootRuleInputs in{ctx, o, white_mask, labels, roi, out.dark_hall ? r.shadow_ratio : 0.0, out.dark_hall ? r.solid_ratio : 0.0};
   const std::vector<FootRule>& rules = posed ? PosedFootRules() : ImageFootRules();
-  std::vector<Foot> feet;
+  std::vector<Foot> feet, wide;
   for (int i = 1; i < n; ++i) {
     FootCandidate c;
     c.label = i;
@@ -59,11 +59,12 @@ ObstacleResult DetectObstacles(const FrameContext& ctx, const ObstacleOptions& o
     c.box = c.local + roi.tl();
     if (const FootRule* failed = FirstFailedRule(rules, c, in)) {
       out.rejected.push_back({c.box, std::string(failed->rejection)});
+      if (o.grouping.stacked_on_wide_parts && failed->name == "not_wider_than_feet") wide.push_back({c.px, c.ground, c.box, c.area, false});
       continue;
     }
     feet.push_back({c.px, c.ground, c.foot_box, c.area, c.post_like});
   }
-  out.obstacles = FeetToRobots(DropStackedFeet(feet, posed, out.rejected), posed, o, out.rejected);
+  out.obstacles = FeetToRobots(DropStackedFeet(feet, wide, posed, out.rejected), posed, o, out.rejected);
   return out;
 }
 

@@ -83,6 +83,11 @@ struct ObstacleGroupingOptions {
   // too, whose lowest row projects far behind the robot: the robot stands at the mean of the feet
   // within cluster_distance_m of its nearest one, not at all of theirs. Off: all of them.
   bool position_from_nearest_feet = true;
+  // Beyond the paper: a dark component that stands on a larger dark one (rejected only as wider
+  // than a robot's feet: a body joined to its feet, which every shadow and ball rule passed) is
+  // that body's arm or torso, cut off by the field boundary, not a robot of its own. Off: only
+  // the feet that pass every rule count as parts below.
+  bool stacked_on_wide_parts = true;
   // Beyond the paper: a goal post in its own shade (a dark hall, the lamp behind it) is a dark bar
   // standing on the field, as tall as a robot's legs and only as wide as a post. A component at
   // least post_min_height_m high (its top row, at its foot's distance) and at most
@@ -121,6 +126,7 @@ void VisitObstacleOptions(O& o, V& v) {
   v.Real("cluster_distance_m", k.cluster_distance_m, 0, 5, "feet closer than this are one robot, m");
   v.Int("touching_feet_px", k.touching_feet_px, -1, 50, "components whose boxes come this close in the image are one robot, px (-1: off)");
   v.Bool("position_from_nearest_feet", k.position_from_nearest_feet, "a robot stands at its nearest feet, not at all its dark parts (beyond the paper)");
+  v.Bool("stacked_on_wide_parts", k.stacked_on_wide_parts, "a dark part above one wider than feet is part of that body (beyond the paper)");
   v.Int("open_px", c.open_px, 0, 15, "opening kernel against speckle in the black mask (0: off)");
   v.Real("darkness_ratio", i.darkness_ratio, 0.01, 1, "a component's mean V over the surrounding green's, at most");
   v.Int("surround_min_px", i.surround_min_px, 1, 1000000, "green pixels needed around a component");

@@ -6,17 +6,18 @@
 
 namespace sv::vision::obstacles {
 
-std::vector<Foot> DropStackedFeet(const std::vector<Foot>& feet, bool posed, std::vector<ObstacleResult::Rejection>& rejected) {
+std::vector<Foot> DropStackedFeet(const std::vector<Foot>& feet, const std::vector<Foot>& wide_below, bool posed,
+                                  std::vector<ObstacleResult::Rejection>& rejected) {
   std::vector<Foot> lowest;
   for (size_t i = 0; i < feet.size(); ++i) {
     const cv::Rect& a = feet[i].box;
-    const bool stacked = std::any_of(feet.begin(), feet.end(), [&](const Foot& b) {
+    const auto below = [&](const Foot& b) {
       const int overlap = std::min(a.x + a.width, b.box.x + b.box.width) - std::max(a.x, b.box.x);
       const int gap = b.box.y - (a.y + a.height);
       return &b != &feet[i] && overlap > 0.3 * std::min(a.width, b.box.width) && b.box.y + b.box.height > a.y + a.height &&
              gap <= std::max(6, a.height / 2) && (!posed || b.ground.norm() < feet[i].ground.norm());
-    });
-    if (stacked) {
+    };
+    if (std::any_of(feet.begin(), feet.end(), below) || std::any_of(wide_below.begin(), wide_below.end(), below)) {
       rejected.push_back({a, "above another dark part of the same robot"});
     } else {
       lowest.push_back(feet[i]);

@@ -20,8 +20,10 @@ struct Foot {
 // A dark torso seen against the far field projects to the ground behind its own robot: a foot with
 // another one just below it (sharing 30 % of the narrower's columns, reaching lower, starting within
 // max(6, half its height) under it) that is nearer on the ground (with a pose) is not the robot's
-// lowest point: dropped, recorded in `rejected`.
-std::vector<Foot> DropStackedFeet(const std::vector<Foot>& feet, bool posed, std::vector<ObstacleResult::Rejection>& rejected);
+// lowest point: dropped, recorded in `rejected`. `wide_below` are the dark components rejected only
+// as wider than feet (ObstacleGroupingOptions::stacked_on_wide_parts): they count as parts below too.
+std::vector<Foot> DropStackedFeet(const std::vector<Foot>& feet, const std::vector<Foot>& wide_below, bool posed,
+                                  std::vector<ObstacleResult::Rejection>& rejected);
 
 // One robot, two feet: greedy clustering on the ground (cluster_distance_m, with a pose), or feet
 // whose boxes touch in the image (touching_feet_px; far away a pixel of row moves a foot's ground

@@ -206,6 +206,7 @@ obstacles:
    cluster_distance_m: 0.3   # feet closer than this are one robot, m [0.0, 5.0]
    touching_feet_px: 2   # components whose boxes come this close in the image are one robot, px (-1: off) [-1, 50]
    position_from_nearest_feet: 1   # a robot stands at its nearest feet, not at all its dark parts (beyond the paper) (1: on, 0: off)
+   stacked_on_wide_parts: 1   # a dark part above one wider than feet is part of that body (beyond the paper) (1: on, 0: off)
    open_px: 3   # opening kernel against speckle in the black mask (0: off) [0, 15]
    darkness_ratio: 0.35   # a component's mean V over the surrounding green's, at most [0.01, 1.0]
    surround_min_px: 30   # green pixels needed around a component [1, 1000000]

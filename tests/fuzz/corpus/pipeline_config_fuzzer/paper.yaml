@@ -59,6 +59,7 @@ goal_posts:
 obstacles:
    touching_feet_px: -1
    position_from_nearest_feet: 0
+   stacked_on_wide_parts: 0
    open_px: 0
    darkness_ratio: 1.0
    surround_min_px: 1

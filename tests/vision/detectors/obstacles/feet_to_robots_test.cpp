@@ -21,7 +21,7 @@ const Foot kTorso = MakeFoot({98, 270, 24, 28}, {1.6, 0.0});
 
 TEST(StackedFeetTest, TheTorsoAboveTheFeetThatProjectsFartherIsDropped) {
   std::vector<ObstacleResult::Rejection> rejected;
-  const std::vector<Foot> kept = DropStackedFeet({kTorso, kFeet}, true, rejected);
+  const std::vector<Foot> kept = DropStackedFeet({kTorso, kFeet}, {}, true, rejected);
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_EQ(kept[0].box, kFeet.box);
   ASSERT_EQ(rejected.size(), 1u);
@@ -34,10 +34,10 @@ TEST(StackedFeetTest, WithAPoseOnlyAPartFartherOnTheGroundThanThePartBelowIsDrop
   Foot nearer = kTorso;
   nearer.ground = {0.8, 0.0};
   std::vector<ObstacleResult::Rejection> rejected;
-  EXPECT_EQ(DropStackedFeet({nearer, kFeet}, true, rejected).size(), 2u);
+  EXPECT_EQ(DropStackedFeet({nearer, kFeet}, {}, true, rejected).size(), 2u);
   EXPECT_TRUE(rejected.empty());
   // Without a pose the ground is not known: the image geometry alone drops it.
-  EXPECT_EQ(DropStackedFeet({nearer, kFeet}, false, rejected).size(), 1u);
+  EXPECT_EQ(DropStackedFeet({nearer, kFeet}, {}, false, rejected).size(), 1u);
   EXPECT_EQ(rejected.size(), 1u);
 }
 
@@ -46,25 +46,47 @@ TEST(StackedFeetTest, OnlyAPartJustAboveAndOverTheSameColumnsIsDropped) {
   // Beside the feet (columns 130..153, no overlap with 100..119): kept.
   Foot beside = kTorso;
   beside.box.x = 130;
-  EXPECT_EQ(DropStackedFeet({beside, kFeet}, true, rejected).size(), 2u);
+  EXPECT_EQ(DropStackedFeet({beside, kFeet}, {}, true, rejected).size(), 2u);
   // Overlapping 6 columns of the narrower's 20 (0.3 * 20 = 6 is not more): kept; 7 columns: dropped.
   Foot edge = kTorso;
   edge.box.x = 82;  // columns 82..105: overlap 100..105, 6 px
-  EXPECT_EQ(DropStackedFeet({edge, kFeet}, true, rejected).size(), 2u);
+  EXPECT_EQ(DropStackedFeet({edge, kFeet}, {}, true, rejected).size(), 2u);
   edge.box.x = 83;  // 83..106: overlap 7 px
-  EXPECT_EQ(DropStackedFeet({edge, kFeet}, true, rejected).size(), 1u);
+  EXPECT_EQ(DropStackedFeet({edge, kFeet}, {}, true, rejected).size(), 1u);
   rejected.clear();
   // Too far above: the gap is 15 px > max(6, 28 / 2) = 14: kept; 14 px: dropped.
   Foot high = kTorso;
   high.box.y = 300 - 15 - 28;
-  EXPECT_EQ(DropStackedFeet({high, kFeet}, true, rejected).size(), 2u);
+  EXPECT_EQ(DropStackedFeet({high, kFeet}, {}, true, rejected).size(), 2u);
   high.box.y += 1;
-  EXPECT_EQ(DropStackedFeet({high, kFeet}, true, rejected).size(), 1u);
+  EXPECT_EQ(DropStackedFeet({high, kFeet}, {}, true, rejected).size(), 1u);
   // The part below must reach lower than the upper one: two side-by-side feet of one height stay.
   rejected.clear();
   const Foot twin = MakeFoot({110, 300, 20, 10}, {1.05, 0.1});
-  EXPECT_EQ(DropStackedFeet({twin, kFeet}, true, rejected).size(), 2u);
+  EXPECT_EQ(DropStackedFeet({twin, kFeet}, {}, true, rejected).size(), 2u);
   EXPECT_TRUE(rejected.empty());
+}
+
+// A close dark robot joined to its feet in one component wider than feet (rejected as such) with
+// its arm, cut off from the body by the field boundary, hanging in front of the field: the arm's
+// lowest point (row 145) put on the ground lies 0.7 m behind the robot. The body's component
+// (columns 110..320, rows 55..290) reaches lower and covers the arm's columns (100..149).
+TEST(StackedFeetTest, APartAboveABodyWiderThanFeetIsDroppedOnlyWhenThatBodyIsGiven) {
+  const Foot arm = MakeFoot({100, 60, 50, 86}, {1.45, -0.3});
+  const Foot body = MakeFoot({110, 55, 210, 236}, {0.75, -0.3});
+  std::vector<ObstacleResult::Rejection> rejected;
+  EXPECT_EQ(DropStackedFeet({arm}, {}, true, rejected).size(), 1u) << "without the body the arm is a robot";
+  EXPECT_TRUE(rejected.empty());
+  EXPECT_TRUE(DropStackedFeet({arm}, {body}, true, rejected).empty());
+  ASSERT_EQ(rejected.size(), 1u);
+  EXPECT_EQ(rejected[0].box_px, arm.box);
+  // A body farther on the ground than the part above it is another robot behind: the part stays.
+  Foot far_body = body;
+  far_body.ground = {2.0, -0.3};
+  rejected.clear();
+  EXPECT_EQ(DropStackedFeet({arm}, {far_body}, true, rejected).size(), 1u);
+  // Feet lower than the body's bottom row stay.
+  EXPECT_EQ(DropStackedFeet({kFeet}, {body}, true, rejected).size(), 1u);
 }
 
 TEST(FeetToRobotsTest, TheProbabilityIsTheBlackAreaOverFourTimesTheMinimum) {
