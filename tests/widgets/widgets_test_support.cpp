@@ -85,9 +85,9 @@ StallProbe::StallProbe() {
 
 void UserClick(QWidget* widget, QPoint pos, Qt::MouseButton button, Qt::KeyboardModifiers modifiers) {
   QTest::mousePress(widget, button, modifiers, pos);
-  QCoreApplication::processEvents();
+  QTest::qWait(10);
   QTest::mouseRelease(widget, button, modifiers, pos);
-  QCoreApplication::processEvents();
+  QTest::qWait(20);
 }
 
 void StallProbe::Start() {

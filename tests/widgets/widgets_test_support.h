@@ -23,9 +23,11 @@ const std::filesystem::path& DemoRecording();
 // Processes events until `done` holds or `timeout_ms` passes; returns whether it held.
 bool WaitFor(const std::function<bool()>& done, int timeout_ms = 10000);
 
-// A mouse click as a window system delivers one: the press and the release are separate events,
-// and the event loop runs after each (posted events, paints). QTest::mouseClick delivers both at
-// once without the loop, so a test's clicks in a row would pile their work into one stall.
+// A mouse click as a user makes one: the press and the release are separate events with the event
+// loop running after each (10 ms after the press, 20 ms after the release: a person's clicks are
+// a hundred milliseconds or more apart), so the repaints they cause come in their own turns of
+// the loop, as the window system's update timer brings them. QTest::mouseClick delivers both at
+// once without the loop, and a test's clicks in a row would pile their work into one stall.
 void UserClick(QWidget* widget, QPoint pos, Qt::MouseButton button = Qt::LeftButton, Qt::KeyboardModifiers modifiers = {});
 
 // EXPECT_LE for a stall of the UI thread against the GUI's limit. Asserted in the normal build only:
