@@ -255,6 +255,18 @@ TEST_F(WorkbenchTest, SelectingADetectionHighlightsItAndOverlaysToggle) {
   window_->display()->SetMode(widgets::ViewMode::kWhiteMask);
   window_->display()->SetMode(widgets::ViewMode::kEdges);
   EXPECT_FALSE(window_->display()->composed().isNull());
+
+  // The same frame in the camera mode again: the picture is the frame's; with the Colours panel's
+  // mask it is tinted, and once the mask is off it is the frame's again.
+  window_->display()->SetMode(widgets::ViewMode::kCamera);
+  const QImage plain = window_->display()->composed().copy();
+  widgets::MaskOverlay mask;
+  mask.colour_class = "green";
+  mask.opacity = 0.8;
+  window_->display()->SetMaskOverlay(mask);
+  EXPECT_NE(window_->display()->composed(), plain) << "the green mask is tinted over the image";
+  window_->display()->SetMaskOverlay(std::nullopt);
+  EXPECT_EQ(window_->display()->composed(), plain) << "no tint left once the mask is off";
 }
 
 TEST_F(WorkbenchTest, TheInterfaceSpeaksGerman) {

@@ -159,10 +159,10 @@ void DisplayController::Refresh() {
     view_->SetShapes({});
     return;
   }
-  // The image is made again only for another frame or view mode, or under the Colours panel's
-  // mask (which follows the config); a change of shapes alone (an overlay provider's, a toggled
+  // The image is made again only for another frame or view mode, or under (or just after) the
+  // Colours panel's mask (which follows the config); a change of shapes alone (an overlay provider's, a toggled
   // layer) keeps it, so the view neither converts nor rescales the same picture again.
-  const bool same_image = !composed_.isNull() && !mask_overlay_ && shown_frame_.lock() == f && shown_mode_ == mode_;
+  const bool same_image = !composed_.isNull() && !mask_overlay_ && !shown_masked_ && shown_frame_.lock() == f && shown_mode_ == mode_;
   QString missing = same_image ? shown_missing_ : QString();
   cv::Mat shown;
   if (!same_image) shown = ComposeImage(*f, missing);
@@ -192,6 +192,7 @@ void DisplayController::Refresh() {
     composed_ = ToQImage(shown);
     shown_frame_ = f;
     shown_mode_ = mode_;
+    shown_masked_ = mask_overlay_.has_value();
     shown_missing_ = missing;
   }
   view_->SetPlaceholder(missing);

@@ -110,6 +110,7 @@ class DisplayController : public QObject {
   // Which frame and mode composed_ shows (with the text for a frame that has nothing to show).
   std::weak_ptr<const LiveFrame> shown_frame_;
   ViewMode shown_mode_ = ViewMode::kCamera;
+  bool shown_masked_ = false;  // composed_ has the Colours panel's mask in it
   QString shown_missing_;
 };
 
