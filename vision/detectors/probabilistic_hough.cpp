@@ -22,12 +22,16 @@ int AngleCount(double theta) {
   return n;
 }
 
-// The angle tables, padded to a multiple of four, and the accumulator's geometry.
+// The angle tables, padded to a multiple of four, and the accumulator's geometry: one row per
+// angle, each only as long as the rho the image's points reach at that angle (x cos + y sin over
+// the image's corners, two cells spare at each end for the rounding). Summed over the angles that
+// is about (2 / pi)(width + height) cells a row on average, under half of a row spanning -width to
+// the diagonal for every angle, so the accumulator of a strip or a field's region stays in L1/L2.
 struct Tables {
   int angles = 0, padded = 0;
-  int rho_count = 0, rho_offset = 0;     // accumulator columns; column of rho 0
+  size_t cells = 0;                      // accumulator size
   std::vector<float> cos_t, sin_t;       // cos and sin of each angle over the rho step (float, as OpenCV's)
-  std::vector<int> row_start;            // angle index * rho_count + rho_offset
+  std::vector<int> row_start;            // index of rho 0 of each angle's row
 };
 
 Tables MakeTables(int width, int height, float rho, float theta) {
@@ -35,21 +39,25 @@ Tables MakeTables(int width, int height, float rho, float theta) {
   const float inverse_rho = 1.0f / rho;
   t.angles = AngleCount(theta);
   t.padded = (t.angles + 3) / 4 * 4;
-  // For angles in [0, pi) and points in the image, x cos + y sin lies between -width (sin >= 0)
-  // and the diagonal; two columns spare at each end for the rounding. (A narrow strip's
-  // accumulator is so little more than half as tall as one of +-diagonal.)
-  const int below = static_cast<int>(std::ceil(width * inverse_rho)) + 2;
-  const int above = static_cast<int>(std::ceil(std::hypot(width, height) * inverse_rho)) + 2;
-  t.rho_count = below + above + 1;
-  t.rho_offset = below;
   t.cos_t.assign(static_cast<size_t>(t.padded), 0.0f);
   t.sin_t.assign(static_cast<size_t>(t.padded), 0.0f);
-  t.row_start.assign(static_cast<size_t>(t.padded), t.rho_offset);
+  t.row_start.assign(static_cast<size_t>(t.padded), 0);
+  const double x_max = width - 1, y_max = height - 1;
+  int next = 0;
   for (int n = 0; n < t.angles; ++n) {
-    t.cos_t[static_cast<size_t>(n)] = static_cast<float>(std::cos(static_cast<double>(n) * theta) * inverse_rho);
-    t.sin_t[static_cast<size_t>(n)] = static_cast<float>(std::sin(static_cast<double>(n) * theta) * inverse_rho);
-    t.row_start[static_cast<size_t>(n)] = n * t.rho_count + t.rho_offset;
+    const float c = static_cast<float>(std::cos(static_cast<double>(n) * theta) * inverse_rho);
+    const float s = static_cast<float>(std::sin(static_cast<double>(n) * theta) * inverse_rho);
+    t.cos_t[static_cast<size_t>(n)] = c;
+    t.sin_t[static_cast<size_t>(n)] = s;
+    // x cos + y sin is linear in (x, y): its extremes over the image are at the corners.
+    const double lo = std::min(0.0, c * x_max) + std::min(0.0, s * y_max);
+    const double hi = std::max(0.0, c * x_max) + std::max(0.0, s * y_max);
+    const int first = static_cast<int>(std::floor(lo)) - 2, last = static_cast<int>(std::ceil(hi)) + 2;
+    t.row_start[static_cast<size_t>(n)] = next - first;
+    next += last - first + 1;
   }
+  // Padding angles compute cells that are never touched; any start keeps their sums in range.
+  t.cells = static_cast<size_t>(next);
   return t;
 }
 
@@ -73,13 +81,39 @@ void CellsOf(const Tables& t, int x, int y, int* cells) {
 #endif
 }
 
+// One vote of a point for every angle (`votes` gets each cell's new count), or its votes taken back.
+// Out of line, over plain pointers, so the loop keeps its pointers in registers; four at a time.
+template <typename Count>
+[[gnu::noinline]] void Vote(Count* __restrict accumulator, const int* __restrict cells, Count* __restrict votes, int angles) {
+  int n = 0;
+  for (; n + 4 <= angles; n += 4) {
+    votes[n] = ++accumulator[cells[n]];
+    votes[n + 1] = ++accumulator[cells[n + 1]];
+    votes[n + 2] = ++accumulator[cells[n + 2]];
+    votes[n + 3] = ++accumulator[cells[n + 3]];
+  }
+  for (; n < angles; ++n) votes[n] = ++accumulator[cells[n]];
+}
+
+template <typename Count>
+[[gnu::noinline]] void Unvote(Count* __restrict accumulator, const int* __restrict cells, int angles) {
+  int n = 0;
+  for (; n + 4 <= angles; n += 4) {
+    --accumulator[cells[n]];
+    --accumulator[cells[n + 1]];
+    --accumulator[cells[n + 2]];
+    --accumulator[cells[n + 3]];
+  }
+  for (; n < angles; ++n) --accumulator[cells[n]];
+}
+
 // Counts stay within +-(number of points): 16 bits suffice for all but huge edge images.
 template <typename Count>
 void Run(const cv::Mat& edges, float rho, float theta, int threshold, int min_length, int max_gap,
          std::vector<cv::Vec4i>& segments) {
   const int width = edges.cols, height = edges.rows;
   const Tables t = MakeTables(width, height, rho, theta);
-  std::vector<Count> accumulator(static_cast<size_t>(t.angles) * static_cast<size_t>(t.rho_count), Count{0});
+  std::vector<Count> accumulator(t.cells, Count{0});
   std::vector<int> cells(static_cast<size_t>(t.padded));
   std::vector<Count> votes(static_cast<size_t>(t.angles));
 
@@ -103,7 +137,7 @@ void Run(const cv::Mat& edges, float rho, float theta, int threshold, int min_le
     // (The increments are independent, the maximum a reduction the compiler vectorises; a running
     // "best so far" would chain every angle's compare to the previous one's.)
     CellsOf(t, p.x, p.y, cells.data());
-    for (int n = 0; n < t.angles; ++n) votes[static_cast<size_t>(n)] = ++accumulator[static_cast<size_t>(cells[static_cast<size_t>(n)])];
+    Vote(accumulator.data(), cells.data(), votes.data(), t.angles);
     Count best = votes[0];
     for (int n = 1; n < t.angles; ++n) best = std::max(best, votes[static_cast<size_t>(n)]);
     if (best < threshold) continue;
@@ -153,7 +187,7 @@ void Run(const cv::Mat& edges, float rho, float theta, int threshold, int min_le
         if (alive) {
           if (long_enough) {
             CellsOf(t, q.x, q.y, cells.data());
-            for (int n = 0; n < t.angles; ++n) --accumulator[static_cast<size_t>(cells[static_cast<size_t>(n)])];
+            Unvote(accumulator.data(), cells.data(), t.angles);
           }
           alive = 0;
         }

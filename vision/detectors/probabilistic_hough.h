@@ -5,8 +5,8 @@
 // OpenCV 4.6 votes each point into all angles one scalar at a time over a 32-bit accumulator sized
 // for twice the image's perimeter; the field-line and goal-post stages spend a third of the
 // pipeline's time there. Here the rho of four angles is computed at once (the same float arithmetic
-// and rounding), and the accumulator is 16-bit whenever the point count allows and only as tall as
-// the points' distances from the origin need (-width to the diagonal), so it stays in the cache.
+// and rounding), and the accumulator is 16-bit whenever the point count allows, each angle's row
+// only as long as the rho the image reaches at that angle, so it stays in the cache.
 // Points are visited in the same random order (cv::RNG with OpenCV's seed), so the result is
 // cv::HoughLinesP's, which a test checks.
 #include <vector>
