@@ -248,6 +248,11 @@ TEST_F(WorkbenchTest, SelectingADetectionHighlightsItAndOverlaysToggle) {
   EXPECT_FALSE(window_->display()->overlay().field_boundary);
   window_->display()->SetMode(widgets::ViewMode::kUndistorted);
   EXPECT_EQ(window_->display()->composed().size(), QSize(640, 480));
+  // A change of shapes alone keeps the undistorted picture as it was.
+  const QImage undistorted = window_->display()->composed().copy();
+  o.field_boundary = true;
+  window_->display()->SetOverlay(o);
+  EXPECT_EQ(window_->display()->composed(), undistorted);
   // A pixel of the undistorted view maps back into the frame near the centre unchanged.
   const auto centre = window_->display()->ToFramePixel(QPointF(320, 240));
   ASSERT_TRUE(centre.has_value());
@@ -260,6 +265,7 @@ TEST_F(WorkbenchTest, SelectingADetectionHighlightsItAndOverlaysToggle) {
   // mask it is tinted, and once the mask is off it is the frame's again.
   window_->display()->SetMode(widgets::ViewMode::kCamera);
   const QImage plain = window_->display()->composed().copy();
+  EXPECT_NE(plain, undistorted) << "the undistorted view is the frame undistorted";
   widgets::MaskOverlay mask;
   mask.colour_class = "green";
   mask.opacity = 0.8;

@@ -147,7 +147,8 @@ cv::Mat DisplayController::ComposeImage(const LiveFrame& f, QString& missing) {
       }
     }
   }
-
+  if (mode_ == ViewMode::kUndistorted)
+    if (const vision::UndistortedView* u = Undistortion(f); u && u->size() == f.frame.bgr.size()) shown = u->Apply(shown);
   return shown;
 }
 
@@ -178,8 +179,8 @@ void DisplayController::Refresh() {
     shapes.insert(shapes.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   }
   if (mode_ == ViewMode::kUndistorted) {
-    if (const vision::UndistortedView* u = Undistortion(*f); u && u->size() == (same_image ? cv::Size(composed_.width(), composed_.height()) : shown.size())) {
-      if (!same_image) shown = u->Apply(shown);
+    // The picture was undistorted when it was composed (ComposeImage), under the same condition.
+    if (const vision::UndistortedView* u = Undistortion(*f); u && u->size() == f->frame.bgr.size()) {
       for (vision::OverlayShape& s : shapes) {
         std::vector<Eigen::Vector2d> mapped;
         for (const auto& p : s.points)

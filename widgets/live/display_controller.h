@@ -87,8 +87,8 @@ class DisplayController : public QObject {
 
  private:
   const vision::UndistortedView* Undistortion(const LiveFrame& f);
-  // The frame's picture in the current mode, under the Colours panel's mask; `missing` says why
-  // there is nothing to show when so.
+  // The frame's picture in the current mode, under the Colours panel's mask, undistorted in that
+  // mode; `missing` says why there is nothing to show when so.
   cv::Mat ComposeImage(const LiveFrame& f, QString& missing);
 
   LiveController* live_;
