@@ -324,9 +324,9 @@ const std::vector<PostRule>& PosedPostRules() {
       {"line_at_base", kNoLine, LineAtBaseOrLater},
       {"field_under_base", "not standing on the field (a robot's body?)", FieldUnderBase},
       {"crossbar_near_expected_top", kNoCrossbar, CrossbarNearExpectedTop},
-      {"line_through_base", kNoLine, LineThroughTheBase},
       {"hue_homogeneous", kHue, HueHomogeneous},
       {"bright_bar", kBar, BrightBar},
+      {"line_through_base", kNoLine, LineThroughTheBase},
   };
   return rules;
 }

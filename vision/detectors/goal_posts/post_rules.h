@@ -8,8 +8,10 @@
 //
 // With a pose (PosedPostRules): base on the field, on the ground, near enough; its length against a
 // post standing there; top high enough and above the horizon; a painted line at its base (the
-// cheap ring first, the line through the base last, for it costs most); the field under the base;
-// a crossbar near the expected top; then the shared appearance rules (hue homogeneity, bright bar).
+// cheap ring here); the field under the base; a crossbar near the expected top; the shared
+// appearance rules (hue homogeneity, bright bar); then, where the ring found no line, a line
+// through the base, last for it costs most (the rules before it change nothing it reads, so its
+// place decides only the reason a candidate is rejected for, never whether it passes).
 // Without one (ImagePostRules): base on the field, and not above the field's top edge; a minimum
 // pixel length; top outside the field; mostly outside the field; a crossbar near the top, which is
 // a bright bar as thick as the post; the shared appearance rules; then a partner post at the goal's
