@@ -22,6 +22,10 @@ struct ObstacleImageRuleOptions {
   // A component whose box's centre lies inside a ball the ball stage found (ctx.balls) is one of
   // its patches (the ball stage runs first, as in the paper).
   bool skip_balls = true;
+  // Beyond the paper: a component that starts inside such a ball and stays within 1.5 radii of its
+  // centre sideways and this many radii below it is the ball's patch joined to its shadow. [0, 10];
+  // 0 = off
+  double ball_shadow_reach = 2.5;
   double min_green_below = 0.3;      // share of green 2..6 px under the lowest row (feet stand on grass); [0, 1]
   // Beyond the paper: black is relative. A component counts only when it is darker than this
   // fraction of the lit field around it (cast shadows are darker grass, not black; in an unlit part
@@ -144,6 +148,7 @@ void VisitObstacleOptions(O& o, V& v) {
   v.Real("standing_high_m", g.standing_high_m, 0.01, 2, "highest of the points checked above a foot, m");
   v.Real("min_standing_fraction", g.min_standing_fraction, 0, 1, "share of those points off the green, at least (0: off)");
   v.Bool("skip_balls", i.skip_balls, "black components inside a ball the ball stage found are its patches");
+  v.Real("ball_shadow_reach", i.ball_shadow_reach, 0, 10, "...or starting inside it, within 1.5 radii sideways and this many below its centre (its shadow; 0: off)");
   v.Real("ball_diameter_m", g.ball_diameter_m, 0, 0.5, "white at half this height above it and none at 1.5 times: a ball's shadow (0: off)");
   v.Vec3("body_min_m", o.body.min_m, "own body box, ego frame: lower corner [x, y, z], m");
   v.Vec3("body_max_m", o.body.max_m, "own body box, ego frame: upper corner [x, y, z], m");

@@ -338,6 +338,47 @@ TEST(BallPatches, APatchOfANearBallInFrontOfThinWhiteIsNotARobot) {
   EXPECT_EQ(DetectIn(bgr, proj, ground, o).obstacles.size(), 1u);
 }
 
+// A ball the ball stage found, 1.5 m ahead, with a dark patch low on the face the camera sees
+// joined to its dark shadow on the grass in front of it: the component's box starts inside the
+// ball's circle but its centre lies below it. (The other ball rules are off: the rule under test
+// alone.)
+TEST(BallPatches, APatchJoinedToTheBallsShadowIsNotARobot) {
+  const Projection proj(Camera(DefaultWideAngleCamera()), test::HeadPose(0.6));
+  const std::vector<test::SceneBox> boxes = {
+      {{1.50, -0.30, 0.0}, {1.70, -0.10, 0.2}, {225, 225, 225}},  // the ball
+      {{1.49, -0.25, 0.0}, {1.50, -0.15, 0.08}, {35, 35, 35}},    // its low patch
+  };
+  const test::GroundColour ground = [](const Eigen::Vector2d& g) -> std::optional<cv::Vec3b> {
+    if (std::abs(g.x()) >= 6 || std::abs(g.y()) >= 4) return std::nullopt;
+    if (g.x() > 1.38 && g.x() < 1.5 && g.y() > -0.27 && g.y() < -0.13) return cv::Vec3b(35, 35, 35);  // the shadow
+    return cv::Vec3b(40, 140, 50);
+  };
+  const cv::Mat bgr = test::RayCastScene(proj, {640, 480}, boxes, ground, {110, 110, 110});
+  const auto centre = proj.EgoToPixel({1.6, -0.2, 0.1}), left = proj.EgoToPixel({1.5, -0.1, 0.1}), right = proj.EgoToPixel({1.5, -0.3, 0.1});
+  ASSERT_TRUE(centre && left && right);
+  BallDetection ball;
+  ball.center_px = *centre;
+  ball.radius_px = 0.5 * (*left - *right).norm();
+  auto detect = [&](const ObstacleOptions& o) {
+    test::SceneFrame scene(bgr, proj);
+    scene.ctx().field_mask = test::GroundMask(proj, bgr.size(), ground);
+    scene.ctx().balls = {ball};
+    return DetectObstacles(scene.ctx(), o);
+  };
+  ObstacleOptions o;
+  o.ground_rules.min_standing_fraction = 0;
+  o.ground_rules.ball_diameter_m = 0;
+  const ObstacleResult r = detect(o);
+  EXPECT_TRUE(r.obstacles.empty());
+  EXPECT_TRUE(std::any_of(r.rejected.begin(), r.rejected.end(),
+                          [](const ObstacleResult::Rejection& j) { return j.reason == "a patch of a ball the ball stage found"; }));
+  // Only the box's centre inside the circle counted before: the patch and its shadow were a robot.
+  o.image_rules.ball_shadow_reach = 0;
+  const ObstacleResult r_off = detect(o);
+  ASSERT_EQ(r_off.obstacles.size(), 1u);
+  EXPECT_NEAR(r_off.obstacles[0].ego_m.x(), 1.38, 0.08);
+}
+
 // A far robot in mid-stride, one foot 0.3 m ahead of the other: on the ground the two feet are
 // further apart than cluster_distance_m, in the image their components touch.
 TEST(ObstacleClustering, FarFeetThatTouchInTheImageAreOneRobot) {

@@ -17,12 +17,21 @@ using In = FootRuleInputs;
 
 // ---- Both chains ----
 
-// A dark patch of a ball the ball stage found: its box's centre inside the ball's circle (skip_balls).
+// A dark patch of a ball the ball stage found: its box's centre inside the ball's circle
+// (skip_balls); or, with ball_shadow_reach, a patch joined to the ball's shadow: the box starts
+// inside the ball and stays within 1.5 radii of its centre sideways and ball_shadow_reach radii
+// below it.
 bool NotAFoundBallsPatch(Candidate& c, const In& in) {
-  if (!in.options.image_rules.skip_balls) return true;
+  const ObstacleImageRuleOptions& o = in.options.image_rules;
+  if (!o.skip_balls) return true;
   const Eigen::Vector2d centre(c.box.x + c.box.width / 2.0, c.box.y + c.box.height / 2.0);
-  return std::none_of(in.ctx.balls.begin(), in.ctx.balls.end(),
-                      [&](const BallDetection& b) { return (centre - b.center_px).norm() <= b.radius_px; });
+  return std::none_of(in.ctx.balls.begin(), in.ctx.balls.end(), [&](const BallDetection& b) {
+    if ((centre - b.center_px).norm() <= b.radius_px) return true;
+    if (!(o.ball_shadow_reach > 0)) return false;
+    const double r = b.radius_px, cx = b.center_px.x(), cy = b.center_px.y();
+    return c.box.x >= cx - 1.5 * r && c.box.x + c.box.width <= cx + 1.5 * r && c.box.y >= cy - r && c.box.y <= cy + r &&
+           c.box.y + c.box.height <= cy + o.ball_shadow_reach * r;
+  });
 }
 
 // A foot stands on the grass: 2..6 px below its lowest row at least min_green_below is field green

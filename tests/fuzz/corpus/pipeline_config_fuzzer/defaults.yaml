@@ -224,6 +224,7 @@ obstacles:
    standing_high_m: 0.45   # highest of the points checked above a foot, m [0.01, 2.0]
    min_standing_fraction: 0.4   # share of those points off the green, at least (0: off) [0.0, 1.0]
    skip_balls: 1   # black components inside a ball the ball stage found are its patches (1: on, 0: off)
+   ball_shadow_reach: 2.5   # ...or starting inside it, within 1.5 radii sideways and this many below its centre (its shadow; 0: off) [0.0, 10.0]
    ball_diameter_m: 0.2   # white at half this height above it and none at 1.5 times: a ball's shadow (0: off) [0.0, 0.5]
    body_min_m: [-0.12, -0.13, 0.0]   # own body box, ego frame: lower corner [x, y, z], m
    body_max_m: [0.16, 0.13, 0.51]   # own body box, ego frame: upper corner [x, y, z], m

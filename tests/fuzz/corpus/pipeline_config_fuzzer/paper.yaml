@@ -73,3 +73,4 @@ obstacles:
    min_standing_fraction: 0.0
    ball_diameter_m: 0.0
    skip_balls: 0
+   ball_shadow_reach: 0.0
