@@ -33,12 +33,13 @@ class ShapeList {
     Add(OverlayShape::Kind::kLabel, bgr, 1, {at}).text = text;
   }
   // A ground segment as the curve the lens makes of it.
-  void GroundPolyline(const Projection& proj, const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::Scalar& bgr, int t) {
+  void GroundPolyline(const Projection& proj, const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::Scalar& bgr, int t,
+                      bool whole_pixels) {
     std::vector<Eigen::Vector2d> pts;
     const int n = std::max(2, static_cast<int>((b - a).norm() / 0.05));
     for (int i = 0; i <= n; ++i) {
       const Eigen::Vector2d g = a + (b - a) * (static_cast<double>(i) / n);
-      if (const auto px = proj.EgoToPixel({g.x(), g.y(), 0.0})) pts.emplace_back(std::round(px->x()), std::round(px->y()));
+      if (const auto px = proj.EgoToPixel({g.x(), g.y(), 0.0})) pts.push_back(whole_pixels ? Eigen::Vector2d(std::round(px->x()), std::round(px->y())) : *px);
     }
     if (pts.size() >= 2) Add(OverlayShape::Kind::kPolyline, bgr, t, std::move(pts));
   }
@@ -49,7 +50,9 @@ class ShapeList {
   std::vector<OverlayShape>& out_;
 };
 
-Eigen::Vector2d Rounded(const Eigen::Vector2d& p) { return {std::round(p.x()), std::round(p.y())}; }
+Eigen::Vector2d Rounded(const Eigen::Vector2d& p, bool whole_pixels) {
+  return whole_pixels ? Eigen::Vector2d(std::round(p.x()), std::round(p.y())) : p;
+}
 
 }  // namespace
 
@@ -82,17 +85,18 @@ std::vector<OverlayShape> BuildOverlay(const Detections& d, const Projection& pr
   using Kind = OverlayShape::Kind;
   std::vector<OverlayShape> out;
   const int t = std::clamp(o.thickness, 1, 10);
+  const bool w = o.whole_pixels;
   if (o.horizon) {
     ShapeList s(OverlayLayer::kHorizon, -1, out);
     for (const auto& poly : proj.Horizon(4.0)) {
       std::vector<Eigen::Vector2d> pts;
-      for (const auto& p : poly) pts.push_back(Rounded(p));
+      for (const auto& p : poly) pts.push_back(Rounded(p, w));
       s.Add(Kind::kPolyline, kHorizonColour, 1, std::move(pts));
     }
   }
   if (o.field_boundary && d.field_boundary.found) {
     std::vector<Eigen::Vector2d> pts;
-    for (const auto& p : d.field_boundary.polygon_px) pts.push_back(Rounded(p));
+    for (const auto& p : d.field_boundary.polygon_px) pts.push_back(Rounded(p, w));
     ShapeList(OverlayLayer::kFieldBoundary, 0, out).Add(Kind::kPolygon, kBoundaryColour, t, std::move(pts));
   }
   if (o.lines)
@@ -100,9 +104,9 @@ std::vector<OverlayShape> BuildOverlay(const Detections& d, const Projection& pr
       const LineDetection& l = d.lines[i];
       ShapeList s(OverlayLayer::kLines, static_cast<int>(i), out);
       if (d.pose_known)
-        s.GroundPolyline(proj, l.a_m, l.b_m, kLineColour, t);
+        s.GroundPolyline(proj, l.a_m, l.b_m, kLineColour, t, w);
       else  // image-space lines (no pose): straight in the image
-        s.Add(Kind::kPolyline, kLineColour, t, {Rounded(l.a_px), Rounded(l.b_px)});
+        s.Add(Kind::kPolyline, kLineColour, t, {Rounded(l.a_px, w), Rounded(l.b_px, w)});
       if (o.labels && l.probability > 0) s.Label(0.5 * (l.a_px + l.b_px), l.probability, kLineColour);
     }
   if (o.circle && d.centre_circle) {
@@ -113,7 +117,7 @@ std::vector<OverlayShape> BuildOverlay(const Detections& d, const Projection& pr
       const double a = i * 2 * M_PI / 72;
       if (const auto px = proj.EgoToPixel({c.center_m.x() + 0.75 * std::cos(a), c.center_m.y() + 0.75 * std::sin(a), 0.0});
           px && proj.camera().model().InImage(*px, -50))
-        pts.push_back(Rounded(*px));
+        pts.push_back(Rounded(*px, w));
       else if (pts.size() >= 2) {
         s.Add(Kind::kPolyline, kCircleColour, t, std::move(pts));
         pts.clear();
@@ -121,7 +125,7 @@ std::vector<OverlayShape> BuildOverlay(const Detections& d, const Projection& pr
     }
     if (pts.size() >= 2) s.Add(Kind::kPolyline, kCircleColour, t, std::move(pts));
     if (c.center_in_image) {
-      s.Add(Kind::kCross, kCircleColour, t, {Rounded(c.center_px)}).size_px = 12;
+      s.Add(Kind::kCross, kCircleColour, t, {Rounded(c.center_px, w)}).size_px = 12;
       if (o.labels) s.Label(c.center_px, c.probability, kCircleColour);
     }
   }
@@ -129,8 +133,8 @@ std::vector<OverlayShape> BuildOverlay(const Detections& d, const Projection& pr
     for (size_t i = 0; i < d.goal_posts.size(); ++i) {
       const GoalPostDetection& g = d.goal_posts[i];
       ShapeList s(OverlayLayer::kGoalPosts, static_cast<int>(i), out);
-      s.Add(Kind::kSegment, kPostColour, t + 1, {Rounded(g.base_px), Rounded(g.top_px)});
-      s.Add(Kind::kDisc, kPostColour, 1, {Rounded(g.base_px)}).radius_px = 4;
+      s.Add(Kind::kSegment, kPostColour, t + 1, {Rounded(g.base_px, w), Rounded(g.top_px, w)});
+      s.Add(Kind::kDisc, kPostColour, 1, {Rounded(g.base_px, w)}).radius_px = 4;
       if (o.labels) s.Label(g.base_px, g.probability, kPostColour);
     }
   if (o.obstacles)
@@ -139,14 +143,14 @@ std::vector<OverlayShape> BuildOverlay(const Detections& d, const Projection& pr
       ShapeList s(OverlayLayer::kObstacles, static_cast<int>(i), out);
       const Eigen::Vector2d tl(std::round(ob.box_px[0]), std::round(ob.box_px[1]));
       s.Add(Kind::kRectangle, kObstacleColour, t, {tl, tl + Eigen::Vector2d(std::round(ob.box_px[2]), std::round(ob.box_px[3]))});
-      s.Add(Kind::kTriangle, kObstacleColour, t, {Rounded(ob.foot_px)}).size_px = 10;
+      s.Add(Kind::kTriangle, kObstacleColour, t, {Rounded(ob.foot_px, w)}).size_px = 10;
       if (o.labels) s.Label(ob.foot_px, ob.probability, kObstacleColour);
     }
   if (o.ball)
     for (size_t i = 0; i < d.balls.size(); ++i) {
       const BallDetection& b = d.balls[i];
       ShapeList s(OverlayLayer::kBall, static_cast<int>(i), out);
-      s.Add(Kind::kCircle, kBallColour, t, {Rounded(b.center_px)}).radius_px = std::max(2.0, std::round(b.radius_px));
+      s.Add(Kind::kCircle, kBallColour, t, {Rounded(b.center_px, w)}).radius_px = std::max(2.0, std::round(b.radius_px));
       if (o.labels) s.Label(b.center_px, b.probability, kBallColour);
     }
   return out;

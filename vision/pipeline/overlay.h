@@ -30,6 +30,9 @@ struct OverlayOptions {
   bool obstacles = true;
   bool labels = true;  // probabilities next to the detections
   int thickness = 2;   // px; [1, 10]
+  // Points on whole pixels, as the camera image shows them; off: exact, for a view that maps them
+  // on (the GUI's undistorted view, where a rounded curve would come out stepped).
+  bool whole_pixels = true;
   bool Shows(OverlayLayer layer) const;
   void Set(OverlayLayer layer, bool on);
 };

@@ -172,6 +172,7 @@ void DisplayController::Refresh() {
   if (f->camera) shapes = vision::BuildOverlay(f->detections, vision::Projection(*f->camera, f->frame.ego_from_camera), [&] {
     vision::OverlayOptions o = overlay_;
     o.horizon = o.horizon && f->frame.has_pose;
+    o.whole_pixels = mode_ != ViewMode::kUndistorted;  // mapped on below: exact points make smooth curves
     return o;
   }());
   for (const auto& [owner, provider] : providers_) {
