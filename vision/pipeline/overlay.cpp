@@ -14,6 +14,11 @@ const cv::Scalar kHorizonColour(255, 255, 0), kBoundaryColour(0, 230, 255), kLin
 
 cv::Point P(const Eigen::Vector2d& p) { return {cvRound(p.x()), cvRound(p.y())}; }
 
+// On whole pixels (OverlayOptions::whole_pixels), or as it is.
+Eigen::Vector2d Rounded(const Eigen::Vector2d& p, bool whole_pixels) {
+  return whole_pixels ? Eigen::Vector2d(std::round(p.x()), std::round(p.y())) : p;
+}
+
 class ShapeList {
  public:
   ShapeList(OverlayLayer layer, int index, std::vector<OverlayShape>& out) : layer_(layer), index_(index), out_(out) {}
@@ -39,7 +44,7 @@ class ShapeList {
     const int n = std::max(2, static_cast<int>((b - a).norm() / 0.05));
     for (int i = 0; i <= n; ++i) {
       const Eigen::Vector2d g = a + (b - a) * (static_cast<double>(i) / n);
-      if (const auto px = proj.EgoToPixel({g.x(), g.y(), 0.0})) pts.push_back(whole_pixels ? Eigen::Vector2d(std::round(px->x()), std::round(px->y())) : *px);
+      if (const auto px = proj.EgoToPixel({g.x(), g.y(), 0.0})) pts.push_back(Rounded(*px, whole_pixels));
     }
     if (pts.size() >= 2) Add(OverlayShape::Kind::kPolyline, bgr, t, std::move(pts));
   }
@@ -49,10 +54,6 @@ class ShapeList {
   int index_;
   std::vector<OverlayShape>& out_;
 };
-
-Eigen::Vector2d Rounded(const Eigen::Vector2d& p, bool whole_pixels) {
-  return whole_pixels ? Eigen::Vector2d(std::round(p.x()), std::round(p.y())) : p;
-}
 
 }  // namespace
 

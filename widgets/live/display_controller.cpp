@@ -72,7 +72,7 @@ void DisplayController::SetOverlayProvider(const QString& owner, OverlayProvider
 }
 
 const vision::UndistortedView* DisplayController::Undistortion(const LiveFrame& f) {
-  if (!f.camera) return nullptr;
+  if (!f.camera || f.frame.bgr.size() != cv::Size(f.camera->width(), f.camera->height())) return nullptr;
   const vision::CameraModel& m = f.camera->model();
   const auto key = std::make_tuple(m.width(), m.height(), m.fx(), m.fy(), m.cx(), m.cy());
   auto& slot = undistortions_[key];
@@ -148,7 +148,7 @@ cv::Mat DisplayController::ComposeImage(const LiveFrame& f, QString& missing) {
     }
   }
   if (mode_ == ViewMode::kUndistorted)
-    if (const vision::UndistortedView* u = Undistortion(f); u && u->size() == f.frame.bgr.size()) shown = u->Apply(shown);
+    if (const vision::UndistortedView* u = Undistortion(f)) shown = u->Apply(shown);
   return shown;
 }
 
@@ -161,8 +161,9 @@ void DisplayController::Refresh() {
     return;
   }
   // The image is made again only for another frame or view mode, or under (or just after) the
-  // Colours panel's mask (which follows the config); a change of shapes alone (an overlay provider's, a toggled
-  // layer) keeps it, so the view neither converts nor rescales the same picture again.
+  // Colours panel's mask (which follows the config); a change of shapes alone (an overlay
+  // provider's, a toggled layer) keeps it, so the view neither converts nor rescales the same
+  // picture again.
   const bool same_image = !composed_.isNull() && !mask_overlay_ && !shown_masked_ && shown_frame_.lock() == f && shown_mode_ == mode_;
   QString missing = same_image ? shown_missing_ : QString();
   cv::Mat shown;
@@ -180,8 +181,8 @@ void DisplayController::Refresh() {
     shapes.insert(shapes.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   }
   if (mode_ == ViewMode::kUndistorted) {
-    // The picture was undistorted when it was composed (ComposeImage), under the same condition.
-    if (const vision::UndistortedView* u = Undistortion(*f); u && u->size() == f->frame.bgr.size()) {
+    // The picture was undistorted when it was composed (ComposeImage); the shapes follow it.
+    if (const vision::UndistortedView* u = Undistortion(*f)) {
       for (vision::OverlayShape& s : shapes) {
         std::vector<Eigen::Vector2d> mapped;
         for (const auto& p : s.points)

@@ -86,6 +86,8 @@ class DisplayController : public QObject {
   void Composed();  // the view got a new image
 
  private:
+  // The undistorted view of the frame's camera (built once per camera); nullptr without a camera
+  // or for a frame of another size.
   const vision::UndistortedView* Undistortion(const LiveFrame& f);
   // The frame's picture in the current mode, under the Colours panel's mask, undistorted in that
   // mode; `missing` says why there is nothing to show when so.
