@@ -15,6 +15,11 @@ cv::Scalar Tint(const std::string& colour_class) {
   return {0, 255, 255};                               // yellow over black
 }
 
+// The camera parameters the undistorted view depends on: DisplayController::undistortions_' key.
+std::tuple<int, int, double, double, double, double> UndistortionKey(const vision::CameraModel& m) {
+  return {m.width(), m.height(), m.fx(), m.fy(), m.cx(), m.cy()};
+}
+
 }  // namespace
 
 DisplayController::DisplayController(LiveController* live, ImageView* view, QObject* parent)
@@ -73,9 +78,7 @@ void DisplayController::SetOverlayProvider(const QString& owner, OverlayProvider
 
 const vision::UndistortedView* DisplayController::Undistortion(const LiveFrame& f) {
   if (!f.camera || f.frame.bgr.size() != cv::Size(f.camera->width(), f.camera->height())) return nullptr;
-  const vision::CameraModel& m = f.camera->model();
-  const auto key = std::make_tuple(m.width(), m.height(), m.fx(), m.fy(), m.cx(), m.cy());
-  auto& slot = undistortions_[key];
+  auto& slot = undistortions_[UndistortionKey(f.camera->model())];
   if (!slot) slot = std::make_unique<vision::UndistortedView>(*f.camera);
   return slot.get();
 }
@@ -210,9 +213,7 @@ std::optional<Eigen::Vector2d> DisplayController::ToFramePixel(const QPointF& vi
   if (!f || f->frame.bgr.empty()) return std::nullopt;
   Eigen::Vector2d p(view_px.x(), view_px.y());
   if (mode_ == ViewMode::kUndistorted && f->camera) {
-    const auto m = f->camera->model();
-    const auto key = std::make_tuple(m.width(), m.height(), m.fx(), m.fy(), m.cx(), m.cy());
-    const auto it = undistortions_.find(key);
+    const auto it = undistortions_.find(UndistortionKey(f->camera->model()));
     if (it == undistortions_.end() || !it->second) return std::nullopt;
     const auto d = it->second->ToDistorted(p);
     if (!d) return std::nullopt;
