@@ -30,6 +30,30 @@ UndistortionLut::UndistortionLut(const CameraModel& camera)
         valid_[i] = 1;
       }
   });
+  tile_columns_ = (width_ + kTilePx - 1) / kTilePx;
+  tile_rows_ = (height_ + kTilePx - 1) / kTilePx;
+  tiles_.assign(static_cast<size_t>(tile_columns_) * static_cast<size_t>(tile_rows_), Tile{});
+  for (int tv = 0; tv < tile_rows_; ++tv)
+    for (int tu = 0; tu < tile_columns_; ++tu) {
+      Tile& t = tiles_[static_cast<size_t>(tv * tile_columns_ + tu)];
+      int nodes = 0, valid = 0;
+      for (int v = tv * kTilePx; v < std::min(height_, (tv + 1) * kTilePx); ++v)
+        for (int u = tu * kTilePx; u < std::min(width_, (tu + 1) * kTilePx); ++u) {
+          ++nodes;
+          const size_t i = Index(u, v);
+          if (!valid_[i]) continue;
+          const float x = xy_[2 * i], y = xy_[2 * i + 1];
+          if (valid++ == 0) {
+            t.x_min = t.x_max = x;
+            t.y_min = t.y_max = y;
+          }
+          t.x_min = std::min(t.x_min, x);
+          t.x_max = std::max(t.x_max, x);
+          t.y_min = std::min(t.y_min, y);
+          t.y_max = std::max(t.y_max, y);
+        }
+      t.valid = valid == 0 ? Tile::Valid::kNone : valid == nodes ? Tile::Valid::kAll : Tile::Valid::kSome;
+    }
 }
 
 cv::Mat UndistortionLut::ValidMask() const {

@@ -25,7 +25,7 @@ class UndistortionLut {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  size_t bytes() const { return xy_.size() * sizeof(float) + valid_.size(); }
+  size_t bytes() const { return xy_.size() * sizeof(float) + valid_.size() + tiles_.size() * sizeof(Tile); }
 
   // The node at integer pixel (u, v); false outside the image or where the lens is not invertible.
   bool At(int u, int v, Eigen::Vector2d& normalized) const {
@@ -82,6 +82,20 @@ class UndistortionLut {
   const float* RowData(int v) const { return &xy_[2 * Index(0, v)]; }
   const uint8_t* RowValid(int v) const { return &valid_[Index(0, v)]; }
 
+  // The image's pixel nodes in square tiles of kTilePx (the last row and column of tiles may be
+  // smaller): the bounds of the normalized points of each tile's valid nodes, and how many are
+  // valid. A whole-image test that is linear in the normalized point (which side of the horizon)
+  // can decide a tile from its bounds and read its nodes only where the bounds do not decide it.
+  static constexpr int kTilePx = 16;
+  struct Tile {
+    float x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // over the valid nodes (0 when there are none)
+    enum class Valid : uint8_t { kNone, kSome, kAll } valid = Valid::kNone;
+  };
+  int tile_columns() const { return tile_columns_; }
+  int tile_rows() const { return tile_rows_; }
+  // The tile of pixels [tu * kTilePx, (tu + 1) * kTilePx) x [tv * kTilePx, ...), within the image.
+  const Tile& TileAt(int tu, int tv) const { return tiles_[static_cast<size_t>(tv * tile_columns_ + tu)]; }
+
  private:
   // Storage index of node (u, v), u in [-1, w], v in [-1, h].
   size_t Index(int u, int v) const {
@@ -91,6 +105,8 @@ class UndistortionLut {
   float max_u_ = -1.0f, max_v_ = -1.0f;  // largest node coordinates a query may have (w + 0.5, h + 0.5)
   std::vector<float> xy_;
   std::vector<uint8_t> valid_;
+  int tile_columns_ = 0, tile_rows_ = 0;
+  std::vector<Tile> tiles_;
 };
 
 // Normalized point -> pixel, on a uniform grid over the undistorted region of the image, bounded

@@ -1,5 +1,6 @@
 #include "vision/geometry/projection.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sv::vision {
@@ -118,13 +119,38 @@ cv::Mat Projection::BelowHorizonMask(int step) const {
   cv::Mat mask((lut.height() + step - 1) / step, (lut.width() + step - 1) / step, CV_8U);
   const float ux = static_cast<float>(up_in_camera_.x()), uy = static_cast<float>(up_in_camera_.y()),
               uz = static_cast<float>(up_in_camera_.z());
-  for (int r = 0; r < mask.rows; ++r) {
-    const int v = r * step;
-    const float* xy = lut.RowData(v);
-    const uint8_t* valid = lut.RowValid(v);
-    uint8_t* out = mask.ptr<uint8_t>(r);
-    for (int c = 0, u = 0; c < mask.cols; ++c, u += step)
-      out[c] = valid[u] && (ux * xy[2 * u] + uy * xy[2 * u + 1] + uz) < 0.0f ? 255 : 0;
+  // Tile by tile: the side of the horizon is linear in the normalized point, so a tile's bounds
+  // decide it wherever the horizon does not pass through it (with a margin far above float
+  // rounding, so that a decided tile is what the pixel test gives), and only the tiles the horizon
+  // crosses read their nodes: a whole-table pass was cache misses more than arithmetic.
+  constexpr int kTile = UndistortionLut::kTilePx;
+  using Valid = UndistortionLut::Tile::Valid;
+  for (int tv = 0; tv < lut.tile_rows(); ++tv) {
+    const int r0 = (tv * kTile + step - 1) / step, r1 = std::min(mask.rows, ((tv + 1) * kTile + step - 1) / step);
+    for (int tu = 0; tu < lut.tile_columns(); ++tu) {
+      const int c0 = (tu * kTile + step - 1) / step, c1 = std::min(mask.cols, ((tu + 1) * kTile + step - 1) / step);
+      if (r0 >= r1 || c0 >= c1) continue;
+      const UndistortionLut::Tile& t = lut.TileAt(tu, tv);
+      const float lo = uz + std::min(ux * t.x_min, ux * t.x_max) + std::min(uy * t.y_min, uy * t.y_max);
+      const float hi = uz + std::max(ux * t.x_min, ux * t.x_max) + std::max(uy * t.y_min, uy * t.y_max);
+      const float margin = 1e-4f * (std::abs(uz) + std::max(std::abs(ux * t.x_min), std::abs(ux * t.x_max)) +
+                                    std::max(std::abs(uy * t.y_min), std::abs(uy * t.y_max)));
+      int fill = -1;  // -1: decide per pixel
+      if (t.valid == Valid::kNone || lo > margin) fill = 0;
+      else if (t.valid == Valid::kAll && hi < -margin) fill = 255;
+      for (int r = r0; r < r1; ++r) {
+        uint8_t* out = mask.ptr<uint8_t>(r);
+        if (fill >= 0) {
+          std::fill(out + c0, out + c1, static_cast<uint8_t>(fill));
+          continue;
+        }
+        const int v = r * step;
+        const float* xy = lut.RowData(v);
+        const uint8_t* valid = lut.RowValid(v);
+        for (int c = c0, u = c0 * step; c < c1; ++c, u += step)
+          out[c] = valid[u] && (ux * xy[2 * u] + uy * xy[2 * u + 1] + uz) < 0.0f ? 255 : 0;
+      }
+    }
   }
   return mask;
 }

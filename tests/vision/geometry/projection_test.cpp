@@ -112,6 +112,46 @@ TEST(ProjectionTest, HorizonSeparatesUpwardFromDownwardRays) {
   }
 }
 
+// The mask decides whole tiles from their bounds; every pixel must still be what the pixel test on
+// the table's node gives, wherever the horizon runs, at every step, and on a lens whose image circle
+// leaves parts of the frame without a ray.
+TEST(ProjectionTest, BelowHorizonMaskIsThePixelTestAtEveryPixel) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> pitch(-0.6, 1.5), yaw(-1.0, 1.0), roll(-0.6, 0.6);
+  int crossed = 0;
+  for (const CameraModel& model : {DefaultWideAngleCamera(), ExampleFisheyeCamera()}) {
+    const Camera camera(model);
+    const UndistortionLut& lut = camera.undistortion_lut();
+    for (int trial = 0; trial < 12; ++trial) {
+      KinematicState s;
+      s.head_pitch_rad = pitch(rng);
+      s.head_yaw_rad = yaw(rng);
+      s.torso_roll_rad = roll(rng);
+      const Projection proj(camera, EgoFromCamera(RobotDescription{}, s));
+      const Eigen::Vector3d up = proj.camera_from_ego().linear() * Eigen::Vector3d::UnitZ();
+      for (const int step : {1, 2, 3, 5}) {
+        const cv::Mat mask = proj.BelowHorizonMask(step);
+        ASSERT_EQ(mask.rows, (lut.height() + step - 1) / step);
+        ASSERT_EQ(mask.cols, (lut.width() + step - 1) / step);
+        int below = 0;
+        for (int r = 0; r < mask.rows; ++r) {
+          const float* xy = lut.RowData(r * step);
+          const uint8_t* valid = lut.RowValid(r * step);
+          for (int c = 0; c < mask.cols; ++c) {
+            const int u = c * step;
+            const bool expected = valid[u] && (static_cast<float>(up.x()) * xy[2 * u] + static_cast<float>(up.y()) * xy[2 * u + 1] +
+                                               static_cast<float>(up.z())) < 0.0f;
+            ASSERT_EQ(mask.at<uint8_t>(r, c), expected ? 255 : 0) << "trial " << trial << " step " << step << " at " << u << "," << r * step;
+            below += expected;
+          }
+        }
+        if (below > 0 && below < mask.rows * mask.cols) ++crossed;
+      }
+    }
+  }
+  EXPECT_GE(crossed, 40);  // most poses put the horizon across the image
+}
+
 TEST(ProjectionTest, FarGroundPointsApproachTheHorizon) {
   const Projection proj = MakeProjection(0.1);
   const auto px = proj.EgoToPixel({1000.0, 0.0, 0.0});
