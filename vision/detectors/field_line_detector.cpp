@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "vision/core/check_fail.h"
 #include "vision/detectors/option_range_check.h"
@@ -39,23 +43,40 @@ double MedianFieldGradient(const cv::Mat& channel, const cv::Mat& field_mask, co
   // Sampled on every second row and column, each sample with its full 3x3 neighbourhood: a quarter
   // of the field's pixels, whose median is the full one's within about a bin, in a quarter of the
   // time (two float Sobel passes and a masked histogram per channel took a third of the stage).
+  // Per row in three passes: the squared gradients of the sampled columns, their bins (square
+  // roots four at a time where SSE2 is there: a scalar std::sqrt is a branch for errno the compiler
+  // keeps), then the histogram of those inside the field. The same bins as one pass per pixel.
   constexpr int kStep = 2, kBins = 512;
   constexpr float kBinWidth = 2.0f;
   std::array<int, kBins> hist{};
   int count = 0;
   const cv::Rect inner = roi & cv::Rect(1, 1, channel.cols - 2, channel.rows - 2);
+  if (inner.empty()) return 0.0;
+  const int samples = (inner.width + kStep - 1) / kStep;
+  std::vector<int> squared(static_cast<size_t>(samples)), bins(static_cast<size_t>(samples));
   for (int v = inner.y; v < inner.y + inner.height; v += kStep) {
-    const uint8_t* up = channel.ptr<uint8_t>(v - 1);
-    const uint8_t* mid = channel.ptr<uint8_t>(v);
-    const uint8_t* down = channel.ptr<uint8_t>(v + 1);
-    const uint8_t* mask = field_mask.ptr<uint8_t>(v);
-    for (int u = inner.x; u < inner.x + inner.width; u += kStep) {
-      if (mask[u] == 0) continue;
-      const int gx = (up[u + 1] - up[u - 1]) + 2 * (mid[u + 1] - mid[u - 1]) + (down[u + 1] - down[u - 1]);
-      const int gy = (down[u - 1] + 2 * down[u] + down[u + 1]) - (up[u - 1] + 2 * up[u] + up[u + 1]);
-      const int bin = static_cast<int>(std::sqrt(static_cast<float>(gx * gx + gy * gy)) / kBinWidth);
-      if (bin >= kBins) continue;  // beyond the histogram's range, as before
-      ++hist[static_cast<size_t>(bin)];
+    const uint8_t* up = channel.ptr<uint8_t>(v - 1) + inner.x;
+    const uint8_t* mid = channel.ptr<uint8_t>(v) + inner.x;
+    const uint8_t* down = channel.ptr<uint8_t>(v + 1) + inner.x;
+    const uint8_t* mask = field_mask.ptr<uint8_t>(v) + inner.x;
+    int* g2 = squared.data();
+    int* bin = bins.data();
+    for (int j = 0, k = 0; j < samples; ++j, k += kStep) {
+      const int gx = (up[k + 1] - up[k - 1]) + 2 * (mid[k + 1] - mid[k - 1]) + (down[k + 1] - down[k - 1]);
+      const int gy = (down[k - 1] + 2 * down[k] + down[k + 1]) - (up[k - 1] + 2 * up[k] + up[k + 1]);
+      g2[j] = gx * gx + gy * gy;
+    }
+    int j = 0;
+#if defined(__SSE2__)
+    for (; j + 4 <= samples; j += 4) {
+      const __m128 root = _mm_sqrt_ps(_mm_cvtepi32_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(g2 + j))));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(bin + j), _mm_cvttps_epi32(_mm_div_ps(root, _mm_set1_ps(kBinWidth))));
+    }
+#endif
+    for (; j < samples; ++j) bin[j] = static_cast<int>(std::sqrt(static_cast<float>(g2[j])) / kBinWidth);
+    for (int i = 0; i < samples; ++i) {
+      if (mask[i * kStep] == 0 || bin[i] >= kBins) continue;  // outside the field; beyond the histogram's range
+      ++hist[static_cast<size_t>(bin[i])];
       ++count;
     }
   }
