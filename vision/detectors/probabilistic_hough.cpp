@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <limits>
 
@@ -108,20 +109,41 @@ template <typename Count>
 }
 
 // Counts stay within +-(number of points): 16 bits suffice for all but huge edge images.
+// Every edge point, row by row (cv::findNonZero's order), and `live`: 255 at those points, 0
+// elsewhere, in one pass over the edge image that skips sixteen empty pixels at a time (it was three
+// passes: countNonZero, compare and findNonZero).
+void EdgePoints(const cv::Mat& edges, cv::Mat& live, std::vector<cv::Point>& points) {
+  live.create(edges.size(), CV_8U);
+  points.clear();
+  for (int y = 0; y < edges.rows; ++y) {
+    const uint8_t* in = edges.ptr<uint8_t>(y);
+    uint8_t* out = live.ptr<uint8_t>(y);
+    int x = 0;
+#if defined(SV_HOUGH_SSE2)
+    for (; x + 16 <= edges.cols; x += 16) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + x));
+      const __m128i set = _mm_andnot_si128(_mm_cmpeq_epi8(v, _mm_setzero_si128()), _mm_set1_epi8(-1));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), set);
+      for (int bits = _mm_movemask_epi8(set); bits != 0; bits &= bits - 1) points.emplace_back(x + std::countr_zero(static_cast<unsigned>(bits)), y);
+    }
+#endif
+    for (; x < edges.cols; ++x) {
+      out[x] = in[x] != 0 ? 255 : 0;
+      if (in[x] != 0) points.emplace_back(x, y);
+    }
+  }
+}
+
 template <typename Count>
-void Run(const cv::Mat& edges, float rho, float theta, int threshold, int min_length, int max_gap,
-         std::vector<cv::Vec4i>& segments) {
+void Run(const cv::Mat& edges, float rho, float theta, int threshold, int min_length, int max_gap, cv::Mat& live,
+         std::vector<cv::Point>& points, std::vector<cv::Vec4i>& segments) {
   const int width = edges.cols, height = edges.rows;
   const Tables t = MakeTables(width, height, rho, theta);
   std::vector<Count> accumulator(t.cells, Count{0});
   std::vector<int> cells(static_cast<size_t>(t.padded));
   std::vector<Count> votes(static_cast<size_t>(t.angles));
 
-  // Every edge point, row by row; `live` marks those not yet taken by a segment.
-  cv::Mat live;
-  cv::compare(edges, 0, live, cv::CMP_NE);
-  std::vector<cv::Point> points;
-  cv::findNonZero(edges, points);
+  // `live` marks the edge points not yet taken by a segment.
   uint8_t* const live0 = live.ptr<uint8_t>();
   auto is_live = [&](int x, int y) -> uint8_t& { return live0[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)]; };
 
@@ -208,10 +230,13 @@ void ProbabilisticHough(const cv::Mat& edges, std::vector<cv::Vec4i>& segments, 
   // OpenCV takes rho and theta as float, the lengths rounded to pixels.
   const float rho_f = static_cast<float>(rho), theta_f = static_cast<float>(theta);
   const int length = cvRound(min_length), gap = cvRound(max_gap);
-  if (cv::countNonZero(edges) < std::numeric_limits<int16_t>::max()) {
-    Run<int16_t>(edges, rho_f, theta_f, threshold, length, gap, segments);
+  cv::Mat live;
+  std::vector<cv::Point> points;
+  EdgePoints(edges, live, points);
+  if (points.size() < static_cast<size_t>(std::numeric_limits<int16_t>::max())) {
+    Run<int16_t>(edges, rho_f, theta_f, threshold, length, gap, live, points, segments);
   } else {
-    Run<int32_t>(edges, rho_f, theta_f, threshold, length, gap, segments);
+    Run<int32_t>(edges, rho_f, theta_f, threshold, length, gap, live, points, segments);
   }
 }
 
