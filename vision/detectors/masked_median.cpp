@@ -1,8 +1,12 @@
 #include "vision/detectors/masked_median.h"
 
+#include <algorithm>
 #include <array>
 
 #include <opencv2/core.hpp>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace sv::vision {
 namespace {
@@ -23,12 +27,25 @@ std::pair<int, int> MaskedMedians8U(const cv::Mat& a, const cv::Mat& b, const cv
   // Two histograms per image, for even and odd columns: neighbouring pixels of the same value
   // would otherwise chain their increments through one counter.
   std::array<std::array<uint32_t, 256>, 2> ha{}, hb{};
+  // Sixteen pixels at a time are skipped where not both masks have a pixel (outside the field
+  // above its boundary, the lines, the robots).
   for (int v = 0; v < a.rows; ++v) {
     const uint8_t *pa = a.ptr<uint8_t>(v), *pb = b.ptr<uint8_t>(v), *m1 = mask1.ptr<uint8_t>(v), *m2 = mask2.ptr<uint8_t>(v);
-    for (int u = 0; u < a.cols; ++u) {
-      if (m1[u] == 0 || m2[u] == 0) continue;
-      ++ha[static_cast<size_t>(u & 1)][pa[u]];
-      ++hb[static_cast<size_t>(u & 1)][pb[u]];
+    for (int u0 = 0; u0 < a.cols; u0 += 16) {
+      const int u1 = std::min(a.cols, u0 + 16);
+#if defined(__SSE2__)
+      if (u1 - u0 == 16) {
+        const __m128i zero = _mm_setzero_si128();
+        const __m128i out1 = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(m1 + u0)), zero);
+        const __m128i out2 = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(m2 + u0)), zero);
+        if (_mm_movemask_epi8(_mm_or_si128(out1, out2)) == 0xFFFF) continue;  // (masks of 1 and 2: AND-ing them would not do)
+      }
+#endif
+      for (int u = u0; u < u1; ++u) {
+        if (m1[u] == 0 || m2[u] == 0) continue;
+        ++ha[static_cast<size_t>(u & 1)][pa[u]];
+        ++hb[static_cast<size_t>(u & 1)][pb[u]];
+      }
     }
   }
   std::array<uint64_t, 256> sa{}, sb{};

@@ -23,7 +23,8 @@ int ReferenceMedian(const cv::Mat& values, const cv::Mat& mask) {
 }
 
 // Blobs of grass-like values (narrow spread around a level, many equal neighbours) and masks of
-// rectangles: the shapes the pipeline gives it.
+// rectangles: the shapes the pipeline gives it. Every other seed the masks are 1 and 2, non-zero
+// both with no bit in common.
 TEST(MaskedMedianTest, MatchesOpenCvHistogramsUnderTwoMasks) {
   for (unsigned seed = 1; seed <= 30; ++seed) {
     std::mt19937 rng(seed);
@@ -34,8 +35,8 @@ TEST(MaskedMedianTest, MatchesOpenCvHistogramsUnderTwoMasks) {
     cv::randn(b, level(rng), spread(rng) + 1);
     cv::Mat m1 = cv::Mat::zeros(size, CV_8U), m2 = cv::Mat::zeros(size, CV_8U);
     for (int k = 0; k < 4; ++k) {
-      cv::rectangle(m1, cv::Rect(rng() % size.width, rng() % size.height, w(rng), h(rng)), cv::Scalar(255), cv::FILLED);
-      cv::rectangle(m2, cv::Rect(rng() % size.width, rng() % size.height, w(rng), h(rng)), cv::Scalar(7), cv::FILLED);
+      cv::rectangle(m1, cv::Rect(rng() % size.width, rng() % size.height, w(rng), h(rng)), cv::Scalar(seed % 2 ? 255 : 1), cv::FILLED);
+      cv::rectangle(m2, cv::Rect(rng() % size.width, rng() % size.height, w(rng), h(rng)), cv::Scalar(seed % 2 ? 7 : 2), cv::FILLED);
     }
     cv::Mat both;
     cv::bitwise_and(m1 != 0, m2 != 0, both);
