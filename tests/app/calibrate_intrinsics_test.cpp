@@ -197,7 +197,7 @@ TEST(CalibrateIntrinsicsCommandTest, BoardFormsAndTheirErrors) {
   run({"--board", "squares:9x6", "--square", "0.03"}, "unknown board kind 'squares'");
   run({"--board", "circles:4", "--square", "0.03"}, "--board");
   // The forms that parse get as far as the images (all unreadable here).
-  for (const std::vector<std::string> ok : {std::vector<std::string>{"--board", "9x6", "--square", "0.03"},
+  for (const std::vector<std::string>& ok : {std::vector<std::string>{"--board", "9x6", "--square", "0.03"},
                                            {"--board", "chessboard:9x6", "--square", "0.03"},
                                            {"--board", "circles:4x11", "--square", "0.03"},
                                            {"--board", "acircles:4x11", "--square", "0.02"},

@@ -116,7 +116,9 @@ TEST(ColourRangeFitTest, FieldGreenSuggestionFromARenderedFrameCoversTheCarpet) 
     }
   ASSERT_GT(carpet, 1000);
   EXPECT_GT(static_cast<double>(carpet_in) / carpet, 0.85);
-  if (other > 1000) EXPECT_LT(static_cast<double>(other_in) / other, 0.3);
+  if (other > 1000) {
+    EXPECT_LT(static_cast<double>(other_in) / other, 0.3);
+  }
   // A grey frame has no green to suggest.
   EXPECT_FALSE(SuggestFieldGreen(cv::Mat(20, 20, CV_8UC3, cv::Scalar(0, 0, 128))).has_value());
 }
