@@ -19,20 +19,20 @@ cv::Mat RandomMask(unsigned seed) {
   return mask;
 }
 
+// The whole mask and a part of it (rows not contiguous, a width that is no multiple of 16).
 TEST(ConnectedComponentsTest, MatchesOpenCvStatisticsForEveryComponent) {
-  for (unsigned seed = 1; seed <= 20; ++seed) {
-    const cv::Mat mask = RandomMask(seed);
-    for (const int connectivity : {4, 8}) {
-      cv::Mat labels, stats, ref_labels, ref_stats, centroids;
-      const int n = ConnectedComponentsWithBoxes(mask, labels, stats, connectivity);
-      const int ref_n = cv::connectedComponentsWithStats(mask, ref_labels, ref_stats, centroids, connectivity, CV_32S);
-      ASSERT_EQ(n, ref_n) << "seed " << seed;
-      ASSERT_EQ(cv::countNonZero(labels != ref_labels), 0) << "seed " << seed;
-      for (int i = 1; i < n; ++i)
-        for (int c = 0; c < 5; ++c) ASSERT_EQ(stats.at<int>(i, c), ref_stats.at<int>(i, c)) << "seed " << seed << " label " << i;
-      EXPECT_EQ(stats.at<int>(0, cv::CC_STAT_AREA), ref_stats.at<int>(0, cv::CC_STAT_AREA));
-    }
-  }
+  for (unsigned seed = 1; seed <= 20; ++seed)
+    for (const cv::Mat& mask : {RandomMask(seed), RandomMask(seed)(cv::Rect(3, 2, 150, 113))})
+      for (const int connectivity : {4, 8}) {
+        cv::Mat labels, stats, ref_labels, ref_stats, centroids;
+        const int n = ConnectedComponentsWithBoxes(mask, labels, stats, connectivity);
+        const int ref_n = cv::connectedComponentsWithStats(mask, ref_labels, ref_stats, centroids, connectivity, CV_32S);
+        ASSERT_EQ(n, ref_n) << "seed " << seed;
+        ASSERT_EQ(cv::countNonZero(labels != ref_labels), 0) << "seed " << seed;
+        for (int i = 1; i < n; ++i)
+          for (int c = 0; c < 5; ++c) ASSERT_EQ(stats.at<int>(i, c), ref_stats.at<int>(i, c)) << "seed " << seed << " label " << i;
+        EXPECT_EQ(stats.at<int>(0, cv::CC_STAT_AREA), ref_stats.at<int>(0, cv::CC_STAT_AREA));
+      }
 }
 
 TEST(ConnectedComponentsTest, EmptyAndFullMasks) {
