@@ -108,7 +108,6 @@ template <typename Count>
   for (; n < angles; ++n) --accumulator[cells[n]];
 }
 
-// Counts stay within +-(number of points): 16 bits suffice for all but huge edge images.
 // Every edge point, row by row (cv::findNonZero's order), and `live`: 255 at those points, 0
 // elsewhere, in one pass over the edge image that skips sixteen empty pixels at a time (it was three
 // passes: countNonZero, compare and findNonZero).
@@ -134,6 +133,8 @@ void EdgePoints(const cv::Mat& edges, cv::Mat& live, std::vector<cv::Point>& poi
   }
 }
 
+// Counts stay within +-(number of points): 16 bits suffice for all but huge edge images. `live` and
+// `points` are EdgePoints(edges)'; the points are drawn from and `live` cleared as segments take them.
 template <typename Count>
 void Run(const cv::Mat& edges, float rho, float theta, int threshold, int min_length, int max_gap, cv::Mat& live,
          std::vector<cv::Point>& points, std::vector<cv::Vec4i>& segments) {
