@@ -41,7 +41,9 @@ TEST(CascadeTrainingTest, StagesMeetTheirRatesOnBootstrappedNegativesAndSeparate
     const StageReport& s = r.stages[k];
     EXPECT_EQ(s.weak, static_cast<int>(r.cascade.stages[k].stumps.size()));
     EXPECT_GE(s.hit_rate, o.min_hit_rate) << "stage " << k;
-    if (k + 1 < r.stages.size()) EXPECT_LE(s.false_alarm_rate, o.max_false_alarm_rate) << "stage " << k;
+    if (k + 1 < r.stages.size()) {
+      EXPECT_LE(s.false_alarm_rate, o.max_false_alarm_rate) << "stage " << k;
+    }
     // Bootstrapping: a stage trains on the negatives every stage before it let through.
     EXPECT_EQ(s.negatives, negatives_left) << "stage " << k;
     negatives_left = static_cast<int>(std::lround(s.false_alarm_rate * s.negatives));
@@ -72,7 +74,7 @@ TEST(CascadeTrainingTest, StumpsVoteAsBoostPredicts) {
   for (int i = 0; i < samples.rows; i += 7) {
     double sum = 0;
     for (const vision::Stump& s : stumps) sum += s.Vote(samples.ptr<float>(i));
-    const float raw = boost->predict(samples.row(i), cv::noArray(), cv::ml::DTrees::PREDICT_SUM | cv::ml::StatModel::RAW_OUTPUT);
+    const float raw = boost->predict(samples.row(i), cv::noArray(), static_cast<int>(cv::ml::DTrees::PREDICT_SUM) | static_cast<int>(cv::ml::StatModel::RAW_OUTPUT));
     EXPECT_NEAR(sum, raw, 1e-4) << "sample " << i;
   }
 }
