@@ -4,9 +4,8 @@
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+
+#include "vision/core/byte_masks.h"
 
 namespace sv::vision {
 
@@ -19,19 +18,16 @@ int ConnectedComponentsWithBoxes(const cv::Mat& mask, cv::Mat& labels, cv::Mat& 
   int foreground = 0;
   // Run by run: a run of one label updates its box once (a mask's components are mostly long runs,
   // and a per-pixel update chains every pixel's min / max through the same box in memory). The
-  // background is skipped on the mask, sixteen pixels at a time where SSE2 is there: a label is 0
-  // exactly where the mask is, and the mask is a quarter of the labels' bytes.
+  // background is skipped on the mask, sixteen pixels at a time: a label is 0 exactly where the
+  // mask is, and the mask is a quarter of the labels' bytes.
   for (int v = 0; v < labels.rows; ++v) {
     const int* row = labels.ptr<int>(v);
     const uint8_t* in = mask.ptr<uint8_t>(v);
     for (int u = 0; u < labels.cols;) {
-#if defined(__SSE2__)
-      if (u + 16 <= labels.cols &&
-          _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in + u)), _mm_setzero_si128())) == 0xFFFF) {
+      if (u + 16 <= labels.cols && NonZeroBytes16(in + u) == 0) {
         u += 16;
         continue;
       }
-#endif
       const int l = row[u];
       if (l == 0) {
         ++u;

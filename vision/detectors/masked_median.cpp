@@ -4,9 +4,8 @@
 #include <array>
 
 #include <opencv2/core.hpp>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+
+#include "vision/core/byte_masks.h"
 
 namespace sv::vision {
 namespace {
@@ -28,19 +27,13 @@ std::pair<int, int> MaskedMedians8U(const cv::Mat& a, const cv::Mat& b, const cv
   // would otherwise chain their increments through one counter.
   std::array<std::array<uint32_t, 256>, 2> ha{}, hb{};
   // Sixteen pixels at a time are skipped where not both masks have a pixel (outside the field
-  // above its boundary, the lines, the robots).
+  // above its boundary, the lines, the robots): the masks' non-zero bits AND-ed, not the masks'
+  // bytes (masks of 1 and 2 have no bit in common).
   for (int v = 0; v < a.rows; ++v) {
     const uint8_t *pa = a.ptr<uint8_t>(v), *pb = b.ptr<uint8_t>(v), *m1 = mask1.ptr<uint8_t>(v), *m2 = mask2.ptr<uint8_t>(v);
     for (int u0 = 0; u0 < a.cols; u0 += 16) {
       const int u1 = std::min(a.cols, u0 + 16);
-#if defined(__SSE2__)
-      if (u1 - u0 == 16) {
-        const __m128i zero = _mm_setzero_si128();
-        const __m128i out1 = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(m1 + u0)), zero);
-        const __m128i out2 = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(m2 + u0)), zero);
-        if (_mm_movemask_epi8(_mm_or_si128(out1, out2)) == 0xFFFF) continue;  // (masks of 1 and 2: AND-ing them would not do)
-      }
-#endif
+      if (u1 - u0 == 16 && (NonZeroBytes16(m1 + u0) & NonZeroBytes16(m2 + u0)) == 0) continue;
       for (int u = u0; u < u1; ++u) {
         if (m1[u] == 0 || m2[u] == 0) continue;
         ++ha[static_cast<size_t>(u & 1)][pa[u]];
