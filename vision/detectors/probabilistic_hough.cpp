@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+
+#include "vision/core/byte_masks.h"
 
 #if defined(__SSE2__) || defined(_M_X64)
 #include <emmintrin.h>
@@ -118,14 +121,14 @@ void EdgePoints(const cv::Mat& edges, cv::Mat& live, std::vector<cv::Point>& poi
     const uint8_t* in = edges.ptr<uint8_t>(y);
     uint8_t* out = live.ptr<uint8_t>(y);
     int x = 0;
-#if defined(SV_HOUGH_SSE2)
     for (; x + 16 <= edges.cols; x += 16) {
-      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + x));
-      const __m128i set = _mm_andnot_si128(_mm_cmpeq_epi8(v, _mm_setzero_si128()), _mm_set1_epi8(-1));
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), set);
-      for (int bits = _mm_movemask_epi8(set); bits != 0; bits &= bits - 1) points.emplace_back(x + std::countr_zero(static_cast<unsigned>(bits)), y);
+      std::memset(out + x, 0, 16);
+      for (unsigned bits = NonZeroBytes16(in + x); bits != 0; bits &= bits - 1) {
+        const int k = x + std::countr_zero(bits);
+        out[k] = 255;
+        points.emplace_back(k, y);
+      }
     }
-#endif
     for (; x < edges.cols; ++x) {
       out[x] = in[x] != 0 ? 255 : 0;
       if (in[x] != 0) points.emplace_back(x, y);
